@@ -1,0 +1,59 @@
+cmake_minimum_required(VERSION 3.25)
+project(neuroloop VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(NEUROLOOP_TESTS "Build the GoogleTest suite" ON)
+option(NEUROLOOP_BENCH "Build the Google Benchmark micro-benchmarks" ON)
+option(NEUROLOOP_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(NEUROLOOP_WERROR "Treat warnings as errors" OFF)
+option(NEUROLOOP_NATIVE "Tune for the build machine's CPU (-march=native)" ON)
+
+# dependencies, found once and used as targets
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(Threads REQUIRED)
+
+add_library(neuroloop_warnings INTERFACE)
+target_compile_options(neuroloop_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+  -Wno-sign-conversion $<$<BOOL:${NEUROLOOP_WERROR}>:-Werror>)
+
+if(NEUROLOOP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+  add_compile_definitions(NEUROLOOP_ASSERTIONS=1)
+elseif(NEUROLOOP_NATIVE)
+  add_compile_options(-march=native)
+endif()
+# fused multiply-add contraction would make results depend on the instruction set chosen
+add_compile_options(-ffp-contract=off)
+
+file(GLOB_RECURSE engine_sources CONFIGURE_DEPENDS src/*.cpp)
+list(FILTER engine_sources EXCLUDE REGEX "src/app/main\\.cpp$")
+add_library(neuroloop_engine STATIC ${engine_sources})
+target_include_directories(neuroloop_engine PUBLIC include PRIVATE src)
+target_compile_definitions(neuroloop_engine PUBLIC NEUROLOOP_VERSION="${PROJECT_VERSION}")
+target_link_libraries(neuroloop_engine
+  PUBLIC fmt::fmt Threads::Threads
+  PRIVATE neuroloop_warnings yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11 ${OpenCV_LIBS})
+target_include_directories(neuroloop_engine SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+
+add_executable(neuroloop src/app/main.cpp)
+target_link_libraries(neuroloop PRIVATE neuroloop_engine neuroloop_warnings)
+
+if(NEUROLOOP_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(NEUROLOOP_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,78 @@
+#pragma once
+// The compiled brain: validated, in canonical units, with flat index tables. Immutable after
+// build_brain(), so one model can back many states.
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "neuroloop/brain/brain_spec.hpp"
+#include "neuroloop/brain/neuron_model.hpp"
+#include "neuroloop/core/ticks.hpp"
+
+namespace neuroloop::brain {
+
+struct population {
+    std::string name;
+    std::size_t first = 0;       ///< global index of neuron 0
+    std::size_t size = 0;
+    std::size_t input_base = 0;  ///< index of (neuron 0, receptor 0) in the synaptic input space
+    receptor_table receptors;
+    std::unique_ptr<neuron_model> model;
+    std::map<std::string, distribution> init;
+    bool stimulated = false;     ///< some stimulus targets it, so i_ext is recomputed each step
+    bool recorded = true;        ///< its spikes go to spikes.csv
+};
+
+/// All synapses, grouped by global presynaptic neuron (CSR), targets ascending within a row.
+/// A target is an index into the synaptic input space: input_base + local · n_receptors + r.
+struct synapse_table {
+    std::vector<std::uint64_t> row;     ///< size n_neurons + 1
+    std::vector<std::uint32_t> target;
+    std::vector<float> weight_nS;
+    std::vector<std::uint16_t> delay_steps;
+    std::size_t size() const { return target.size(); }
+};
+
+struct stimulus {
+    std::size_t population = 0, first = 0, count = 0;
+    double amplitude_pA = 0;
+    std::uint64_t start_step = 0, stop_step = 0, width_steps = 0, period_steps = 0;  ///< period 0: a step
+    bool active(std::uint64_t step) const {
+        if (step < start_step || step >= stop_step) return false;
+        return period_steps == 0 || (step - start_step) % period_steps < width_steps;
+    }
+};
+
+/// One recorded state variable of one neuron.
+struct trace_probe {
+    std::string name;  ///< brain.<population>[<i>].<variable>
+    std::size_t population = 0, neuron = 0;
+    int variable = 0;  ///< state column, or −1 − r for the conductance of receptor r
+};
+
+struct brain_model {
+    std::string file;
+    double dt_ms = 0.1;
+    core::tick dt_ticks = 100;
+    std::uint64_t seed = 0;
+    std::vector<population> populations;
+    std::size_t n_neurons = 0, n_inputs = 0;
+    synapse_table synapses;
+    std::uint16_t max_delay_steps = 1;
+    std::vector<stimulus> stimuli;
+    std::vector<trace_probe> probes;
+    core::tick trace_interval = 1000;
+
+    /// Index of the population called `name`, or −1.
+    int find_population(const std::string& name) const;
+    /// The population holding global neuron `g`.
+    std::size_t population_of(std::size_t g) const;
+};
+
+/// Validates the spec against the neuron models and draws connectivity from `seed`.
+/// Throws core::input_error pointing into the brain file.
+brain_model build_brain(const brain_spec& spec, std::uint64_t seed);
+
+}  // namespace neuroloop::brain

@@ -1,0 +1,102 @@
+#pragma once
+// What a brain file says, before validation against the neuron models: every value keeps the
+// place it was written, so the build step can point at it.
+#include <cstddef>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "neuroloop/core/error.hpp"
+
+namespace neuroloop::brain {
+
+using core::source_loc;
+
+/// A number with the place it came from.
+struct param {
+    double value = 0;
+    source_loc loc;
+};
+/// Model parameters by name; the neuron model decides which names it knows.
+using param_map = std::map<std::string, param>;
+
+/// A constant or a random draw per element.
+struct distribution {
+    enum class kind { constant, uniform, normal };
+    kind k = kind::constant;
+    double a = 0;  ///< constant value, uniform low, or normal mean
+    double b = 0;  ///< uniform high, or normal standard deviation
+    source_loc loc;
+};
+
+/// A synaptic input of a population: an exponentially decaying conductance with a reversal potential.
+struct receptor_spec {
+    std::string name;
+    double tau_ms = 5;
+    double e_rev_mV = 0;
+    source_loc loc;
+};
+
+struct population_spec {
+    std::string name;
+    std::size_t size = 0;
+    std::string model;
+    std::string integrator;  ///< empty: the model's default
+    param_map params;
+    std::map<std::string, distribution> init;  ///< initial value per state variable
+    std::vector<receptor_spec> receptors;
+    source_loc loc, model_loc, integrator_loc;
+};
+
+enum class connect_rule { all_to_all, one_to_one, fixed_probability };
+
+struct projection_spec {
+    std::string name;
+    std::string pre, post, receptor;
+    connect_rule rule = connect_rule::all_to_all;
+    double probability = 1;
+    bool allow_self = true;
+    distribution weight_nS;
+    distribution delay_ms;
+    source_loc loc, pre_loc, post_loc, receptor_loc;
+};
+
+/// Injected current into neurons [first, first+count) of a population: a step, or a pulse
+/// train of width_ms every period_ms, between start_ms and stop_ms.
+struct stimulus_spec {
+    enum class kind { step, pulse_train };
+    std::string name, target;
+    kind k = kind::step;
+    std::size_t first = 0;
+    std::optional<std::size_t> count;  ///< all neurons from `first` when absent
+    double amplitude_nA = 0, start_ms = 0, stop_ms = 1e300, width_ms = 1, period_ms = 0;
+    source_loc loc, target_loc;
+};
+
+/// A state variable of some neurons, sampled every trace_interval_ms into traces.csv.
+struct trace_spec {
+    std::string population, variable;
+    std::vector<std::size_t> neurons;
+    source_loc loc;
+};
+
+struct record_spec {
+    std::vector<std::string> spike_populations;  ///< empty: all populations
+    std::vector<source_loc> spike_locs;
+    std::vector<trace_spec> traces;
+    double trace_interval_ms = 1;
+    source_loc loc;
+};
+
+struct brain_spec {
+    std::string file;
+    double dt_ms = 0.1;
+    source_loc dt_loc;
+    std::vector<population_spec> populations;
+    std::vector<projection_spec> projections;
+    std::vector<stimulus_spec> stimuli;
+    record_spec record;
+};
+
+}  // namespace neuroloop::brain

@@ -1,0 +1,49 @@
+#pragma once
+// Every mutable number of a brain, as structure of arrays, built from a model. Copyable: a copy
+// is a checkpoint. Nothing here is resized after construction, so the step never allocates.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "neuroloop/brain/brain_model.hpp"
+
+namespace neuroloop::brain {
+
+struct population_state {
+    std::vector<std::vector<double>> vars;  ///< [state column][neuron]
+    std::vector<double> g;                  ///< [neuron · n_receptors + r]
+    std::vector<double> i_ext;              ///< [pA]
+    std::vector<std::int32_t> refractory;
+};
+
+/// A spike: brain step and global neuron index.
+struct spike {
+    std::uint64_t step;
+    std::uint32_t neuron;
+};
+
+/// A contiguous range of global neurons advanced by one worker; the same cut would serve MPI ranks.
+struct partition {
+    std::size_t begin = 0, end = 0;
+    std::vector<std::uint32_t> fired[2];  ///< global indices fired this step, by step parity
+    std::size_t n_fired[2] = {0, 0};
+    std::vector<std::uint32_t> scratch;   ///< local indices from the model
+    std::vector<spike> log;               ///< spikes of the current advance, in step order
+    std::size_t n_log = 0;
+    mutable std::size_t log_cursor = 0;   ///< read position of for_each_spike
+    std::uint64_t events = 0;             ///< synaptic events delivered into this partition
+    std::int64_t bad_neuron = -1;         ///< first neuron with a non-finite state, or −1
+};
+
+struct brain_state {
+    /// Fresh state with initial values drawn from the model's seed, split into `n_partitions`.
+    brain_state(const brain_model& m, std::size_t n_partitions, std::size_t max_steps_per_advance);
+
+    std::vector<population_state> populations;
+    std::vector<double> ring;  ///< synaptic input [slot · n_inputs + input], slot = step mod (max delay + 1)
+    std::size_t ring_slots = 2;
+    std::vector<partition> partitions;
+    std::uint64_t step = 0;    ///< brain steps completed
+};
+
+}  // namespace neuroloop::brain

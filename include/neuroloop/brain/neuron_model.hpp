@@ -1,0 +1,63 @@
+#pragma once
+// The interface every neuron model implements, and the registry that finds a model by name.
+// A new model is one file in src/brain/neurons/ plus one line in its registry list.
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "neuroloop/brain/brain_spec.hpp"
+
+namespace neuroloop::brain {
+
+/// The neurons [begin, end) of one population that one worker advances by one dt. Columns are
+/// indexed by the population-local neuron index.
+struct neuron_block {
+    std::size_t begin = 0, end = 0;
+    double* const* vars = nullptr;   ///< state columns, in state_names() order
+    double* g = nullptr;             ///< receptor conductances [nS], [i * n_receptors + r]
+    double* input = nullptr;         ///< increments arriving this step, same layout; the model adds and zeroes them
+    const double* i_ext = nullptr;   ///< injected current [pA]
+    std::int32_t* refractory = nullptr;  ///< whole steps of refractoriness left
+    std::uint64_t step = 0;          ///< brain step being computed
+    std::uint32_t* fired = nullptr;  ///< out: local indices of neurons that spiked, ascending
+    std::size_t n_fired = 0;         ///< out
+};
+
+/// The receptors of a population, compiled: per-step decay factors and reversal potentials.
+struct receptor_table {
+    std::vector<std::string> names;
+    std::vector<double> decay;     ///< exp(-dt/tau)
+    std::vector<double> e_rev_mV;
+    std::size_t size() const { return names.size(); }
+};
+
+/// What a model factory is given.
+struct model_args {
+    const population_spec& spec;
+    double dt_ms;
+    const receptor_table& receptors;
+    std::uint64_t rng_key;  ///< the population's counter-based random stream
+};
+
+class neuron_model {
+public:
+    virtual ~neuron_model() = default;
+    /// Names of the state columns, e.g. {"v"}; the first is the one reports call the membrane potential.
+    virtual const std::vector<std::string>& state_names() const = 0;
+    /// Value of each state column before `init` distributions apply.
+    virtual std::vector<double> default_state() const = 0;
+    /// Advances the block by one dt and lists the neurons that spiked. Never allocates or throws.
+    virtual void advance(neuron_block& b) const = 0;
+};
+
+using neuron_factory = std::function<std::unique_ptr<neuron_model>(const model_args&)>;
+
+/// Names of all registered neuron models.
+std::vector<std::string> neuron_model_names();
+/// Builds the model named in args.spec.model; throws input_error at spec.model_loc if unknown.
+std::unique_ptr<neuron_model> make_neuron_model(const model_args& args);
+
+}  // namespace neuroloop::brain

@@ -1,0 +1,54 @@
+#pragma once
+// A fixed team of worker threads, started once, that meet at a barrier. Running a job costs one
+// wake-up and one barrier; nothing is spawned or allocated per step.
+#include <atomic>
+#include <cstddef>
+#include <functional>
+#include <thread>
+#include <vector>
+
+namespace neuroloop::core {
+
+/// Sense-reversing spinning barrier; yields after a short spin so an oversubscribed machine
+/// (sanitizer builds, more threads than cores) still progresses.
+class spin_barrier {
+public:
+    explicit spin_barrier(std::size_t n) : n_(n) {}
+    void arrive_and_wait();
+
+private:
+    const std::size_t n_;
+    std::atomic<std::size_t> waiting_{0};
+    std::atomic<unsigned> phase_{0};
+};
+
+class thread_team {
+public:
+    /// A team of `n` workers: the calling thread is worker 0, n−1 threads are started here.
+    explicit thread_team(std::size_t n);
+    ~thread_team();
+    thread_team(const thread_team&) = delete;
+    thread_team& operator=(const thread_team&) = delete;
+
+    std::size_t size() const { return n_; }
+
+    /// Runs job(worker) on every worker and returns when all have finished. The job must not
+    /// throw; it may call sync() to meet the other workers mid-job.
+    void run(const std::function<void(std::size_t)>& job);
+
+    /// Barrier among all workers of the running job.
+    void sync() { barrier_.arrive_and_wait(); }
+
+private:
+    void worker_main(std::size_t index);
+
+    const std::size_t n_;
+    spin_barrier barrier_;
+    std::vector<std::thread> threads_;
+    const std::function<void(std::size_t)>* job_ = nullptr;
+    std::atomic<unsigned> generation_{0};
+    std::atomic<std::size_t> done_{0};
+    std::atomic<bool> stop_{false};
+};
+
+}  // namespace neuroloop::core

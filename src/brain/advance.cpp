@@ -1,0 +1,162 @@
+// The brain step. Each worker owns one partition (a range of global neurons and so a range of the
+// synaptic input space). Per brain step:
+//   1. stimuli set i_ext of the partition's stimulated neurons
+//   2. each population block is advanced; spikes go to the partition's buffer for this parity
+//   3. barrier: every partition's spikes of this step are now final
+//   4. each worker walks all partitions' spikes in partition order (= ascending global index) and
+//      adds their weights into the ring slots of its own targets only
+// Nobody writes another partition's data, so no locks are needed, and each target sums its inputs
+// in the same order for any number of workers: results are identical for 1 or N threads.
+// A buffer of parity p is rewritten two steps later, after everyone has passed the barrier of the
+// step in between, i.e. after everyone has finished reading it.
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "neuroloop/brain/brain.hpp"
+#include "neuroloop/core/assert.hpp"
+
+namespace neuroloop::brain {
+
+namespace {
+
+constexpr std::size_t max_state_columns = 16;
+
+// index of (neuron, receptor 0) in the synaptic input space; n_neurons maps to its end
+std::size_t input_of(const brain_model& m, std::size_t global_neuron) {
+    if (global_neuron >= m.n_neurons) return m.n_inputs;
+    const auto& pop = m.populations[m.population_of(global_neuron)];
+    return pop.input_base + (global_neuron - pop.first) * pop.receptors.size();
+}
+
+void apply_stimuli(const brain_model& m, brain_state& s, const partition& part, std::uint64_t step) {
+    for (std::size_t p = 0; p < m.populations.size(); ++p) {
+        const auto& pop = m.populations[p];
+        if (!pop.stimulated) continue;
+        const std::size_t lo = std::max(part.begin, pop.first), hi = std::min(part.end, pop.first + pop.size);
+        if (lo >= hi) continue;
+        auto& i_ext = s.populations[p].i_ext;
+        std::fill(i_ext.begin() + (lo - pop.first), i_ext.begin() + (hi - pop.first), 0.0);
+        for (const auto& st : m.stimuli) {
+            if (st.population != p || !st.active(step)) continue;
+            const std::size_t a = std::max(lo, pop.first + st.first), b = std::min(hi, pop.first + st.first + st.count);
+            for (std::size_t g = a; g < b; ++g) i_ext[g - pop.first] += st.amplitude_pA;
+        }
+    }
+}
+
+void advance_neurons(const brain_model& m, brain_state& s, partition& part, std::uint64_t step) {
+    const int parity = static_cast<int>(step & 1);
+    std::size_t n_fired = 0;
+    const std::size_t slot = static_cast<std::size_t>(step % s.ring_slots);
+    for (std::size_t p = 0; p < m.populations.size(); ++p) {
+        const auto& pop = m.populations[p];
+        const std::size_t lo = std::max(part.begin, pop.first), hi = std::min(part.end, pop.first + pop.size);
+        if (lo >= hi) continue;
+        auto& ps = s.populations[p];
+        double* cols[max_state_columns];
+        for (std::size_t v = 0; v < ps.vars.size(); ++v) cols[v] = ps.vars[v].data();
+        neuron_block b;
+        b.begin = lo - pop.first;
+        b.end = hi - pop.first;
+        b.vars = cols;
+        b.g = ps.g.data();
+        b.input = s.ring.data() + slot * m.n_inputs + pop.input_base;
+        b.i_ext = ps.i_ext.data();
+        b.refractory = ps.refractory.data();
+        b.step = step;
+        b.fired = part.scratch.data();
+        pop.model->advance(b);
+        for (std::size_t k = 0; k < b.n_fired; ++k) {
+            const auto g = static_cast<std::uint32_t>(pop.first + b.fired[k]);
+            part.fired[parity][n_fired++] = g;
+            if (pop.recorded) part.log[part.n_log++] = {step, g};
+        }
+    }
+    part.n_fired[parity] = n_fired;
+}
+
+void deliver(const brain_model& m, brain_state& s, partition& part, std::uint64_t step) {
+    const int parity = static_cast<int>(step & 1);
+    const auto& syn = m.synapses;
+    const std::uint32_t in_lo = static_cast<std::uint32_t>(input_of(m, part.begin));
+    const std::uint32_t in_hi = static_cast<std::uint32_t>(input_of(m, part.end));
+    const std::size_t slots = s.ring_slots;
+    double* ring = s.ring.data();
+    std::uint64_t events = 0;
+    for (const auto& src : s.partitions) {
+        for (std::size_t k = 0; k < src.n_fired[parity]; ++k) {
+            const std::uint32_t pre = src.fired[parity][k];
+            const std::uint32_t* t0 = syn.target.data() + syn.row[pre];
+            const std::uint32_t* t1 = syn.target.data() + syn.row[pre + 1];
+            const std::uint32_t* a = std::lower_bound(t0, t1, in_lo);
+            const std::uint32_t* b = std::lower_bound(a, t1, in_hi);
+            for (const std::uint32_t* t = a; t != b; ++t) {
+                const std::size_t idx = static_cast<std::size_t>(t - syn.target.data());
+                const std::size_t sl = static_cast<std::size_t>((step + syn.delay_steps[idx]) % slots);
+                ring[sl * m.n_inputs + *t] += syn.weight_nS[idx];
+            }
+            events += static_cast<std::uint64_t>(b - a);
+        }
+    }
+    part.events += events;
+}
+
+void check_partition(const brain_model& m, const brain_state& s, partition& part) {
+    for (std::size_t p = 0; p < m.populations.size() && part.bad_neuron < 0; ++p) {
+        const auto& pop = m.populations[p];
+        const std::size_t lo = std::max(part.begin, pop.first), hi = std::min(part.end, pop.first + pop.size);
+        for (const auto& col : s.populations[p].vars)
+            for (std::size_t g = lo; g < hi; ++g)
+                if (!std::isfinite(col[g - pop.first])) {
+                    part.bad_neuron = static_cast<std::int64_t>(g);
+                    return;
+                }
+    }
+}
+
+}  // namespace
+
+void advance(const brain_model& m, brain_state& s, core::thread_team& team, std::uint64_t n_steps) {
+    NEUROLOOP_ASSERT(s.partitions.size() == team.size());
+    const std::uint64_t first = s.step;
+    team.run([&](std::size_t w) {
+        partition& part = s.partitions[w];
+        part.n_log = 0;
+        part.log_cursor = 0;
+        for (std::uint64_t step = first; step < first + n_steps; ++step) {
+            apply_stimuli(m, s, part, step);
+            advance_neurons(m, s, part, step);
+            team.sync();
+            deliver(m, s, part, step);
+        }
+        check_partition(m, s, part);
+    });
+    s.step = first + n_steps;
+}
+
+void check_finite(const brain_model& m, const brain_state& s) {
+    for (const auto& part : s.partitions) {
+        if (part.bad_neuron < 0) continue;
+        const auto g = static_cast<std::size_t>(part.bad_neuron);
+        const auto& pop = m.populations[m.population_of(g)];
+        throw core::numerical_error(fmt::format("neuron {}[{}]", pop.name, g - pop.first),
+                                    static_cast<double>(s.step) * m.dt_ms, "state is no longer finite");
+    }
+}
+
+double read_probe(const brain_model& m, const brain_state& s, const trace_probe& p) {
+    const auto& ps = s.populations[p.population];
+    if (p.variable >= 0) return ps.vars[static_cast<std::size_t>(p.variable)][p.neuron];
+    const std::size_t nr = m.populations[p.population].receptors.size();
+    return ps.g[p.neuron * nr + static_cast<std::size_t>(-1 - p.variable)];
+}
+
+std::vector<double>* find_column(const brain_model& m, brain_state& s, std::size_t population, const std::string& variable) {
+    const auto& names = m.populations[population].model->state_names();
+    const auto it = std::find(names.begin(), names.end(), variable);
+    return it == names.end() ? nullptr : &s.populations[population].vars[static_cast<std::size_t>(it - names.begin())];
+}
+
+}  // namespace neuroloop::brain

@@ -1,0 +1,55 @@
+#include "neuroloop/brain/brain_state.hpp"
+
+#include <algorithm>
+
+#include "draw.hpp"
+
+namespace neuroloop::brain {
+
+brain_state::brain_state(const brain_model& m, std::size_t n_partitions, std::size_t max_steps_per_advance) {
+    populations.resize(m.populations.size());
+    for (std::size_t p = 0; p < m.populations.size(); ++p) {
+        const auto& pop = m.populations[p];
+        auto& ps = populations[p];
+        const auto& names = pop.model->state_names();
+        const auto defaults = pop.model->default_state();
+        const std::size_t nr = pop.receptors.size();
+        ps.vars.resize(names.size());
+        for (std::size_t v = 0; v < names.size(); ++v) ps.vars[v].assign(pop.size, defaults[v]);
+        ps.g.assign(pop.size * nr, 0.0);
+        ps.i_ext.assign(pop.size, 0.0);
+        ps.refractory.assign(pop.size, 0);
+        // one stream per (population, variable), drawn neuron by neuron
+        for (const auto& [var, dist] : pop.init) {
+            core::rng_stream rng(m.seed, "init." + pop.name + "." + var);
+            const auto it = std::find(names.begin(), names.end(), var);
+            if (it != names.end()) {
+                for (auto& x : ps.vars[static_cast<std::size_t>(it - names.begin())]) x = draw(dist, rng);
+                continue;
+            }
+            // g_<receptor> or g (every receptor)
+            for (std::size_t r = 0; r < nr; ++r) {
+                if (var != "g" && var != "g_" + pop.receptors.names[r]) continue;
+                core::rng_stream rr(m.seed, "init." + pop.name + ".g_" + pop.receptors.names[r]);
+                for (std::size_t i = 0; i < pop.size; ++i) ps.g[i * nr + r] = std::max(0.0, draw(dist, rr));
+            }
+        }
+    }
+    ring_slots = static_cast<std::size_t>(m.max_delay_steps) + 1;
+    ring.assign(ring_slots * m.n_inputs, 0.0);
+
+    const std::size_t n = std::max<std::size_t>(1, n_partitions);
+    partitions.resize(n);
+    for (std::size_t k = 0; k < n; ++k) {
+        auto& part = partitions[k];
+        part.begin = m.n_neurons * k / n;
+        part.end = m.n_neurons * (k + 1) / n;
+        const std::size_t size = part.end - part.begin;
+        part.fired[0].assign(size, 0);
+        part.fired[1].assign(size, 0);
+        part.scratch.assign(size, 0);
+        part.log.resize(size * max_steps_per_advance);
+    }
+}
+
+}  // namespace neuroloop::brain

@@ -1,0 +1,170 @@
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "connect.hpp"
+#include "neuroloop/brain/brain_model.hpp"
+#include "neuroloop/core/rng.hpp"
+#include "neuroloop/core/suggest.hpp"
+
+namespace neuroloop::brain {
+
+using core::input_error;
+
+int brain_model::find_population(const std::string& name) const {
+    for (std::size_t i = 0; i < populations.size(); ++i)
+        if (populations[i].name == name) return static_cast<int>(i);
+    return -1;
+}
+
+std::size_t brain_model::population_of(std::size_t g) const {
+    std::size_t p = 0;
+    while (p + 1 < populations.size() && populations[p + 1].first <= g) ++p;
+    return p;
+}
+
+namespace {
+
+std::vector<std::string> population_names(const brain_model& m) {
+    std::vector<std::string> names;
+    for (const auto& p : m.populations) names.push_back(p.name);
+    return names;
+}
+
+std::size_t require_population(const brain_model& m, const std::string& name, const source_loc& loc) {
+    const int i = m.find_population(name);
+    if (i < 0)
+        throw input_error(loc, fmt::format("no population named '{}'{}", name, core::did_you_mean(name, population_names(m))),
+                          "one of " + core::one_of(population_names(m)));
+    return static_cast<std::size_t>(i);
+}
+
+std::uint64_t steps_of(double ms, double dt_ms) { return static_cast<std::uint64_t>(std::llround(ms / dt_ms)); }
+
+void build_populations(const brain_spec& spec, brain_model& m) {
+    for (const auto& ps : spec.populations) {
+        if (m.find_population(ps.name) >= 0)
+            throw input_error(ps.loc, fmt::format("population '{}' is defined twice", ps.name), "unique population names");
+        population p;
+        p.name = ps.name;
+        p.first = m.n_neurons;
+        p.size = ps.size;
+        p.input_base = m.n_inputs;
+        for (const auto& r : ps.receptors) {
+            if (std::find(p.receptors.names.begin(), p.receptors.names.end(), r.name) != p.receptors.names.end())
+                throw input_error(r.loc, fmt::format("receptor '{}' is defined twice", r.name), "unique receptor names");
+            p.receptors.names.push_back(r.name);
+            p.receptors.decay.push_back(std::exp(-spec.dt_ms / r.tau_ms));
+            p.receptors.e_rev_mV.push_back(r.e_rev_mV);
+        }
+        m.populations.push_back(std::move(p));
+        auto& built = m.populations.back();
+        built.model = make_neuron_model({ps, spec.dt_ms, built.receptors, core::stream_key(m.seed, "population." + ps.name)});
+        const auto& vars = built.model->state_names();
+        for (const auto& [var, dist] : ps.init)
+            if (var != "g" && var.rfind("g_", 0) != 0 && std::find(vars.begin(), vars.end(), var) == vars.end())
+                throw input_error(dist.loc, fmt::format("'{}' has no state variable '{}'{}", ps.model, var, core::did_you_mean(var, vars)),
+                                  "one of " + core::one_of(vars));
+        built.init = ps.init;
+        m.n_neurons += ps.size;
+        m.n_inputs += ps.size * built.receptors.size();
+    }
+}
+
+void check_projections(const brain_spec& spec, const brain_model& m) {
+    std::vector<std::string> seen;
+    for (const auto& p : spec.projections) {
+        if (std::find(seen.begin(), seen.end(), p.name) != seen.end())
+            throw input_error(p.loc, fmt::format("projection '{}' is defined twice", p.name), "unique projection names");
+        seen.push_back(p.name);
+        require_population(m, p.pre, p.pre_loc);
+        const auto& post = m.populations[require_population(m, p.post, p.post_loc)];
+        const auto& names = post.receptors.names;
+        if (std::find(names.begin(), names.end(), p.receptor) == names.end())
+            throw input_error(p.receptor_loc,
+                              fmt::format("population '{}' has no receptor '{}'{}", p.post, p.receptor, core::did_you_mean(p.receptor, names)),
+                              names.empty() ? "a population with receptors" : "one of " + core::one_of(names));
+        const double d_min = p.delay_ms.a;  // constant value or uniform low
+        if (p.delay_ms.k != distribution::kind::normal && d_min < spec.dt_ms - 1e-12)
+            throw input_error(p.delay_ms.loc, fmt::format("delay below one time step (got {} ms)", d_min),
+                              fmt::format("delay_ms >= dt_ms = {}", spec.dt_ms));
+    }
+}
+
+void build_stimuli(const brain_spec& spec, brain_model& m) {
+    for (const auto& st : spec.stimuli) {
+        stimulus s;
+        s.population = require_population(m, st.target, st.target_loc);
+        auto& pop = m.populations[s.population];
+        const std::size_t count = st.count.value_or(pop.size > st.first ? pop.size - st.first : 0);
+        if (st.first + count > pop.size || count == 0)
+            throw input_error(st.loc, fmt::format("neurons [{}, {}) outside population '{}' of {}", st.first, st.first + count, st.target, pop.size),
+                              fmt::format("a range within [0, {})", pop.size));
+        s.first = st.first;
+        s.count = count;
+        s.amplitude_pA = st.amplitude_nA * 1000;
+        s.start_step = steps_of(st.start_ms, m.dt_ms);
+        s.stop_step = st.stop_ms > 1e200 ? UINT64_MAX : steps_of(st.stop_ms, m.dt_ms);
+        if (st.k == stimulus_spec::kind::pulse_train) {
+            s.width_steps = std::max<std::uint64_t>(1, steps_of(st.width_ms, m.dt_ms));
+            s.period_steps = std::max<std::uint64_t>(s.width_steps, steps_of(st.period_ms, m.dt_ms));
+        }
+        pop.stimulated = true;
+        m.stimuli.push_back(s);
+    }
+}
+
+void build_record(const brain_spec& spec, brain_model& m) {
+    const auto& rec = spec.record;
+    if (!rec.spike_populations.empty()) {
+        for (auto& p : m.populations) p.recorded = false;
+        for (std::size_t i = 0; i < rec.spike_populations.size(); ++i)
+            m.populations[require_population(m, rec.spike_populations[i], rec.spike_locs[i])].recorded = true;
+    }
+    m.trace_interval = core::ticks_from_ms(rec.trace_interval_ms, rec.loc, "trace_interval_ms");
+    for (const auto& t : rec.traces) {
+        const std::size_t pi = require_population(m, t.population, t.loc);
+        const auto& pop = m.populations[pi];
+        const auto& vars = pop.model->state_names();
+        int var = -1;
+        if (auto it = std::find(vars.begin(), vars.end(), t.variable); it != vars.end()) {
+            var = static_cast<int>(it - vars.begin());
+        } else if (auto r = std::find(pop.receptors.names.begin(), pop.receptors.names.end(),
+                                      t.variable.rfind("g_", 0) == 0 ? t.variable.substr(2) : "");
+                   r != pop.receptors.names.end()) {
+            var = -1 - static_cast<int>(r - pop.receptors.names.begin());
+        } else {
+            std::vector<std::string> known = vars;
+            for (const auto& r2 : pop.receptors.names) known.push_back("g_" + r2);
+            throw input_error(t.loc, fmt::format("population '{}' has no variable '{}'{}", t.population, t.variable, core::did_you_mean(t.variable, known)),
+                              "one of " + core::one_of(known));
+        }
+        for (std::size_t n : t.neurons) {
+            if (n >= pop.size)
+                throw input_error(t.loc, fmt::format("neuron {} outside population '{}' of {}", n, t.population, pop.size),
+                                  fmt::format("an index below {}", pop.size));
+            m.probes.push_back({fmt::format("brain.{}[{}].{}", t.population, n, t.variable), pi, n, var});
+        }
+    }
+}
+
+}  // namespace
+
+brain_model build_brain(const brain_spec& spec, std::uint64_t seed) {
+    brain_model m;
+    m.file = spec.file;
+    m.seed = seed;
+    m.dt_ms = spec.dt_ms;
+    m.dt_ticks = core::ticks_from_ms(spec.dt_ms, spec.dt_loc, "dt_ms");
+    build_populations(spec, m);
+    check_projections(spec, m);
+    if (m.n_neurons >= UINT32_MAX || m.n_inputs >= UINT32_MAX)
+        throw input_error({spec.file}, fmt::format("{} neurons are more than one brain can index", m.n_neurons), "fewer than 2^32");
+    connect(spec, m);
+    build_stimuli(spec, m);
+    build_record(spec, m);
+    return m;
+}
+
+}  // namespace neuroloop::brain

@@ -1,0 +1,95 @@
+#include "connect.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include <fmt/format.h>
+
+#include "draw.hpp"
+
+namespace neuroloop::brain {
+
+namespace {
+
+struct draft_synapse {
+    std::uint32_t pre, target;
+    float weight;
+    std::uint16_t delay;
+};
+
+
+// post neurons j of pre neuron i, ascending
+template <class Emit>
+void for_each_pair(const projection_spec& p, std::size_t n_pre, std::size_t n_post, bool same,
+                   core::rng_stream& rng, Emit emit) {
+    for (std::size_t i = 0; i < n_pre; ++i) {
+        switch (p.rule) {
+            case connect_rule::all_to_all:
+                for (std::size_t j = 0; j < n_post; ++j)
+                    if (p.allow_self || !same || i != j) emit(i, j);
+                break;
+            case connect_rule::one_to_one:
+                emit(i, i);
+                break;
+            case connect_rule::fixed_probability: {
+                if (p.probability <= 0) break;
+                // geometric skips: one draw per synapse instead of one per pair
+                const double log_q = std::log1p(-std::min(p.probability, 1.0 - 1e-16));
+                for (std::size_t j = 0;; ++j) {
+                    if (p.probability < 1) j += static_cast<std::size_t>(std::log(1.0 - rng.uniform()) / log_q);
+                    if (j >= n_post) break;
+                    if (p.allow_self || !same || i != j) emit(i, j);
+                }
+                break;
+            }
+        }
+    }
+}
+
+}  // namespace
+
+void connect(const brain_spec& spec, brain_model& m) {
+    std::vector<draft_synapse> all;
+    std::uint16_t max_delay = 1;
+    for (const auto& p : spec.projections) {
+        const auto& pre = m.populations[static_cast<std::size_t>(m.find_population(p.pre))];
+        const auto& post = m.populations[static_cast<std::size_t>(m.find_population(p.post))];
+        const auto& names = post.receptors.names;
+        const std::size_t r = static_cast<std::size_t>(std::find(names.begin(), names.end(), p.receptor) - names.begin());
+        const std::size_t nr = post.receptors.size();
+        if (p.rule == connect_rule::one_to_one && pre.size != post.size)
+            throw core::input_error(p.loc, fmt::format("one_to_one needs equal sizes ('{}' has {}, '{}' has {})", p.pre,
+                                                       pre.size, p.post, post.size),
+                                    "populations of the same size");
+        core::rng_stream rng(m.seed, "projection." + p.name);
+        for_each_pair(p, pre.size, post.size, p.pre == p.post, rng, [&](std::size_t i, std::size_t j) {
+            const double w = std::max(0.0, draw(p.weight_nS, rng));  // a conductance cannot be negative
+            const double d_steps = std::round(draw(p.delay_ms, rng) / m.dt_ms);
+            const auto d = static_cast<std::uint16_t>(std::clamp(d_steps, 1.0, 65535.0));
+            max_delay = std::max(max_delay, d);
+            all.push_back({static_cast<std::uint32_t>(pre.first + i),
+                           static_cast<std::uint32_t>(post.input_base + j * nr + r), static_cast<float>(w), d});
+        });
+    }
+    // CSR by presynaptic neuron, targets ascending: delivery then touches memory in order and
+    // the summation order per target is fixed, whatever the thread count
+    std::stable_sort(all.begin(), all.end(), [](const draft_synapse& a, const draft_synapse& b) {
+        return a.pre != b.pre ? a.pre < b.pre : a.target < b.target;
+    });
+    auto& s = m.synapses;
+    s.row.assign(m.n_neurons + 1, 0);
+    for (const auto& d : all) ++s.row[d.pre + 1];
+    std::partial_sum(s.row.begin(), s.row.end(), s.row.begin());
+    s.target.resize(all.size());
+    s.weight_nS.resize(all.size());
+    s.delay_steps.resize(all.size());
+    for (std::size_t k = 0; k < all.size(); ++k) {
+        s.target[k] = all[k].target;
+        s.weight_nS[k] = all[k].weight;
+        s.delay_steps[k] = all[k].delay;
+    }
+    m.max_delay_steps = max_delay;
+}
+
+}  // namespace neuroloop::brain

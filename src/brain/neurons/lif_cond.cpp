@@ -1,0 +1,128 @@
+// Conductance-based leaky integrate-and-fire neuron.
+//
+//   C dv/dt = g_L (E_L − v) + Σ_r g_r (E_r − v) + I_ext
+//   dg_r/dt = −g_r / τ_r,   g_r += w on each incoming spike
+//   v > V_th  →  spike, v ← V_reset, v held for t_ref
+//
+// | parameter   | default | unit |
+// |-------------|---------|------|
+// | C_pF        | 200     | pF   |
+// | g_L_nS      | 10      | nS   |
+// | E_L_mV      | −60     | mV   |
+// | V_th_mV     | −50     | mV   |
+// | V_reset_mV  | −60     | mV   |
+// | t_ref_ms    | 5       | ms   |
+//
+// Conductances decay exactly (propagator exp(−dt/τ)); v is advanced with the population's
+// integrator: `euler` (forward Euler, the benchmark convention) or `exponential_euler` (exact for
+// v at frozen conductances, stable for any dt).
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "../param_reader.hpp"
+#include "neuron_models.hpp"
+#include "neuroloop/core/suggest.hpp"
+
+namespace neuroloop::brain {
+
+namespace {
+
+enum class integrator { euler, exponential_euler };
+
+class lif_cond final : public neuron_model {
+public:
+    explicit lif_cond(const model_args& a) : receptors_(a.receptors) {
+        param_reader p(a.spec.params, a.spec.loc);
+        c_pF_ = p.get("C_pF", 200, 1e-6);
+        g_l_ = p.get("g_L_nS", 10, 1e-9);
+        e_l_ = p.get("E_L_mV", -60);
+        v_th_ = p.get("V_th_mV", -50);
+        v_reset_ = p.get("V_reset_mV", -60);
+        const double t_ref = p.get("t_ref_ms", 5, 0);
+        p.finish();
+        dt_ = a.dt_ms;
+        // held for the steps whose start lies inside [t_spike, t_spike + t_ref)
+        ref_steps_ = static_cast<std::int32_t>(std::ceil(t_ref / dt_ - 1e-9));
+        if (a.spec.integrator.empty() || a.spec.integrator == "exponential_euler")
+            method_ = integrator::exponential_euler;
+        else if (a.spec.integrator == "euler")
+            method_ = integrator::euler;
+        else
+            throw core::input_error(a.spec.integrator_loc,
+                                    fmt::format("unknown integrator '{}' for lif_cond", a.spec.integrator),
+                                    core::one_of({"euler", "exponential_euler"}));
+    }
+
+    const std::vector<std::string>& state_names() const override { return names_; }
+    std::vector<double> default_state() const override { return {e_l_}; }
+
+    void advance(neuron_block& b) const override {
+        if (method_ == integrator::euler) return dispatch<integrator::euler>(b);
+        return dispatch<integrator::exponential_euler>(b);
+    }
+
+private:
+    template <integrator Method>
+    void dispatch(neuron_block& b) const {
+        switch (receptors_.size()) {  // fixed receptor counts let the compiler unroll and vectorise
+            case 1: return run<Method, 1>(b);
+            case 2: return run<Method, 2>(b);
+            default: return run<Method, 0>(b);
+        }
+    }
+
+    template <integrator Method, std::size_t FixedR>
+    void run(neuron_block& b) const {
+        const std::size_t nr = FixedR ? FixedR : receptors_.size();
+        const double* decay = receptors_.decay.data();
+        const double* e_rev = receptors_.e_rev_mV.data();
+        double* v = b.vars[0];
+        double* g = b.g;
+        double* in = b.input;
+        std::int32_t* ref = b.refractory;
+        const double dt_over_c = dt_ / c_pF_;
+        for (std::size_t i = b.begin; i < b.end; ++i) {
+            double g_sum = g_l_, ge_sum = g_l_ * e_l_;
+            for (std::size_t r = 0; r < nr; ++r) {
+                const double gr = g[i * nr + r] * decay[r] + in[i * nr + r];
+                in[i * nr + r] = 0;
+                g[i * nr + r] = gr;
+                g_sum += gr;
+                ge_sum += gr * e_rev[r];
+            }
+            const double vi = v[i];
+            double vn;
+            if constexpr (Method == integrator::euler) {
+                vn = vi + dt_over_c * (ge_sum - g_sum * vi + b.i_ext[i]);
+            } else {
+                const double v_inf = (ge_sum + b.i_ext[i]) / g_sum;
+                vn = v_inf + (vi - v_inf) * std::exp(-dt_over_c * g_sum);
+            }
+            const std::int32_t left = ref[i] > 0 ? ref[i] - 1 : 0;
+            ref[i] = left;
+            v[i] = left > 0 ? vi : vn;
+        }
+        std::size_t n = 0;
+        for (std::size_t i = b.begin; i < b.end; ++i) {
+            if (v[i] > v_th_ && ref[i] == 0) {
+                v[i] = v_reset_;
+                ref[i] = ref_steps_;
+                b.fired[n++] = static_cast<std::uint32_t>(i);
+            }
+        }
+        b.n_fired = n;
+    }
+
+    inline static const std::vector<std::string> names_{"v"};
+    const receptor_table& receptors_;
+    double c_pF_, g_l_, e_l_, v_th_, v_reset_, dt_;
+    std::int32_t ref_steps_;
+    integrator method_;
+};
+
+}  // namespace
+
+std::unique_ptr<neuron_model> make_lif_cond(const model_args& a) { return std::make_unique<lif_cond>(a); }
+
+}  // namespace neuroloop::brain

@@ -1,0 +1,10 @@
+#pragma once
+// Factories of the built-in neuron models; the registry in registry.cpp lists them by name.
+#include "neuroloop/brain/neuron_model.hpp"
+
+namespace neuroloop::brain {
+
+std::unique_ptr<neuron_model> make_lif_cond(const model_args&);
+std::unique_ptr<neuron_model> make_poisson(const model_args&);
+
+}  // namespace neuroloop::brain

@@ -1,0 +1,138 @@
+#!/usr/bin/python3
+"""Time neuroloop against Brian 2 (C++ standalone) on the COBA benchmark network.
+
+    tools/compare_brian2.py [--duration-s 1] [--repeats 3] [--threads 1,2] [--json]
+
+Both sides report the wall time of the simulation loop only (Brian:
+device._last_run_time, neuroloop: summary.json run_wall_s), so code
+generation, compilation, loading and network construction are not counted.
+Repeats are interleaved (Brian, then neuroloop, in every repeat) so that
+background load hits both sides alike; medians are reported.
+"""
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+# python3-brian is installed for Debian's interpreter only, not the one on PATH.
+BRIAN_PYTHON = '/usr/bin/python3'
+BRIAN_MODEL = os.path.join(ROOT, 'tools', 'coba_brian2.py')
+TARGET = 0.5        # goal: neuroloop loop time <= 0.5 x Brian 2 at one thread
+
+
+def log(msg):
+    print(msg, file=sys.stderr, flush=True)
+
+
+def call(cmd):
+    p = subprocess.run(cmd, capture_output=True, text=True)
+    if p.returncode:
+        sys.exit(f"failed ({p.returncode}): {' '.join(cmd)}\n{p.stdout}{p.stderr}")
+    return p.stdout
+
+
+def run_brian(duration_s, threads, build_dir):
+    # One thread = Brian without OpenMP (openmp_threads=0): its fastest serial
+    # code; with OpenMP set to one thread it is markedly slower. The build
+    # directory is kept, so only the first call compiles; later calls regenerate
+    # identical sources, make finds nothing to do, and the binary just runs.
+    omp = 0 if threads == 1 else threads
+    out = call([BRIAN_PYTHON, BRIAN_MODEL, '--duration-s', str(duration_s),
+                '--threads', str(omp), '--dir', build_dir, '--json'])
+    r = json.loads(out.strip().splitlines()[-1])['runs'][0]
+    return r['run_wall_s'], r['mean_rate_hz']
+
+
+def run_neuroloop(binary, scene, duration_s, threads, out_dir):
+    call([binary, 'run', scene, '--duration-s', str(duration_s), '--no-video',
+          '--threads', str(threads), '--out', out_dir])
+    with open(os.path.join(out_dir, 'summary.json')) as f:
+        s = json.load(f)
+    return s['run_wall_s'], s['metrics']['mean_rate_hz']
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
+    ap.add_argument('--duration-s', type=float, default=1.0)
+    ap.add_argument('--neuroloop', default=os.path.join(ROOT, 'build', 'neuroloop'))
+    ap.add_argument('--scene', default=os.path.join(ROOT, 'scenes', 'coba.yaml'))
+    ap.add_argument('--repeats', type=int, default=3)
+    ap.add_argument('--threads', default='1,2', help='comma-separated thread counts')
+    ap.add_argument('--json', action='store_true', help='print the results as JSON')
+    a = ap.parse_args()
+    threads = sorted({int(t) for t in a.threads.split(',')})
+    brian_threads = sorted({1} | set(threads))      # Brian at 1 thread is the reference
+
+    for path, flag in ((a.neuroloop, '--neuroloop'), (a.scene, '--scene')):
+        if not os.path.isfile(path):
+            print(f"error: {path} not found (build/write it first, or pass {flag})",
+                  file=sys.stderr)
+            sys.exit(2)
+    if not os.path.isfile(BRIAN_PYTHON):
+        print(f"error: {BRIAN_PYTHON} not found (needs Debian's python3-brian)", file=sys.stderr)
+        sys.exit(2)
+
+    samples = {(e, n): [] for e, ns in (('brian2', brian_threads), ('neuroloop', threads))
+               for n in ns}
+    with tempfile.TemporaryDirectory(prefix='compare_brian2_') as tmp:
+        for k in range(a.repeats):
+            for n in brian_threads:
+                log(f"[{k + 1}/{a.repeats}] brian2 {n} thread(s)"
+                    + (' (first call compiles)' if k == 0 else ''))
+                samples['brian2', n].append(
+                    run_brian(a.duration_s, n, os.path.join(tmp, f'brian_t{n}')))
+            for n in threads:
+                log(f"[{k + 1}/{a.repeats}] neuroloop {n} thread(s)")
+                out_dir = os.path.join(tmp, f'neuroloop_t{n}_{k}')
+                samples['neuroloop', n].append(
+                    run_neuroloop(a.neuroloop, a.scene, a.duration_s, n, out_dir))
+
+    rows = []
+    for (engine, n), runs in samples.items():
+        wall = statistics.median(w for w, _ in runs)
+        rows.append(dict(engine=engine, threads=n, wall_s=wall,
+                         s_per_sim_s=wall / a.duration_s,
+                         mean_rate_hz=statistics.median(r for _, r in runs),
+                         wall_s_all=[w for w, _ in runs]))
+    med = {(r['engine'], r['threads']): r['wall_s'] for r in rows}
+    ratios = {f'neuroloop_t{n}/brian2_t{n}': med['neuroloop', n] / med['brian2', n]
+              for n in threads}
+    ratios.update({f'neuroloop_t{n}/brian2_t1': med['neuroloop', n] / med['brian2', 1]
+                   for n in threads if n != 1})
+    # The target compares like with like: neuroloop at its fewest threads
+    # (normally 1) against Brian at one thread.
+    n0 = threads[0]
+    ratio = med['neuroloop', n0] / med['brian2', 1]
+    verdict = (f"{'MET' if ratio <= TARGET else 'NOT MET'}: neuroloop ({n0} thread(s)) "
+               f"takes {ratio:.2f} x Brian 2 (1 thread); target <= {TARGET}")
+    # A speed ratio means little if the two networks do not do the same work.
+    rates = [r['mean_rate_hz'] for r in rows]
+    warning = None
+    if max(rates) > 1.2 * min(rates):
+        warning = f"mean rates differ by more than 20% ({min(rates):.1f}-{max(rates):.1f} Hz)"
+
+    if a.json:
+        json.dump(dict(duration_s=a.duration_s, repeats=a.repeats, rows=rows,
+                       ratios=ratios, target=TARGET, target_ratio=ratio,
+                       target_met=ratio <= TARGET, verdict=verdict,
+                       warning=warning), sys.stdout, indent=2)
+        print()
+        return
+    print(f"COBA, 4000 neurons, {a.duration_s:g} s simulated, median of {a.repeats}")
+    print(f"{'engine':<10} {'threads':>7} {'loop wall [s]':>14} {'s / sim s':>10} {'rate [Hz]':>10}")
+    for r in rows:
+        print(f"{r['engine']:<10} {r['threads']:>7} {r['wall_s']:>14.3f} "
+              f"{r['s_per_sim_s']:>10.3f} {r['mean_rate_hz']:>10.2f}")
+    for name, v in ratios.items():
+        print(f"{name:<26} {v:.2f}")
+    print(verdict)
+    if warning:
+        print(f"warning: {warning}")
+
+
+if __name__ == '__main__':
+    main()

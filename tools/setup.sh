@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Installs every Debian package NeuroLoop uses, then configures and builds Release.
+# Idempotent: packages already present are skipped by apt-get, the build is incremental.
+#   tools/setup.sh            install + build into build/
+#   tools/setup.sh --deps     install only
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(
+  build-essential cmake pkg-config git
+  libeigen3-dev libode-dev libopencv-dev liburdfdom-dev libassimp-dev libosmesa6-dev
+  libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev libmuparser-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  ffmpeg
+  python3-brian python3-numpy
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  sudo=""; [ "$(id -u)" -ne 0 ] && sudo="sudo"
+  echo "setup: installing ${missing[*]}"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+[ "${1:-}" = "--deps" ] && exit 0
+
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+cmake --build build -j"$(nproc)"
