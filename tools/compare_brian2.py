@@ -35,14 +35,15 @@ def call(cmd):
     return p.stdout
 
 
-def run_brian(duration_s, threads, build_dir):
+def run_brian(duration_s, threads, build_dir, method):
     # One thread = Brian without OpenMP (openmp_threads=0): its fastest serial
     # code; with OpenMP set to one thread it is markedly slower. The build
     # directory is kept, so only the first call compiles; later calls regenerate
     # identical sources, make finds nothing to do, and the binary just runs.
     omp = 0 if threads == 1 else threads
     out = call([BRIAN_PYTHON, BRIAN_MODEL, '--duration-s', str(duration_s),
-                '--threads', str(omp), '--dir', build_dir, '--json'])
+                '--threads', str(omp), '--dir', build_dir, '--method', method,
+                '--json'])
     r = json.loads(out.strip().splitlines()[-1])['runs'][0]
     return r['run_wall_s'], r['mean_rate_hz']
 
@@ -62,6 +63,10 @@ def main():
     ap.add_argument('--scene', default=os.path.join(ROOT, 'scenes', 'coba.yaml'))
     ap.add_argument('--repeats', type=int, default=3)
     ap.add_argument('--threads', default='1,2', help='comma-separated thread counts')
+    # Must match neuroloop's integrator: in Brian, exponential_euler costs ~3x
+    # the loop time of euler on this network (one exp() per neuron and step).
+    ap.add_argument('--brian-method', default='euler',
+                    help="Brian integration method (euler, exponential_euler, ...)")
     ap.add_argument('--json', action='store_true', help='print the results as JSON')
     a = ap.parse_args()
     threads = sorted({int(t) for t in a.threads.split(',')})
@@ -84,7 +89,8 @@ def main():
                 log(f"[{k + 1}/{a.repeats}] brian2 {n} thread(s)"
                     + (' (first call compiles)' if k == 0 else ''))
                 samples['brian2', n].append(
-                    run_brian(a.duration_s, n, os.path.join(tmp, f'brian_t{n}')))
+                    run_brian(a.duration_s, n, os.path.join(tmp, f'brian_t{n}'),
+                              a.brian_method))
             for n in threads:
                 log(f"[{k + 1}/{a.repeats}] neuroloop {n} thread(s)")
                 out_dir = os.path.join(tmp, f'neuroloop_t{n}_{k}')
@@ -116,13 +122,15 @@ def main():
         warning = f"mean rates differ by more than 20% ({min(rates):.1f}-{max(rates):.1f} Hz)"
 
     if a.json:
-        json.dump(dict(duration_s=a.duration_s, repeats=a.repeats, rows=rows,
+        json.dump(dict(duration_s=a.duration_s, repeats=a.repeats,
+                       brian_method=a.brian_method, rows=rows,
                        ratios=ratios, target=TARGET, target_ratio=ratio,
                        target_met=ratio <= TARGET, verdict=verdict,
                        warning=warning), sys.stdout, indent=2)
         print()
         return
-    print(f"COBA, 4000 neurons, {a.duration_s:g} s simulated, median of {a.repeats}")
+    print(f"COBA, 4000 neurons, {a.duration_s:g} s simulated, median of {a.repeats}, "
+          f"Brian method {a.brian_method}")
     print(f"{'engine':<10} {'threads':>7} {'loop wall [s]':>14} {'s / sim s':>10} {'rate [Hz]':>10}")
     for r in rows:
         print(f"{r['engine']:<10} {r['threads']:>7} {r['wall_s']:>14.3f} "

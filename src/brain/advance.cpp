@@ -71,7 +71,7 @@ void advance_neurons(const brain_model& m, brain_state& s, partition& part, std:
         for (std::size_t k = 0; k < b.n_fired; ++k) {
             const auto g = static_cast<std::uint32_t>(pop.first + b.fired[k]);
             part.fired[parity][n_fired++] = g;
-            if (pop.recorded) part.log[part.n_log++] = {step, g};
+            part.log[part.n_log++] = {step, g};
         }
     }
     part.n_fired[parity] = n_fired;

@@ -1,0 +1,52 @@
+#pragma once
+// Transfer functions couple brain and world: robot→neuron (signals → brain inputs) and
+// neuron→robot (spikes → signals such as motor commands). Each runs at its declared rate, after the
+// step, on what that step published. New kinds register by name in transfer_functions.cpp.
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "neuroloop/brain/brain_model.hpp"
+#include "neuroloop/brain/brain_state.hpp"
+#include "neuroloop/core/settings.hpp"
+#include "neuroloop/core/signal_bus.hpp"
+#include "neuroloop/core/ticks.hpp"
+
+namespace neuroloop::loop {
+
+struct transfer_function_spec {
+    std::string name, type;
+    double rate_hz = 1000;
+    core::settings settings;
+    core::source_loc loc, type_loc, rate_loc;
+};
+
+/// What a transfer function sees when it runs.
+struct tf_context {
+    const brain::brain_model& brain;
+    brain::brain_state& state;
+    core::signal_bus& signals;
+    core::tick now;                                ///< end of the step just completed
+    std::span<const std::uint64_t> spike_counts;   ///< spikes so far, per population
+};
+
+class transfer_function {
+public:
+    virtual ~transfer_function() = default;
+    virtual void run(tf_context& ctx) = 0;
+};
+
+/// What a factory is given; it validates its settings and resolves names, throwing input_error.
+struct tf_args {
+    const transfer_function_spec& spec;
+    const brain::brain_model& brain;
+    core::signal_bus& signals;
+    core::tick period;
+};
+
+std::vector<std::string> transfer_function_types();
+std::unique_ptr<transfer_function> make_transfer_function(const tf_args& args);
+
+}  // namespace neuroloop::loop

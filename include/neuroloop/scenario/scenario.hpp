@@ -1,0 +1,34 @@
+#pragma once
+// Scenario and brain files (YAML) → the spec types of the modules. No module below this one sees
+// YAML. Formats: scenes/README.md and brains/README.md.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "neuroloop/brain/brain_spec.hpp"
+#include "neuroloop/core/ticks.hpp"
+#include "neuroloop/loop/transfer_function.hpp"
+#include "neuroloop/world/world.hpp"
+
+namespace neuroloop::scenario {
+
+struct scenario_spec {
+    std::string file;   ///< as given
+    std::string name;   ///< `name:` or the file's stem
+    brain::brain_spec brain;
+    world::world_spec world;
+    std::vector<loop::transfer_function_spec> transfer_functions;
+    double duration_s = 1;
+    std::uint64_t seed = 1;
+    core::tick step = 1000;  ///< loop step Δ
+    core::source_loc step_loc;
+    bool video = true;
+};
+
+/// Reads a scenario and the brain file it names; throws core::input_error with file:line:col.
+scenario_spec read_scenario(const std::string& file);
+
+/// Reads a brain file; throws core::input_error with file:line:col.
+brain::brain_spec read_brain_file(const std::string& file);
+
+}  // namespace neuroloop::scenario

@@ -1,0 +1,112 @@
+// The built-in transfer functions, registered by type:
+//   population_rate  neuron→robot: mean rate of a population over the last period, published as
+//                    a signal (default brain.<population>.rate_hz), e.g. to drive a motor
+//   poisson_rate     robot→neuron: sets the rate of a Poisson population from a signal,
+//                    rate = max(0, offset_hz + gain_hz · signal)
+#include <algorithm>
+#include <functional>
+
+#include <fmt/format.h>
+
+#include "neuroloop/brain/brain.hpp"
+#include "neuroloop/core/suggest.hpp"
+#include "neuroloop/loop/transfer_function.hpp"
+
+namespace neuroloop::loop {
+
+namespace {
+
+std::size_t population_setting(const tf_args& a, core::settings_reader& r) {
+    const std::string name = r.text("population");
+    const int p = a.brain.find_population(name);
+    if (p < 0) {
+        std::vector<std::string> names;
+        for (const auto& pop : a.brain.populations) names.push_back(pop.name);
+        throw core::input_error(r.loc("population"),
+                                fmt::format("{}: no population named '{}'{}", a.spec.name, name, core::did_you_mean(name, names)),
+                                "one of " + core::one_of(names));
+    }
+    return static_cast<std::size_t>(p);
+}
+
+class population_rate final : public transfer_function {
+public:
+    explicit population_rate(const tf_args& a) {
+        core::settings_reader r(a.spec.settings, a.spec.name);
+        pop_ = population_setting(a, r);
+        const auto& pop = a.brain.populations[pop_];
+        out_ = a.signals.declare(r.text("output", fmt::format("brain.{}.rate_hz", pop.name)));
+        r.finish();
+        scale_ = 1.0 / (static_cast<double>(pop.size) * core::to_s(a.period));
+    }
+    void run(tf_context& c) override {
+        const std::uint64_t n = c.spike_counts[pop_];
+        c.signals.write(out_, static_cast<double>(n - last_) * scale_);
+        last_ = n;
+    }
+
+private:
+    std::size_t pop_, out_;
+    double scale_;
+    std::uint64_t last_ = 0;
+};
+
+class poisson_rate final : public transfer_function {
+public:
+    explicit poisson_rate(const tf_args& a) {
+        core::settings_reader r(a.spec.settings, a.spec.name);
+        pop_ = population_setting(a, r);
+        if (a.brain.populations[pop_].model->state_names() != std::vector<std::string>{"rate_hz"})
+            throw core::input_error(r.loc("population"), fmt::format("{}: population '{}' is not a Poisson source", a.spec.name,
+                                                                     a.brain.populations[pop_].name),
+                                    "a population of model 'poisson'");
+        const std::string signal = r.text("signal");
+        const auto s = a.signals.find(signal);
+        if (!s)
+            throw core::input_error(r.loc("signal"),
+                                    fmt::format("{}: no signal named '{}'{}", a.spec.name, signal, core::did_you_mean(signal, a.signals.names())),
+                                    a.signals.names().empty() ? "a signal published by the world or another transfer function"
+                                                              : "one of " + core::one_of(a.signals.names()));
+        signal_ = *s;
+        gain_ = r.number("gain_hz", 1, -1e9, 1e9);
+        offset_ = r.number("offset_hz", 0, -1e9, 1e9);
+        r.finish();
+    }
+    void run(tf_context& c) override {
+        const double rate = std::max(0.0, offset_ + gain_ * c.signals.read(signal_));
+        auto* col = brain::find_column(c.brain, c.state, pop_, "rate_hz");
+        std::fill(col->begin(), col->end(), rate);
+    }
+
+private:
+    std::size_t pop_, signal_;
+    double gain_, offset_;
+};
+
+using factory = std::function<std::unique_ptr<transfer_function>(const tf_args&)>;
+
+const std::vector<std::pair<std::string, factory>>& registry() {
+    static const std::vector<std::pair<std::string, factory>> types{
+        {"population_rate", [](const tf_args& a) { return std::make_unique<population_rate>(a); }},
+        {"poisson_rate", [](const tf_args& a) { return std::make_unique<poisson_rate>(a); }},
+    };
+    return types;
+}
+
+}  // namespace
+
+std::vector<std::string> transfer_function_types() {
+    std::vector<std::string> names;
+    for (const auto& [name, f] : registry()) names.push_back(name);
+    return names;
+}
+
+std::unique_ptr<transfer_function> make_transfer_function(const tf_args& a) {
+    for (const auto& [name, f] : registry())
+        if (name == a.spec.type) return f(a);
+    throw core::input_error(a.spec.type_loc,
+                            fmt::format("unknown transfer function type '{}'{}", a.spec.type, core::did_you_mean(a.spec.type, transfer_function_types())),
+                            core::one_of(transfer_function_types()));
+}
+
+}  // namespace neuroloop::loop

@@ -1,0 +1,178 @@
+// brains/<name>.yaml → brain::brain_spec. The format is documented in brains/README.md.
+#include <fmt/format.h>
+
+#include "neuroloop/scenario/scenario.hpp"
+#include "neuroloop/core/suggest.hpp"
+#include "yaml_value.hpp"
+
+namespace neuroloop::scenario {
+
+using namespace neuroloop::brain;
+
+namespace {
+
+// a number, {uniform: [lo, hi]} or {normal: [mean, sd]}
+distribution read_distribution(const yaml_value& v, double lo = -1e300, double hi = 1e300) {
+    distribution d;
+    d.loc = v.loc();
+    if (v.is_scalar()) {
+        d.a = v.as_number(lo, hi);
+        return d;
+    }
+    if (!v.is_map()) v.fail("not a value or distribution", "a number, {uniform: [lo, hi]} or {normal: [mean, sd]}");
+    const auto entries = v.entries();
+    if (entries.size() != 1 || (entries[0].first != "uniform" && entries[0].first != "normal"))
+        v.fail("not a distribution", "a number, {uniform: [lo, hi]} or {normal: [mean, sd]}");
+    const auto args = entries[0].second.items();
+    if (args.size() != 2) entries[0].second.fail(fmt::format("{} numbers given", args.size()), "a list of two numbers");
+    d.a = args[0].as_number();
+    d.b = args[1].as_number();
+    if (entries[0].first == "uniform") {
+        d.k = distribution::kind::uniform;
+        if (!(d.a <= d.b)) entries[0].second.fail("low end above high end", "[lo, hi] with lo <= hi");
+        if (d.a < lo || d.b > hi) entries[0].second.fail("range reaches outside the allowed values", fmt::format("bounds within [{}, {}]", lo, hi));
+    } else {
+        d.k = distribution::kind::normal;
+        if (d.b < 0) args[1].fail("negative standard deviation", "sd >= 0");
+    }
+    return d;
+}
+
+population_spec read_population(const yaml_value& v) {
+    population_spec p;
+    p.loc = v.loc();
+    p.name = v.at("name").as_string();
+    p.size = v.at("size").as_count(1, 100'000'000);
+    const auto model = v.at("model");
+    p.model = model.as_string();
+    p.model_loc = model.loc();
+    if (auto integ = v.get("integrator")) {
+        p.integrator = integ->as_string();
+        p.integrator_loc = integ->loc();
+    }
+    if (auto params = v.get("params"))
+        for (const auto& [key, value] : params->entries()) p.params[key] = {value.as_number(), value.loc()};
+    if (auto receptors = v.get("receptors"))
+        for (const auto& r : receptors->items()) {
+            receptor_spec rs;
+            rs.loc = r.loc();
+            rs.name = r.at("name").as_string();
+            rs.tau_ms = r.at("tau_ms").as_number(1e-6);
+            rs.e_rev_mV = r.at("e_rev_mV").as_number();
+            r.finish();
+            p.receptors.push_back(rs);
+        }
+    if (auto init = v.get("init"))
+        for (const auto& [key, value] : init->entries()) p.init[key] = read_distribution(value);
+    v.finish();
+    return p;
+}
+
+connect_rule read_rule(const yaml_value& v) {
+    const std::string s = v.as_string();
+    if (s == "all_to_all") return connect_rule::all_to_all;
+    if (s == "one_to_one") return connect_rule::one_to_one;
+    if (s == "fixed_probability") return connect_rule::fixed_probability;
+    const std::vector<std::string> rules{"all_to_all", "one_to_one", "fixed_probability"};
+    v.fail(fmt::format("unknown rule '{}'{}", s, core::did_you_mean(s, rules)), core::one_of(rules));
+}
+
+projection_spec read_projection(const yaml_value& v, double dt_ms) {
+    projection_spec p;
+    p.loc = v.loc();
+    const auto from = v.at("from"), to = v.at("to"), receptor = v.at("receptor");
+    p.pre = from.as_string();
+    p.pre_loc = from.loc();
+    p.post = to.as_string();
+    p.post_loc = to.loc();
+    p.receptor = receptor.as_string();
+    p.receptor_loc = receptor.loc();
+    p.name = v.string("name", p.pre + "->" + p.post);
+    p.rule = read_rule(v.at("rule"));
+    if (p.rule == connect_rule::fixed_probability) p.probability = v.at("p").as_number(0, 1);
+    p.allow_self = v.has("allow_self") ? v.at("allow_self").as_bool() : true;
+    p.weight_nS = read_distribution(v.at("weight_nS"));
+    if (auto d = v.get("delay_ms")) {
+        p.delay_ms = read_distribution(*d, 0);
+    } else {
+        p.delay_ms.a = dt_ms;
+        p.delay_ms.loc = p.loc;
+    }
+    v.finish();
+    return p;
+}
+
+stimulus_spec read_stimulus(const yaml_value& v) {
+    stimulus_spec s;
+    s.loc = v.loc();
+    const auto target = v.at("target");
+    s.target = target.as_string();
+    s.target_loc = target.loc();
+    s.name = v.string("name", "stimulus." + s.target);
+    const auto kind = v.at("kind");
+    const std::string k = kind.as_string();
+    if (k == "step") s.k = stimulus_spec::kind::step;
+    else if (k == "pulse_train") s.k = stimulus_spec::kind::pulse_train;
+    else kind.fail(fmt::format("unknown stimulus kind '{}'", k), "'step' or 'pulse_train'");
+    if (auto first = v.get("first")) s.first = first->as_count();
+    if (auto count = v.get("count")) s.count = count->as_count(1);
+    s.amplitude_nA = v.at("amplitude_nA").as_number();
+    s.start_ms = v.number("start_ms", 0, 0);
+    s.stop_ms = v.number("stop_ms", 1e300, s.start_ms);
+    if (s.k == stimulus_spec::kind::pulse_train) {
+        s.width_ms = v.at("width_ms").as_number(1e-6);
+        s.period_ms = v.at("period_ms").as_number(s.width_ms);
+    }
+    v.finish();
+    return s;
+}
+
+record_spec read_record(const yaml_value& v) {
+    record_spec r;
+    r.loc = v.loc();
+    if (auto spikes = v.get("spikes")) {
+        if (!(spikes->is_scalar() && spikes->as_string() == "all"))
+            for (const auto& s : spikes->items()) {
+                r.spike_populations.push_back(s.as_string());
+                r.spike_locs.push_back(s.loc());
+            }
+    }
+    if (auto interval = v.get("trace_interval_ms")) {
+        r.trace_interval_ms = interval->as_number(0.001);
+        r.loc = interval->loc();
+    }
+    if (auto traces = v.get("traces"))
+        for (const auto& t : traces->items()) {
+            trace_spec ts;
+            ts.loc = t.loc();
+            ts.population = t.at("population").as_string();
+            ts.variable = t.string("variable", "v");
+            for (const auto& n : t.at("neurons").items()) ts.neurons.push_back(n.as_count());
+            t.finish();
+            r.traces.push_back(ts);
+        }
+    v.finish();
+    return r;
+}
+
+}  // namespace
+
+brain_spec read_brain_file(const std::string& file) {
+    const auto root = yaml_value::load_file(file);
+    brain_spec b;
+    b.file = file;
+    const auto dt = root.at("dt_ms");
+    b.dt_ms = dt.as_number(0.001, 10);
+    b.dt_loc = dt.loc();
+    for (const auto& p : root.at("populations").items()) b.populations.push_back(read_population(p));
+    if (auto projections = root.get("projections"))
+        for (const auto& p : projections->items()) b.projections.push_back(read_projection(p, b.dt_ms));
+    if (auto stimuli = root.get("stimuli"))
+        for (const auto& s : stimuli->items()) b.stimuli.push_back(read_stimulus(s));
+    b.record.loc = root.loc();
+    if (auto record = root.get("record")) b.record = read_record(*record);
+    root.finish();
+    return b;
+}
+
+}  // namespace neuroloop::scenario

@@ -1,0 +1,151 @@
+#include "yaml_value.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <utility>
+
+#include <fmt/format.h>
+
+#include "neuroloop/core/suggest.hpp"
+
+namespace neuroloop::scenario {
+
+namespace fs = std::filesystem;
+
+yaml_value::yaml_value(YAML::Node node, std::string file, std::string path)
+    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
+
+yaml_value yaml_value::load_file(const std::string& file) {
+    if (!fs::exists(file)) throw core::input_error({file}, "file not found", "an existing YAML file");
+    try {
+        return yaml_value(YAML::LoadFile(file), file, "");
+    } catch (const YAML::Exception& e) {
+        throw core::input_error({file, e.mark.line + 1, e.mark.column + 1}, "invalid YAML: " + e.msg, "well-formed YAML");
+    }
+}
+
+source_loc yaml_value::loc() const {
+    const YAML::Mark m = node_.Mark();
+    if (m.line < 0) return {file_};
+    return {file_, m.line + 1, m.column + 1};
+}
+
+void yaml_value::fail(const std::string& what, const std::string& expected) const {
+    throw core::input_error(loc(), path_.empty() ? what : path_ + ": " + what, expected);
+}
+
+namespace {
+std::string describe(const YAML::Node& n) {
+    if (n.IsScalar()) return "'" + n.Scalar() + "'";
+    if (n.IsMap()) return "a map";
+    if (n.IsSequence()) return "a list";
+    return "nothing";
+}
+std::string range_text(double lo, double hi) {
+    if (lo > -1e300 && hi < 1e300) return fmt::format("a number in [{}, {}]", lo, hi);
+    if (lo > -1e300) return fmt::format("a number >= {}", lo);
+    if (hi < 1e300) return fmt::format("a number <= {}", hi);
+    return "a number";
+}
+}  // namespace
+
+double yaml_value::as_number(double lo, double hi) const {
+    double v = 0;
+    if (!node_.IsScalar() || !YAML::convert<double>::decode(node_, v) || !std::isfinite(v))
+        fail(fmt::format("got {}", describe(node_)), range_text(lo, hi));
+    if (v < lo || v > hi) fail(fmt::format("out of range (got {})", v), range_text(lo, hi));
+    return v;
+}
+
+std::size_t yaml_value::as_count(std::size_t lo, std::size_t hi) const {
+    long long v = 0;
+    if (!node_.IsScalar() || !YAML::convert<long long>::decode(node_, v))
+        fail(fmt::format("got {}", describe(node_)), "a whole number");
+    if (v < 0 || static_cast<std::size_t>(v) < lo || static_cast<std::size_t>(v) > hi)
+        fail(fmt::format("out of range (got {})", v),
+             hi == SIZE_MAX ? fmt::format("a whole number >= {}", lo) : fmt::format("a whole number in [{}, {}]", lo, hi));
+    return static_cast<std::size_t>(v);
+}
+
+std::string yaml_value::as_string() const {
+    if (!node_.IsScalar()) fail(fmt::format("got {}", describe(node_)), "a string");
+    return node_.Scalar();
+}
+
+bool yaml_value::as_bool() const {
+    bool b = false;
+    if (!node_.IsScalar() || !YAML::convert<bool>::decode(node_, b)) fail(fmt::format("got {}", describe(node_)), "true or false");
+    return b;
+}
+
+void yaml_value::require_map() const {
+    if (!node_.IsMap()) fail(fmt::format("got {}", describe(node_)), "a map of keys");
+}
+
+bool yaml_value::has(const std::string& key) const {
+    require_map();
+    asked_->push_back(key);
+    return static_cast<bool>(std::as_const(node_)[key]);
+}
+
+std::optional<yaml_value> yaml_value::get(const std::string& key) const {
+    if (!has(key)) return std::nullopt;
+    return yaml_value(std::as_const(node_)[key], file_, path_.empty() ? key : path_ + "." + key);
+}
+
+yaml_value yaml_value::at(const std::string& key) const {
+    if (auto v = get(key)) return *v;
+    fail(fmt::format("missing key '{}'", key), "'" + key + "' in this map");
+}
+
+double yaml_value::number(const std::string& key, double fallback, double lo, double hi) const {
+    if (auto v = get(key)) return v->as_number(lo, hi);
+    return fallback;
+}
+
+std::string yaml_value::string(const std::string& key, const std::string& fallback) const {
+    if (auto v = get(key)) return v->as_string();
+    return fallback;
+}
+
+std::vector<std::pair<std::string, yaml_value>> yaml_value::entries() const {
+    require_map();
+    std::vector<std::pair<std::string, yaml_value>> out;
+    for (auto it = node_.begin(); it != node_.end(); ++it) {
+        const std::string key = it->first.Scalar();
+        asked_->push_back(key);
+        out.emplace_back(key, yaml_value(it->second, file_, path_.empty() ? key : path_ + "." + key));
+    }
+    return out;
+}
+
+std::vector<yaml_value> yaml_value::items() const {
+    if (!node_.IsSequence()) fail(fmt::format("got {}", describe(node_)), "a list");
+    std::vector<yaml_value> out;
+    for (std::size_t i = 0; i < node_.size(); ++i) out.emplace_back(node_[i], file_, fmt::format("{}[{}]", path_, i));
+    return out;
+}
+
+void yaml_value::finish() const {
+    require_map();
+    for (auto it = node_.begin(); it != node_.end(); ++it) {
+        const std::string key = it->first.Scalar();
+        if (std::find(asked_->begin(), asked_->end(), key) != asked_->end()) continue;
+        const YAML::Mark m = it->first.Mark();
+        std::vector<std::string> known(asked_->begin(), asked_->end());
+        std::sort(known.begin(), known.end());
+        known.erase(std::unique(known.begin(), known.end()), known.end());
+        throw core::input_error({file_, m.line + 1, m.column + 1},
+                                fmt::format("{}unknown key '{}'{}", path_.empty() ? "" : path_ + ": ", key, core::did_you_mean(key, known)),
+                                "one of " + core::one_of(known));
+    }
+}
+
+std::string resolve_path(const std::string& path, const std::string& relative_to_file) {
+    const fs::path p(path);
+    if (p.is_absolute()) return path;
+    return (fs::path(relative_to_file).parent_path() / p).lexically_normal().string();
+}
+
+}  // namespace neuroloop::scenario

@@ -1,0 +1,59 @@
+#pragma once
+// A yaml-cpp node that knows its file and key path, reads typed values with range checks, and
+// reports unknown keys: every error is `file:line:col: path: what (expected ...)`.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "neuroloop/core/error.hpp"
+
+namespace neuroloop::scenario {
+
+using core::source_loc;
+
+class yaml_value {
+public:
+    yaml_value(YAML::Node node, std::string file, std::string path);
+    /// Parses `file`; throws input_error if it is missing or not valid YAML.
+    static yaml_value load_file(const std::string& file);
+
+    source_loc loc() const;
+    const std::string& path() const { return path_; }
+    const std::string& file() const { return file_; }
+    bool is_map() const { return node_.IsMap(); }
+    bool is_sequence() const { return node_.IsSequence(); }
+    bool is_scalar() const { return node_.IsScalar(); }
+
+    [[noreturn]] void fail(const std::string& what, const std::string& expected = {}) const;
+
+    double as_number(double lo = -1e300, double hi = 1e300) const;
+    std::size_t as_count(std::size_t lo = 0, std::size_t hi = SIZE_MAX) const;
+    std::string as_string() const;
+    bool as_bool() const;
+
+    // map access; every key asked for is remembered for finish()
+    bool has(const std::string& key) const;
+    yaml_value at(const std::string& key) const;  ///< required
+    std::optional<yaml_value> get(const std::string& key) const;
+    double number(const std::string& key, double fallback, double lo = -1e300, double hi = 1e300) const;
+    std::string string(const std::string& key, const std::string& fallback) const;
+    /// The map's entries in file order, as (key, value).
+    std::vector<std::pair<std::string, yaml_value>> entries() const;
+    /// Elements of a sequence.
+    std::vector<yaml_value> items() const;
+    /// Throws on the first key of this map that no has/at/get/number/string asked for.
+    void finish() const;
+
+private:
+    void require_map() const;
+    YAML::Node node_;
+    std::string file_, path_;
+    std::shared_ptr<std::vector<std::string>> asked_ = std::make_shared<std::vector<std::string>>();
+};
+
+/// `path` resolved against the folder of `relative_to_file`, unless absolute.
+std::string resolve_path(const std::string& path, const std::string& relative_to_file);
+
+}  // namespace neuroloop::scenario

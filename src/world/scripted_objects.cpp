@@ -1,0 +1,91 @@
+// Scripted objects, registered by kind:
+//   oscillator  world.<name>.pos.<axis> = offset_m + amplitude_m · sin(2π frequency_hz t + phase_deg)
+//   blinker     world.<name>.on = 1 during the first duty fraction of each period of 1/frequency_hz
+#include <cmath>
+#include <functional>
+
+#include <fmt/format.h>
+
+#include "neuroloop/core/suggest.hpp"
+#include "neuroloop/world/world.hpp"
+
+namespace neuroloop::world {
+
+namespace {
+
+class oscillator final : public scripted_object {
+public:
+    oscillator(const object_spec& s, core::signal_bus& bus) {
+        core::settings_reader r(s.settings, s.name);
+        amplitude_ = r.number("amplitude_m", 0.1, -1e6, 1e6);
+        frequency_ = r.number("frequency_hz", 0.2, 0, 1e6);
+        phase_ = r.number("phase_deg", 0, -360, 360) * M_PI / 180;
+        offset_ = r.number("offset_m", 0, -1e6, 1e6);
+        const std::string axis = r.text("axis", "x");
+        if (axis != "x" && axis != "y" && axis != "z")
+            throw core::input_error(r.loc("axis"), fmt::format("{}.axis: got '{}'", s.name, axis), "'x', 'y' or 'z'");
+        r.finish();
+        channel_ = bus.declare(fmt::format("world.{}.pos.{}", s.name, axis), offset_ + amplitude_ * std::sin(phase_));
+    }
+    void publish(core::tick t, core::signal_bus& bus) const override {
+        bus.write(channel_, offset_ + amplitude_ * std::sin(2 * M_PI * frequency_ * core::to_s(t) + phase_));
+    }
+
+private:
+    double amplitude_, frequency_, phase_, offset_;
+    std::size_t channel_;
+};
+
+class blinker final : public scripted_object {
+public:
+    blinker(const object_spec& s, core::signal_bus& bus) {
+        core::settings_reader r(s.settings, s.name);
+        const double f = r.number("frequency_hz", 1e-6, 1e6);
+        const double duty = r.number("duty", 0.5, 0, 1);
+        r.finish();
+        period_ = std::max<core::tick>(1, static_cast<core::tick>(std::llround(core::ticks_per_s / f)));
+        on_ = static_cast<core::tick>(std::llround(static_cast<double>(period_) * duty));
+        channel_ = bus.declare(fmt::format("world.{}.on", s.name), on_ > 0 ? 1 : 0);
+    }
+    void publish(core::tick t, core::signal_bus& bus) const override { bus.write(channel_, t % period_ < on_ ? 1.0 : 0.0); }
+
+private:
+    core::tick period_, on_;
+    std::size_t channel_;
+};
+
+using factory = std::function<std::unique_ptr<scripted_object>(const object_spec&, core::signal_bus&)>;
+
+const std::vector<std::pair<std::string, factory>>& registry() {
+    static const std::vector<std::pair<std::string, factory>> kinds{
+        {"oscillator", [](const object_spec& s, core::signal_bus& b) { return std::make_unique<oscillator>(s, b); }},
+        {"blinker", [](const object_spec& s, core::signal_bus& b) { return std::make_unique<blinker>(s, b); }},
+    };
+    return kinds;
+}
+
+}  // namespace
+
+std::vector<std::string> object_kinds() {
+    std::vector<std::string> names;
+    for (const auto& [name, f] : registry()) names.push_back(name);
+    return names;
+}
+
+world::world(const world_spec& spec, core::signal_bus& bus) {
+    for (const auto& o : spec.objects) {
+        const factory* make = nullptr;
+        for (const auto& [name, f] : registry())
+            if (name == o.kind) make = &f;
+        if (!make)
+            throw core::input_error(o.kind_loc, fmt::format("unknown object kind '{}'{}", o.kind, core::did_you_mean(o.kind, object_kinds())),
+                                    core::one_of(object_kinds()));
+        objects_.push_back((*make)(o, bus));
+    }
+}
+
+void world::advance(core::tick t, core::signal_bus& bus) const {
+    for (const auto& o : objects_) o->publish(t, bus);
+}
+
+}  // namespace neuroloop::world
