@@ -1,1 +1,3 @@
-int main(){}
+#include "neuroloop/app/cli.hpp"
+
+int main(int argc, char** argv) { return neuroloop::app::main(argc, argv); }

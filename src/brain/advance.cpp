@@ -118,13 +118,15 @@ void check_partition(const brain_model& m, const brain_state& s, partition& part
 
 }  // namespace
 
-void advance(const brain_model& m, brain_state& s, core::thread_team& team, std::uint64_t n_steps) {
+void advance(const brain_model& m, brain_state& s, core::thread_team& team, std::uint64_t n_steps,
+             const std::function<void()>& alongside) {
     NEUROLOOP_ASSERT(s.partitions.size() == team.size());
     const std::uint64_t first = s.step;
     team.run([&](std::size_t w) {
         partition& part = s.partitions[w];
         part.n_log = 0;
         part.log_cursor = 0;
+        if (alongside && w + 1 == team.size()) alongside();
         for (std::uint64_t step = first; step < first + n_steps; ++step) {
             apply_stimuli(m, s, part, step);
             advance_neurons(m, s, part, step);

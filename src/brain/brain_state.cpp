@@ -31,7 +31,7 @@ brain_state::brain_state(const brain_model& m, std::size_t n_partitions, std::si
             for (std::size_t r = 0; r < nr; ++r) {
                 if (var != "g" && var != "g_" + pop.receptors.names[r]) continue;
                 core::rng_stream rr(m.seed, "init." + pop.name + ".g_" + pop.receptors.names[r]);
-                for (std::size_t i = 0; i < pop.size; ++i) ps.g[i * nr + r] = std::max(0.0, draw(dist, rr));
+                for (std::size_t i = 0; i < pop.size; ++i) ps.g[i * nr + r] = draw(dist, rr);  // negative draws kept, as in the published benchmark
             }
         }
     }

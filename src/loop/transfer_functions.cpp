@@ -56,7 +56,7 @@ public:
     explicit poisson_rate(const tf_args& a) {
         core::settings_reader r(a.spec.settings, a.spec.name);
         pop_ = population_setting(a, r);
-        if (a.brain.populations[pop_].model->state_names() != std::vector<std::string>{"rate_hz"})
+        if (!a.brain.populations[pop_].model->is_source())
             throw core::input_error(r.loc("population"), fmt::format("{}: population '{}' is not a Poisson source", a.spec.name,
                                                                      a.brain.populations[pop_].name),
                                     "a population of model 'poisson'");

@@ -49,6 +49,8 @@ public:
     virtual const std::vector<std::string>& state_names() const = 0;
     /// Value of each state column before `init` distributions apply.
     virtual std::vector<double> default_state() const = 0;
+    /// True for spike sources (Poisson, given times) that do not integrate a membrane.
+    virtual bool is_source() const { return false; }
     /// Advances the block by one dt and lists the neurons that spiked. Never allocates or throws.
     virtual void advance(neuron_block& b) const = 0;
 };

@@ -115,7 +115,7 @@ private:
     }
 
     inline static const std::vector<std::string> names_{"v"};
-    const receptor_table& receptors_;
+    const receptor_table receptors_;  // a copy: the model outlives moves of the population list
     double c_pF_, g_l_, e_l_, v_th_, v_reset_, dt_;
     std::int32_t ref_steps_;
     integrator method_;

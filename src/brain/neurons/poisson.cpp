@@ -24,6 +24,7 @@ public:
     }
     const std::vector<std::string>& state_names() const override { return names_; }
     std::vector<double> default_state() const override { return {rate_}; }
+    bool is_source() const override { return true; }
 
     void advance(neuron_block& b) const override {
         const double* rate = b.vars[0];

@@ -1,0 +1,46 @@
+#pragma once
+// One closed-loop trial: built from a scenario (validated, nothing run), then run to its
+// duration, writing the run directory.
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "neuroloop/scenario/scenario.hpp"
+
+namespace neuroloop::loop {
+
+struct run_options {
+    std::string out_dir;                 ///< empty: runs/<scene>-<UTC time>
+    std::optional<double> duration_s;    ///< overrides the scenario's
+    std::optional<std::uint64_t> seed;   ///< overrides the scenario's
+    std::size_t threads = 1;
+    bool realtime = false;
+    bool video = true;
+    bool progress = false;               ///< a progress line on stderr
+    const std::atomic<bool>* interrupt = nullptr;  ///< set by Ctrl-C: stop, flush, exit 130
+};
+
+struct run_result {
+    int exit_code = 0;
+    std::string out_dir;
+    double wall_s = 0, simulated_s = 0;
+};
+
+class trial {
+public:
+    /// Builds brain, world and transfer functions; throws core::input_error.
+    trial(const scenario::scenario_spec& spec, const run_options& options);
+    ~trial();
+    /// Runs to the end (or to an interrupt or numerical failure) and writes the run directory.
+    run_result run();
+    /// One line describing what was built (neurons, synapses, signals, transfer functions).
+    std::string describe() const;
+
+private:
+    struct impl;
+    std::unique_ptr<impl> impl_;
+};
+
+}  // namespace neuroloop::loop

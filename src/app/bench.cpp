@@ -1,0 +1,107 @@
+// `neuroloop bench`: runs each benchmark scenario of the baseline file `repeats` times, reports
+// medians of steps/s, neuron updates/s, synaptic events/s and the real-time factor, and flags a
+// regression where steps/s fall below (1 − tolerance) × baseline.
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+
+#include <unistd.h>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "neuroloop/core/error.hpp"
+#include "neuroloop/io/output_file.hpp"
+#include "neuroloop/loop/trial.hpp"
+
+namespace neuroloop::app {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v.empty() ? 0 : v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
+json run_benchmark(const json& b, const fs::path& base_dir, std::size_t repeats, const std::atomic<bool>& interrupt) {
+    const std::string scene = (base_dir / b.at("scene").get<std::string>()).lexically_normal().string();
+    const auto spec = scenario::read_scenario(scene);
+    std::vector<double> steps, updates, events, rtf, wall;
+    for (std::size_t k = 0; k < repeats && !interrupt.load(); ++k) {
+        loop::run_options o;
+        o.out_dir = (fs::temp_directory_path() / fmt::format("neuroloop-bench-{}-{}", ::getpid(), k)).string();
+        o.duration_s = b.value("duration_s", 1.0);
+        o.threads = b.value("threads", 1);
+        o.video = false;
+        o.interrupt = &interrupt;
+        loop::trial t(spec, o);
+        t.run();
+        std::ifstream in(o.out_dir + "/summary.json");
+        const json s = json::parse(in);
+        const double w = s.at("run_wall_s").get<double>();
+        steps.push_back(s.at("steps_per_s").get<double>());
+        updates.push_back(s.at("neuron_updates").get<double>() / w);
+        events.push_back(s.at("synaptic_events").get<double>() / w);
+        rtf.push_back(s.at("real_time_factor").get<double>());
+        wall.push_back(w);
+        fs::remove_all(o.out_dir);
+    }
+    return {{"name", b.at("name")}, {"scene", b.at("scene")}, {"threads", b.value("threads", 1)},
+            {"duration_s", b.value("duration_s", 1.0)}, {"repeats", steps.size()},
+            {"steps_per_s", median(steps)}, {"neuron_updates_per_s", median(updates)},
+            {"synaptic_events_per_s", median(events)}, {"real_time_factor", median(rtf)}, {"run_wall_s", median(wall)}};
+}
+
+}  // namespace
+
+int bench_command(const bench_args& a, const std::atomic<bool>& interrupt) {
+    json baseline;
+    try {
+        std::ifstream in(a.baseline);
+        if (!in) throw core::input_error({a.baseline}, "baseline file not found", "bench/baseline.json or --baseline FILE");
+        try {
+            baseline = json::parse(in);
+        } catch (const json::parse_error& e) {
+            throw core::input_error({a.baseline}, std::string("invalid JSON: ") + e.what(), "a JSON baseline file");
+        }
+        const double tolerance = baseline.value("tolerance", 0.25);
+        const fs::path base_dir = fs::path(a.baseline).parent_path();
+        json results = json::array();
+        bool regression = false;
+        fmt::print("{:<22} {:>7} {:>12} {:>16} {:>16} {:>10} {:>12}  {}\n", "benchmark", "threads", "steps/s", "neuron upd/s",
+                   "syn events/s", "RT factor", "baseline", "verdict");
+        for (auto& b : baseline.at("benchmarks")) {
+            json r = run_benchmark(b, base_dir, a.repeats, interrupt);
+            const double base = b.value("steps_per_s", 0.0);
+            const double ratio = base > 0 ? r["steps_per_s"].get<double>() / base : 0.0;
+            const bool slow = base > 0 && ratio < 1 - tolerance;
+            regression |= slow;
+            r["baseline_steps_per_s"] = base;
+            r["ratio_to_baseline"] = ratio;
+            r["regression"] = slow;
+            fmt::print("{:<22} {:>7} {:>12.0f} {:>16.3e} {:>16.3e} {:>10.2f} {:>12.0f}  {}\n", r["name"].get<std::string>(),
+                       r["threads"].get<int>(), r["steps_per_s"].get<double>(), r["neuron_updates_per_s"].get<double>(),
+                       r["synaptic_events_per_s"].get<double>(), r["real_time_factor"].get<double>(), base,
+                       base <= 0 ? "no baseline" : slow ? fmt::format("REGRESSION ({:.2f}x)", ratio) : fmt::format("ok ({:.2f}x)", ratio));
+            if (a.update_baseline) b["steps_per_s"] = r["steps_per_s"];
+            results.push_back(r);
+        }
+        const json out = {{"tolerance", tolerance}, {"results", results}, {"regression", regression}};
+        fmt::print("{}\n", out.dump(2));
+        if (!a.json_out.empty()) io::write_file(a.json_out, out.dump(2) + "\n");
+        if (a.update_baseline) io::write_file(a.baseline, baseline.dump(2) + "\n");
+        return regression && !a.update_baseline ? 1 : 0;
+    } catch (const core::input_error& e) {
+        fmt::print(stderr, "{}\n", e.what());
+        return core::exit_bad_input;
+    } catch (const json::exception& e) {
+        fmt::print(stderr, "{}: {}\n", a.baseline, e.what());
+        return core::exit_bad_input;
+    }
+}
+
+}  // namespace neuroloop::app

@@ -1,0 +1,30 @@
+#pragma once
+// The subcommands, each returning an exit status.
+#include <atomic>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace neuroloop::app {
+
+struct run_args {
+    std::string scene, out;
+    std::optional<double> duration_s;
+    std::optional<unsigned long long> seed;
+    std::size_t threads = 1;
+    bool realtime = false, no_video = false;
+};
+
+struct bench_args {
+    std::string baseline = "bench/baseline.json";
+    std::string json_out;
+    bool update_baseline = false;
+    std::size_t repeats = 3;
+};
+
+int run_command(const run_args& a, const std::atomic<bool>& interrupt);
+int check_command(const std::vector<std::string>& scenes);
+int bench_command(const bench_args& a, const std::atomic<bool>& interrupt);
+int info_command();
+
+}  // namespace neuroloop::app

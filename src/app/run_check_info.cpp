@@ -1,0 +1,75 @@
+#include <unistd.h>
+
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "commands.hpp"
+#include "neuroloop/brain/neuron_model.hpp"
+#include "neuroloop/core/error.hpp"
+#include "neuroloop/loop/trial.hpp"
+#include "neuroloop/scenario/scenario.hpp"
+#include "neuroloop/world/world.hpp"
+
+namespace neuroloop::app {
+
+int run_command(const run_args& a, const std::atomic<bool>& interrupt) {
+    try {
+        const auto spec = scenario::read_scenario(a.scene);
+        loop::run_options o;
+        o.out_dir = a.out;
+        o.duration_s = a.duration_s;
+        if (a.seed) o.seed = *a.seed;
+        o.threads = a.threads;
+        o.realtime = a.realtime;
+        o.video = !a.no_video && spec.video;
+        o.progress = isatty(STDERR_FILENO);
+        o.interrupt = &interrupt;
+        loop::trial t(spec, o);
+        const auto r = t.run();
+        if (r.exit_code == core::exit_numerical)
+            fmt::print(stderr, "neuroloop: numerical failure, see {}/events.csv\n", r.out_dir);
+        else if (r.exit_code == core::exit_interrupted)
+            fmt::print(stderr, "neuroloop: interrupted at {:.3f} s; outputs in {}\n", r.simulated_s, r.out_dir);
+        else
+            fmt::print("{}: {:.3f} s simulated in {:.3f} s wall → {}\n", spec.name, r.simulated_s, r.wall_s, r.out_dir);
+        return r.exit_code;
+    } catch (const core::input_error& e) {
+        fmt::print(stderr, "{}\n", e.what());
+        return core::exit_bad_input;
+    } catch (const std::exception& e) {
+        fmt::print(stderr, "neuroloop: {}\n", e.what());
+        return 1;
+    }
+}
+
+int check_command(const std::vector<std::string>& scenes) {
+    int status = 0;
+    for (const auto& scene : scenes) {
+        try {
+            const auto spec = scenario::read_scenario(scene);
+            loop::trial t(spec, {});
+            fmt::print("{}: ok — {}\n", scene, t.describe());
+        } catch (const core::input_error& e) {
+            fmt::print(stderr, "{}\n", e.what());
+            status = core::exit_bad_input;
+        }
+    }
+    return status;
+}
+
+int info_command() {
+    auto list = [](const std::vector<std::string>& v) {
+        std::string s;
+        for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+        return s;
+    };
+    fmt::print("neuroloop {}\n", NEUROLOOP_VERSION);
+    fmt::print("neuron models:       {}\n", list(brain::neuron_model_names()));
+    fmt::print("transfer functions:  {}\n", list(loop::transfer_function_types()));
+    fmt::print("world objects:       {}\n", list(world::object_kinds()));
+    fmt::print("hardware threads:    {}\n", std::thread::hardware_concurrency());
+    return 0;
+}
+
+}  // namespace neuroloop::app

@@ -1,0 +1,92 @@
+#include "recorder.hpp"
+
+#include <cmath>
+
+namespace neuroloop::loop {
+
+namespace {
+std::vector<io::raster_group> groups_of(const brain::brain_model& m) {
+    std::vector<io::raster_group> g;
+    for (const auto& p : m.populations)
+        if (p.recorded) g.push_back({p.name, p.first, p.size});
+    return g;
+}
+}  // namespace
+
+recorder::recorder(const std::string& dir, const brain::brain_model& m, const core::signal_bus& bus, double duration_ms)
+    : m_(m),
+      spikes_(dir + "/spikes.csv"),
+      traces_(dir + "/traces.csv"),
+      events_(dir + "/events.csv"),
+      raster_(groups_of(m), duration_ms),
+      dir_(dir),
+      counts_(m.populations.size(), 0),
+      last_spike_ms_(m.n_neurons, -1),
+      isi_sum_(m.n_neurons, 0),
+      isi_sq_(m.n_neurons, 0),
+      isi_n_(m.n_neurons, 0),
+      signal_names_(bus.names()) {
+    spikes_.write("t_ms,population,neuron\n");
+    traces_.write("t_ms,probe,value\n");
+    events_.write("t_ms,source,event,detail\n");
+}
+
+void recorder::spikes(const brain::brain_state& s, std::uint64_t first_step, std::uint64_t n_steps) {
+    brain::for_each_spike(s, first_step, n_steps, [&](const brain::spike& sp) {
+        const std::size_t p = m_.population_of(sp.neuron);
+        const auto& pop = m_.populations[p];
+        const double t = static_cast<double>(sp.step) * m_.dt_ms;
+        ++counts_[p];
+        if (last_spike_ms_[sp.neuron] >= 0) {
+            const double isi = t - last_spike_ms_[sp.neuron];
+            isi_sum_[sp.neuron] += isi;
+            isi_sq_[sp.neuron] += isi * isi;
+            ++isi_n_[sp.neuron];
+        }
+        last_spike_ms_[sp.neuron] = t;
+        if (!pop.recorded) return;
+        spikes_.print("{:.3f},{},{}\n", t, pop.name, sp.neuron - pop.first);
+        raster_.add(t, sp.neuron);
+    });
+}
+
+void recorder::traces(double t_ms, const brain::brain_state& s, const core::signal_bus& bus) {
+    for (const auto& p : m_.probes) traces_.print("{:.3f},{},{:.9g}\n", t_ms, p.name, brain::read_probe(m_, s, p));
+    for (std::size_t i = 0; i < signal_names_.size(); ++i) traces_.print("{:.3f},{},{:.9g}\n", t_ms, signal_names_[i], bus.read(i));
+}
+
+void recorder::event(double t_ms, const std::string& source, const std::string& what, const std::string& detail) {
+    const bool quote = detail.find_first_of(",\"") != std::string::npos;
+    std::string d = detail;
+    if (quote) {
+        d.clear();
+        for (char c : detail) d += c == '"' ? std::string("\"\"") : std::string(1, c);
+        d = "\"" + d + "\"";
+    }
+    events_.print("{:.3f},{},{},{}\n", t_ms, source, what, d);
+}
+
+double recorder::isi_cv() const {
+    double sum = 0;
+    std::size_t n = 0;
+    for (const auto& pop : m_.populations) {
+        if (pop.model->is_source()) continue;
+        for (std::size_t g = pop.first; g < pop.first + pop.size; ++g) {
+            if (isi_n_[g] < 2) continue;
+            const double mean = isi_sum_[g] / isi_n_[g];
+            const double var = std::max(0.0, isi_sq_[g] / isi_n_[g] - mean * mean);
+            sum += std::sqrt(var) / mean;
+            ++n;
+        }
+    }
+    return n ? sum / static_cast<double>(n) : 0.0;
+}
+
+void recorder::finish(double end_ms) {
+    spikes_.close();
+    traces_.close();
+    events_.close();
+    raster_.write_png(dir_ + "/raster.png", end_ms);
+}
+
+}  // namespace neuroloop::loop

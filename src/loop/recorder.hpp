@@ -1,0 +1,43 @@
+#pragma once
+// Appends the trial's outputs as it runs: spikes.csv, traces.csv, events.csv and the raster,
+// plus the per-population counts and ISI statistics that summary.json reports.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "neuroloop/brain/brain.hpp"
+#include "neuroloop/core/signal_bus.hpp"
+#include "neuroloop/io/output_file.hpp"
+#include "neuroloop/io/raster.hpp"
+
+namespace neuroloop::loop {
+
+class recorder {
+public:
+    recorder(const std::string& dir, const brain::brain_model& m, const core::signal_bus& bus, double duration_ms);
+
+    /// The spikes of the last brain advance of n_steps from first_step.
+    void spikes(const brain::brain_state& s, std::uint64_t first_step, std::uint64_t n_steps);
+    /// One row per probe and signal at time t.
+    void traces(double t_ms, const brain::brain_state& s, const core::signal_bus& bus);
+    void event(double t_ms, const std::string& source, const std::string& what, const std::string& detail = {});
+
+    const std::vector<std::uint64_t>& counts() const { return counts_; }
+    /// Mean over neurons with at least two intervals of CV = sd(ISI)/mean(ISI), for populations
+    /// that are not spike sources; 0 when no neuron qualifies.
+    double isi_cv() const;
+    /// Flushes and closes every file and writes raster.png up to end_ms.
+    void finish(double end_ms);
+
+private:
+    const brain::brain_model& m_;
+    io::output_file spikes_, traces_, events_;
+    io::raster raster_;
+    std::string dir_;
+    std::vector<std::uint64_t> counts_;
+    std::vector<double> last_spike_ms_, isi_sum_, isi_sq_;
+    std::vector<std::uint32_t> isi_n_;
+    std::vector<std::string> signal_names_;
+};
+
+}  // namespace neuroloop::loop

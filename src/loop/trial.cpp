@@ -1,0 +1,218 @@
+// The lockstep engine. One loop step k of length Δ:
+//   1. advance   brain by Δ/dt steps ‖ world to t+Δ   (one job on the thread team)
+//   2. check     a non-finite brain state ends the trial with exit 3, naming the neuron
+//   3. record    the step's spikes → spikes.csv, raster, counts
+//   4. publish   what the world wrote becomes readable
+//   5. transfer  due transfer functions read it and the spikes, and write brain inputs and signals
+//   6. publish   what they wrote becomes readable in step k+1; due traces are sampled
+//   7. pace      --realtime sleeps to the wall clock and counts missed deadlines
+// Each stage reads only what an earlier stage published, so the result is the same for any
+// number of threads. Each stage is timed into the profile that summary.json reports.
+#include "neuroloop/loop/trial.hpp"
+
+#include <chrono>
+#include <filesystem>
+#include <thread>
+
+#include <fmt/chrono.h>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "neuroloop/brain/brain.hpp"
+#include "neuroloop/core/thread_team.hpp"
+#include "neuroloop/io/output_file.hpp"
+#include "progress.hpp"
+#include "recorder.hpp"
+
+namespace neuroloop::loop {
+
+using clock_type = std::chrono::steady_clock;
+
+namespace {
+double seconds_since(clock_type::time_point t0) { return std::chrono::duration<double>(clock_type::now() - t0).count(); }
+
+std::string default_out_dir(const std::string& scene) {
+    const auto now = std::chrono::system_clock::now();
+    return fmt::format("runs/{}-{:%Y%m%dT%H%M%S}Z", scene, fmt::gmtime(std::chrono::system_clock::to_time_t(now)));
+}
+
+struct scheduled_tf {
+    std::string name;
+    core::tick period;
+    std::unique_ptr<transfer_function> fn;
+};
+}  // namespace
+
+struct trial::impl {
+    scenario::scenario_spec spec;
+    run_options opt;
+    std::uint64_t seed;
+    double duration_s;
+    brain::brain_model brain;
+    core::signal_bus bus;
+    world::world world;
+    std::vector<scheduled_tf> tfs;
+    std::uint64_t brain_steps_per_step;
+
+    impl(const scenario::scenario_spec& s, const run_options& o)
+        : spec(s),
+          opt(o),
+          seed(o.seed.value_or(s.seed)),
+          duration_s(o.duration_s.value_or(s.duration_s)),
+          brain(brain::build_brain(s.brain, seed)),
+          world(s.world, bus) {
+        if (s.step % brain.dt_ticks != 0)
+            throw core::input_error(s.step_loc,
+                                    fmt::format("loop step {} ms is not a whole number of brain steps of {} ms", core::to_ms(s.step), brain.dt_ms),
+                                    "step_ms a multiple of the brain's dt_ms");
+        brain_steps_per_step = static_cast<std::uint64_t>(s.step / brain.dt_ticks);
+        for (const auto& t : s.transfer_functions) {
+            const auto period = static_cast<core::tick>(std::llround(core::ticks_per_s / t.rate_hz));
+            if (period % s.step != 0)
+                throw core::input_error(t.rate_loc,
+                                        fmt::format("{}: rate {} Hz is not a whole number of loop steps of {} ms", t.name, t.rate_hz, core::to_ms(s.step)),
+                                        fmt::format("a rate of 1000/(n · {}) Hz", core::to_ms(s.step)));
+            tfs.push_back({t.name, period, make_transfer_function({t, brain, bus, period})});
+        }
+    }
+
+    run_result run();
+};
+
+trial::trial(const scenario::scenario_spec& spec, const run_options& options) : impl_(std::make_unique<impl>(spec, options)) {}
+trial::~trial() = default;
+run_result trial::run() { return impl_->run(); }
+
+std::string trial::describe() const {
+    const auto& b = impl_->brain;
+    return fmt::format("{}: {} populations, {} neurons, {} synapses, dt {} ms, step {} ms, {} signals, {} transfer functions",
+                       impl_->spec.name, b.populations.size(), b.n_neurons, b.synapses.size(), b.dt_ms, core::to_ms(impl_->spec.step),
+                       impl_->bus.names().size(), impl_->tfs.size());
+}
+
+run_result trial::impl::run() {
+    const auto t_setup = clock_type::now();
+    run_result result;
+    result.out_dir = opt.out_dir.empty() ? default_out_dir(spec.name) : opt.out_dir;
+    std::filesystem::create_directories(result.out_dir);
+
+    const core::tick step = spec.step;
+    const auto n_steps = static_cast<std::uint64_t>(std::llround(duration_s * core::ticks_per_s / static_cast<double>(step)));
+    const double duration_ms = static_cast<double>(n_steps) * core::to_ms(step);
+    core::thread_team team(opt.threads);
+    brain::brain_state state(brain, team.size(), brain_steps_per_step);
+    recorder rec(result.out_dir, brain, bus, duration_ms);
+    progress_line progress(opt.progress);
+    const core::tick trace_period = std::max(step, (brain.trace_interval + step - 1) / step * step);
+    std::vector<std::uint64_t> counts(brain.populations.size(), 0);
+
+    rec.event(0, "loop", "start", fmt::format("seed={} threads={} steps={}", seed, team.size(), n_steps));
+    rec.traces(0, state, bus);
+    double t_advance = 0, t_world = 0, t_record = 0, t_transfer = 0;
+    std::uint64_t misses = 0, done_steps = 0;
+    const std::function<void()> world_step = [&] {
+        const auto t0 = clock_type::now();
+        world.advance(static_cast<core::tick>(done_steps + 1) * step, bus);
+        t_world += seconds_since(t0);
+    };
+    const std::function<void()> no_world;
+    const double setup_s = seconds_since(t_setup);
+    const auto t_run = clock_type::now();
+    std::string failure;
+    for (; done_steps < n_steps; ++done_steps) {
+        if (opt.interrupt && opt.interrupt->load(std::memory_order_relaxed)) break;
+        const core::tick t_end = static_cast<core::tick>(done_steps + 1) * step;
+        auto t0 = clock_type::now();
+        const std::uint64_t first = state.step;
+        brain::advance(brain, state, team, brain_steps_per_step, world.empty() ? no_world : world_step);
+        auto t1 = clock_type::now();
+        t_advance += std::chrono::duration<double>(t1 - t0).count();
+        try {
+            brain::check_finite(brain, state);
+        } catch (const core::numerical_error& e) {
+            failure = e.what();
+            ++done_steps;
+            break;
+        }
+        rec.spikes(state, first, brain_steps_per_step);
+        auto t2 = clock_type::now();
+        t_record += std::chrono::duration<double>(t2 - t1).count();
+        bus.publish();
+        tf_context ctx{brain, state, bus, t_end, rec.counts()};
+        for (auto& tf : tfs)
+            if (t_end % tf.period == 0) tf.fn->run(ctx);
+        bus.publish();
+        auto t3 = clock_type::now();
+        t_transfer += std::chrono::duration<double>(t3 - t2).count();
+        if (t_end % trace_period == 0) rec.traces(core::to_ms(t_end), state, bus);
+        t_record += seconds_since(t3);
+        if (opt.realtime) {
+            const auto deadline = t_run + std::chrono::microseconds(t_end);
+            if (clock_type::now() > deadline + std::chrono::microseconds(step)) {
+                if (++misses <= 10) rec.event(core::to_ms(t_end), "loop", "deadline_miss", "behind the wall clock by more than one step");
+            } else {
+                std::this_thread::sleep_until(deadline);
+            }
+        }
+        progress.update(core::to_s(t_end), duration_ms / 1000, seconds_since(t_run));
+    }
+    const double run_s = seconds_since(t_run);
+    progress.done();
+    const double sim_ms = static_cast<double>(done_steps) * core::to_ms(step);
+    const bool interrupted = done_steps < n_steps && failure.empty();
+    if (interrupted) rec.event(sim_ms, "loop", "interrupted", "stopped by signal; outputs flushed");
+    if (!failure.empty()) rec.event(sim_ms, "loop", "numerical_failure", failure);
+    if (misses > 10) rec.event(sim_ms, "loop", "deadline_misses", fmt::format("{} in all", misses));
+    rec.event(sim_ms, "loop", "end", fmt::format("{} steps", done_steps));
+    rec.finish(sim_ms);
+
+    // summary.json: the run-directory contract
+    nlohmann::json j;
+    std::uint64_t events = 0, spikes_all = 0, membrane_neurons = 0, membrane_spikes = 0;
+    for (const auto& p : state.partitions) events += p.events;
+    nlohmann::json spikes = nlohmann::json::object(), rates = nlohmann::json::object();
+    const double sim_s = sim_ms / 1000;
+    for (std::size_t p = 0; p < brain.populations.size(); ++p) {
+        const auto& pop = brain.populations[p];
+        const std::uint64_t n = rec.counts()[p];
+        spikes[pop.name] = n;
+        rates[pop.name] = sim_s > 0 ? static_cast<double>(n) / static_cast<double>(pop.size) / sim_s : 0.0;
+        spikes_all += n;
+        if (!pop.model->is_source()) membrane_neurons += pop.size, membrane_spikes += n;
+    }
+    j["scenario"] = spec.file;
+    j["name"] = spec.name;
+    j["seed"] = seed;
+    j["threads"] = team.size();
+    j["version"] = NEUROLOOP_VERSION;
+    j["simulated_s"] = sim_s;
+    j["setup_wall_s"] = setup_s;
+    j["run_wall_s"] = run_s;
+    j["wall_s"] = setup_s + run_s;
+    j["real_time_factor"] = run_s > 0 ? sim_s / run_s : 0.0;
+    j["steps"] = done_steps;
+    j["step_ms"] = core::to_ms(step);
+    j["steps_per_s"] = run_s > 0 ? static_cast<double>(done_steps) / run_s : 0.0;
+    j["brain_dt_ms"] = brain.dt_ms;
+    j["neuron_updates"] = static_cast<std::uint64_t>(brain.n_neurons) * done_steps * brain_steps_per_step;
+    j["synapses"] = brain.synapses.size();
+    j["synaptic_events"] = events;
+    j["component_s"] = {{"brain_and_world", t_advance}, {"world", t_world}, {"record", t_record}, {"transfer", t_transfer}};
+    j["deadline_misses"] = misses;
+    j["realtime"] = opt.realtime;
+    j["spikes"] = spikes;
+    j["rates_hz"] = rates;
+    j["interrupted"] = interrupted;
+    j["failure"] = failure;
+    j["metrics"] = {{"mean_rate_hz", membrane_neurons && sim_s > 0 ? static_cast<double>(membrane_spikes) / static_cast<double>(membrane_neurons) / sim_s : 0.0},
+                    {"isi_cv", rec.isi_cv()},
+                    {"total_spikes", spikes_all}};
+    io::write_file(result.out_dir + "/summary.json", j.dump(2) + "\n");
+
+    result.wall_s = setup_s + run_s;
+    result.simulated_s = sim_s;
+    result.exit_code = !failure.empty() ? core::exit_numerical : interrupted ? core::exit_interrupted : core::exit_ok;
+    return result;
+}
+
+}  // namespace neuroloop::loop
