@@ -84,6 +84,8 @@ void deliver(const brain_model& m, brain_state& s, partition& part, std::uint64_
     const std::uint32_t in_hi = static_cast<std::uint32_t>(input_of(m, part.end));
     const std::size_t slots = s.ring_slots;
     double* ring = s.ring.data();
+    const std::size_t n_inputs = m.n_inputs;
+    const std::size_t now = static_cast<std::size_t>(step % slots);
     std::uint64_t events = 0;
     for (const auto& src : s.partitions) {
         for (std::size_t k = 0; k < src.n_fired[parity]; ++k) {
@@ -92,10 +94,13 @@ void deliver(const brain_model& m, brain_state& s, partition& part, std::uint64_
             const std::uint32_t* t1 = syn.target.data() + syn.row[pre + 1];
             const std::uint32_t* a = std::lower_bound(t0, t1, in_lo);
             const std::uint32_t* b = std::lower_bound(a, t1, in_hi);
-            for (const std::uint32_t* t = a; t != b; ++t) {
-                const std::size_t idx = static_cast<std::size_t>(t - syn.target.data());
-                const std::size_t sl = static_cast<std::size_t>((step + syn.delay_steps[idx]) % slots);
-                ring[sl * m.n_inputs + *t] += syn.weight_nS[idx];
+            const std::size_t j0 = static_cast<std::size_t>(a - syn.target.data());
+            const std::size_t j1 = static_cast<std::size_t>(b - syn.target.data());
+            for (std::size_t j = j0; j < j1; ++j) {
+                // delays are below `slots`, so one conditional subtraction replaces a division
+                std::size_t sl = now + syn.delay_steps[j];
+                sl -= sl >= slots ? slots : 0;
+                ring[sl * n_inputs + syn.target[j]] += syn.weight_nS[j];
             }
             events += static_cast<std::uint64_t>(b - a);
         }

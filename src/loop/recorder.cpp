@@ -35,7 +35,8 @@ void recorder::spikes(const brain::brain_state& s, std::uint64_t first_step, std
     brain::for_each_spike(s, first_step, n_steps, [&](const brain::spike& sp) {
         const std::size_t p = m_.population_of(sp.neuron);
         const auto& pop = m_.populations[p];
-        const double t = static_cast<double>(sp.step) * m_.dt_ms;
+        const core::tick t_us = static_cast<core::tick>(sp.step) * m_.dt_ticks;
+        const double t = core::to_ms(t_us);
         ++counts_[p];
         if (last_spike_ms_[sp.neuron] >= 0) {
             const double isi = t - last_spike_ms_[sp.neuron];
@@ -45,7 +46,8 @@ void recorder::spikes(const brain::brain_state& s, std::uint64_t first_step, std
         }
         last_spike_ms_[sp.neuron] = t;
         if (!pop.recorded) return;
-        spikes_.print("{:.3f},{},{}\n", t, pop.name, sp.neuron - pop.first);
+        // integer formatting of ticks: exact and several times faster than a float conversion
+        spikes_.print("{}.{:03},{},{}\n", t_us / core::ticks_per_ms, t_us % core::ticks_per_ms, pop.name, sp.neuron - pop.first);
         raster_.add(t, sp.neuron);
     });
 }

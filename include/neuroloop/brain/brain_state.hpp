@@ -23,7 +23,7 @@ struct spike {
 };
 
 /// A contiguous range of global neurons advanced by one worker; the same cut would serve MPI ranks.
-struct partition {
+struct alignas(64) partition {  // own cache lines: workers update their counters per spike
     std::size_t begin = 0, end = 0;
     std::vector<std::uint32_t> fired[2];  ///< global indices fired this step, by step parity
     std::size_t n_fired[2] = {0, 0};

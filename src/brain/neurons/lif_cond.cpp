@@ -16,6 +16,7 @@
 // Conductances decay exactly (propagator exp(−dt/τ)); v is advanced with the population's
 // integrator: `euler` (forward Euler, the benchmark convention) or `exponential_euler` (exact for
 // v at frozen conductances, stable for any dt).
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -74,16 +75,22 @@ private:
 
     template <integrator Method, std::size_t FixedR>
     void run(neuron_block& b) const {
+        // locals and restrict pointers: the vectoriser must see that nothing aliases
         const std::size_t nr = FixedR ? FixedR : receptors_.size();
-        const double* decay = receptors_.decay.data();
-        const double* e_rev = receptors_.e_rev_mV.data();
-        double* v = b.vars[0];
-        double* g = b.g;
-        double* in = b.input;
-        std::int32_t* ref = b.refractory;
-        const double dt_over_c = dt_ / c_pF_;
-        for (std::size_t i = b.begin; i < b.end; ++i) {
-            double g_sum = g_l_, ge_sum = g_l_ * e_l_;
+        constexpr std::size_t local = FixedR ? FixedR : 1;
+        double decay_local[local], e_rev_local[local];
+        for (std::size_t r = 0; r < local && r < nr; ++r) decay_local[r] = receptors_.decay[r], e_rev_local[r] = receptors_.e_rev_mV[r];
+        const double* __restrict decay = FixedR ? decay_local : receptors_.decay.data();
+        const double* __restrict e_rev = FixedR ? e_rev_local : receptors_.e_rev_mV.data();
+        double* __restrict v = b.vars[0];
+        double* __restrict g = b.g;
+        double* __restrict in = b.input;
+        const double* __restrict i_ext = b.i_ext;
+        std::int32_t* __restrict ref = b.refractory;
+        const double dt_over_c = dt_ / c_pF_, g_l = g_l_, gl_el = g_l_ * e_l_;
+        const std::size_t begin = b.begin, end = b.end;
+        for (std::size_t i = begin; i < end; ++i) {
+            double g_sum = g_l, ge_sum = gl_el;
             for (std::size_t r = 0; r < nr; ++r) {
                 const double gr = g[i * nr + r] * decay[r] + in[i * nr + r];
                 in[i * nr + r] = 0;
@@ -94,19 +101,20 @@ private:
             const double vi = v[i];
             double vn;
             if constexpr (Method == integrator::euler) {
-                vn = vi + dt_over_c * (ge_sum - g_sum * vi + b.i_ext[i]);
+                vn = vi + dt_over_c * (ge_sum - g_sum * vi + i_ext[i]);
             } else {
-                const double v_inf = (ge_sum + b.i_ext[i]) / g_sum;
+                const double v_inf = (ge_sum + i_ext[i]) / g_sum;
                 vn = v_inf + (vi - v_inf) * std::exp(-dt_over_c * g_sum);
             }
             const std::int32_t left = ref[i] > 0 ? ref[i] - 1 : 0;
             ref[i] = left;
             v[i] = left > 0 ? vi : vn;
         }
+        const double v_th = v_th_, v_reset = v_reset_;
         std::size_t n = 0;
-        for (std::size_t i = b.begin; i < b.end; ++i) {
-            if (v[i] > v_th_ && ref[i] == 0) {
-                v[i] = v_reset_;
+        for (std::size_t i = begin; i < end; ++i) {
+            if (v[i] > v_th && ref[i] == 0) {
+                v[i] = v_reset;
                 ref[i] = ref_steps_;
                 b.fired[n++] = static_cast<std::uint32_t>(i);
             }
