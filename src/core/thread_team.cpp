@@ -32,15 +32,16 @@ thread_team::~thread_team() {
     for (auto& t : threads_) t.join();
 }
 
-void thread_team::run(const std::function<void(std::size_t)>& job) {
+void thread_team::run_erased(void* job, call_fn call) {
     if (n_ == 1) {
-        job(0);
+        call(job, 0);
         return;
     }
-    job_ = &job;
+    job_ = job;
+    call_ = call;
     done_.store(0, std::memory_order_relaxed);
     generation_.fetch_add(1, std::memory_order_acq_rel);
-    job(0);
+    call(job, 0);
     wait_until([&] { return done_.load(std::memory_order_acquire) == n_ - 1; });
     job_ = nullptr;
 }
@@ -51,7 +52,7 @@ void thread_team::worker_main(std::size_t index) {
         wait_until([&] { return generation_.load(std::memory_order_acquire) != seen; });
         seen = generation_.load(std::memory_order_acquire);
         if (stop_.load(std::memory_order_acquire)) return;
-        (*job_)(index);
+        call_(job_, index);
         done_.fetch_add(1, std::memory_order_acq_rel);
     }
 }

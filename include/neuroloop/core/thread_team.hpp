@@ -3,7 +3,7 @@
 // wake-up and one barrier; nothing is spawned or allocated per step.
 #include <atomic>
 #include <cstddef>
-#include <functional>
+#include <type_traits>
 #include <thread>
 #include <vector>
 
@@ -33,19 +33,26 @@ public:
     std::size_t size() const { return n_; }
 
     /// Runs job(worker) on every worker and returns when all have finished. The job must not
-    /// throw; it may call sync() to meet the other workers mid-job.
-    void run(const std::function<void(std::size_t)>& job);
+    /// throw; it may call sync() to meet the other workers mid-job. The job is passed by
+    /// reference, not copied into a std::function, so running one allocates nothing.
+    template <class Job>
+    void run(Job&& job) {
+        run_erased(&job, [](void* j, std::size_t w) { (*static_cast<std::remove_reference_t<Job>*>(j))(w); });
+    }
 
     /// Barrier among all workers of the running job.
     void sync() { barrier_.arrive_and_wait(); }
 
 private:
+    using call_fn = void (*)(void*, std::size_t);
+    void run_erased(void* job, call_fn call);
     void worker_main(std::size_t index);
 
     const std::size_t n_;
     spin_barrier barrier_;
     std::vector<std::thread> threads_;
-    const std::function<void(std::size_t)>* job_ = nullptr;
+    void* job_ = nullptr;
+    call_fn call_ = nullptr;
     std::atomic<unsigned> generation_{0};
     std::atomic<std::size_t> done_{0};
     std::atomic<bool> stop_{false};

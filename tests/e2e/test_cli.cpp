@@ -1,0 +1,124 @@
+// End to end through the real executable and the run directory.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <sstream>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "../test_util.hpp"
+
+using namespace neuroloop::test;
+
+namespace {
+nlohmann::json summary_of(const std::string& dir) { return nlohmann::json::parse(read_file(dir + "/summary.json")); }
+}  // namespace
+
+TEST(cli, coba_one_second_is_asynchronous_irregular_and_deterministic) {
+    temp_dir d;
+    const std::string scene = source("scenes/coba.yaml");
+    for (const char* run : {"t1", "t2", "t1b"}) {
+        const std::string threads = std::string(run) == "t2" ? "2" : "1";
+        const auto r = run_neuroloop("run " + scene + " --duration-s 1 --no-video --threads " + threads + " --out " + d / run);
+        ASSERT_EQ(r.status, 0) << r.output;
+    }
+    const auto s = summary_of(d / "t1");
+    const double rate = s["metrics"]["mean_rate_hz"], cv = s["metrics"]["isi_cv"];
+    EXPECT_GE(rate, 15.0);  // Brian 2 gives 19–20 Hz on this network
+    EXPECT_LE(rate, 25.0);
+    EXPECT_GE(cv, 1.2);  // irregular firing; Brian 2 gives 1.5–1.8
+    EXPECT_EQ(s["simulated_s"], 1.0);
+    EXPECT_EQ(s["steps"], 1000);
+    for (const char* key : {"scenario", "seed", "wall_s", "real_time_factor", "steps_per_s", "component_s", "deadline_misses", "spikes", "version", "metrics"})
+        EXPECT_TRUE(s.contains(key)) << key;
+    const std::string spikes = read_file(d / "t1" + "/spikes.csv");
+    EXPECT_EQ(spikes.rfind("t_ms,population,neuron\n", 0), 0u);
+    EXPECT_EQ(spikes, read_file(d / "t2" + "/spikes.csv")) << "1 and 2 threads differ";
+    EXPECT_EQ(spikes, read_file(d / "t1b" + "/spikes.csv")) << "two runs with one seed differ";
+    EXPECT_EQ(read_file(d / "t1" + "/traces.csv").rfind("t_ms,probe,value\n", 0), 0u);
+    EXPECT_EQ(read_file(d / "t1" + "/events.csv").rfind("t_ms,source,event,detail\n", 0), 0u);
+    EXPECT_EQ(read_file(d / "t1" + "/raster.png").substr(1, 3), "PNG");
+}
+
+TEST(cli, spikes_are_sorted_by_time) {
+    temp_dir d;
+    ASSERT_EQ(run_neuroloop("run " + source("scenes/coba.yaml") + " --duration-s 0.2 --out " + d / "r").status, 0);
+    std::istringstream in(read_file(d / "r" + "/spikes.csv"));
+    std::string line;
+    std::getline(in, line);
+    double last = -1;
+    std::size_t n = 0;
+    while (std::getline(in, line)) {
+        const double t = std::stod(line.substr(0, line.find(',')));
+        ASSERT_GE(t, last) << line;
+        last = t;
+        ++n;
+    }
+    EXPECT_GT(n, 100u);
+}
+
+TEST(cli, bad_scenarios_exit_2_with_a_position) {
+    temp_dir d;
+    d.file("brain.yaml", "dt_ms: 0.1\npopulations:\n  - {name: a, size: 2, model: lif_cond}\n");
+    const std::string bad[][2] = {
+        {"brain: brain.yaml\nseeed: 3\n", "scene.yaml:2:1: unknown key 'seeed', did you mean 'seed'?"},
+        {"brain: brain.yaml\nseed: three\n", "scene.yaml:2:7: seed: got 'three'"},
+        {"brain: missing.yaml\n", "scene.yaml:1:8: brain: brain file"},
+    };
+    for (const auto& [yaml, message] : bad) {
+        const auto scene = d.file("scene.yaml", yaml);
+        for (const char* cmd : {"check ", "run "}) {
+            const auto r = run_neuroloop(cmd + scene + (std::string(cmd) == "run " ? " --out " + d / "out" : ""));
+            EXPECT_EQ(r.status, 2) << cmd << yaml;
+            EXPECT_NE(r.output.find(message), std::string::npos) << r.output;
+        }
+    }
+}
+
+TEST(cli, check_accepts_the_shipped_scenes) {
+    const auto r = run_neuroloop("check " + source("scenes/coba.yaml") + " " + source("scenes/closed_loop_demo.yaml"));
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("ok"), std::string::npos);
+}
+
+TEST(cli, interrupt_leaves_valid_flushed_outputs) {
+    temp_dir d;
+    const std::string scene = source("scenes/coba.yaml"), out = d / "r";
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+        std::freopen("/dev/null", "w", stdout);
+        std::freopen("/dev/null", "w", stderr);
+        ::execl(NEUROLOOP_BINARY, "neuroloop", "run", scene.c_str(), "--duration-s", "500", "--out", out.c_str(), nullptr);
+        std::_Exit(127);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    ASSERT_EQ(::kill(pid, SIGINT), 0);
+    int status = 0;
+    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 130);
+    const auto s = summary_of(out);
+    EXPECT_TRUE(s["interrupted"].get<bool>());
+    EXPECT_GT(s["simulated_s"].get<double>(), 0.0);
+    EXPECT_LT(s["simulated_s"].get<double>(), 500.0);
+    const std::string spikes = read_file(out + "/spikes.csv");
+    ASSERT_FALSE(spikes.empty());
+    EXPECT_EQ(spikes.back(), '\n');  // no half-written row
+    EXPECT_NE(read_file(out + "/events.csv").find("interrupted"), std::string::npos);
+    EXPECT_FALSE(std::filesystem::exists(out + "/spikes.csv.part"));
+}
+
+TEST(cli, info_and_version) {
+    auto r = run_neuroloop("--version");
+    EXPECT_EQ(r.status, 0);
+    EXPECT_NE(r.output.find("neuroloop"), std::string::npos);
+    r = run_neuroloop("info");
+    EXPECT_NE(r.output.find("lif_cond"), std::string::npos);
+    EXPECT_NE(r.output.find("poisson_rate"), std::string::npos);
+    EXPECT_EQ(run_neuroloop("frobnicate").status, 2);
+}
