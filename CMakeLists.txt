@@ -30,7 +30,7 @@ target_compile_options(neuroloop_warnings INTERFACE -Wall -Wextra -Wpedantic -Ws
 if(NEUROLOOP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
-  add_compile_definitions(NEUROLOOP_ASSERTIONS=1)
+  add_compile_definitions(NEUROLOOP_ASSERTIONS=1 NEUROLOOP_SANITIZE_BUILD=1)
 elseif(NEUROLOOP_NATIVE)
   add_compile_options(-march=native)
 endif()

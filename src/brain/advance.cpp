@@ -126,6 +126,7 @@ void check_partition(const brain_model& m, const brain_state& s, partition& part
 void advance(const brain_model& m, brain_state& s, core::thread_team& team, std::uint64_t n_steps,
              const std::function<void()>& alongside) {
     NEUROLOOP_ASSERT(s.partitions.size() == team.size());
+    NEUROLOOP_ASSERT(n_steps <= s.max_steps_per_advance);
     const std::uint64_t first = s.step;
     team.run([&](std::size_t w) {
         partition& part = s.partitions[w];

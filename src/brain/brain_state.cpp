@@ -6,7 +6,7 @@
 
 namespace neuroloop::brain {
 
-brain_state::brain_state(const brain_model& m, std::size_t n_partitions, std::size_t max_steps_per_advance) {
+brain_state::brain_state(const brain_model& m, std::size_t n_partitions, std::size_t steps_per_advance) {
     populations.resize(m.populations.size());
     for (std::size_t p = 0; p < m.populations.size(); ++p) {
         const auto& pop = m.populations[p];
@@ -38,6 +38,7 @@ brain_state::brain_state(const brain_model& m, std::size_t n_partitions, std::si
     ring_slots = static_cast<std::size_t>(m.max_delay_steps) + 1;
     ring.assign(ring_slots * m.n_inputs, 0.0);
 
+    max_steps_per_advance = std::max<std::size_t>(1, steps_per_advance);
     const std::size_t n = std::max<std::size_t>(1, n_partitions);
     partitions.resize(n);
     for (std::size_t k = 0; k < n; ++k) {

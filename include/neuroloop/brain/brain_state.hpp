@@ -44,6 +44,7 @@ struct brain_state {
     std::size_t ring_slots = 2;
     std::vector<partition> partitions;
     std::uint64_t step = 0;    ///< brain steps completed
+    std::size_t max_steps_per_advance = 1;  ///< capacity of the partition logs
 };
 
 }  // namespace neuroloop::brain
