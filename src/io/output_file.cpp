@@ -10,7 +10,12 @@ namespace neuroloop::io {
 output_file::output_file(std::string path) : path_(std::move(path)) {
     file_ = std::fopen((path_ + ".part").c_str(), "wb");
     if (!file_) throw std::runtime_error("cannot write " + path_ + ": " + std::strerror(errno));
-    std::setvbuf(file_, nullptr, _IOFBF, 1 << 20);
+    buf_.reserve(block + 4096);
+}
+
+void output_file::drain() {
+    std::fwrite(buf_.data(), 1, buf_.size(), file_);
+    buf_.clear();
 }
 
 output_file::~output_file() {
@@ -22,6 +27,7 @@ output_file::~output_file() {
 
 void output_file::close() {
     if (!file_) return;
+    drain();
     const bool ok = std::fclose(file_) == 0;
     file_ = nullptr;
     if (!ok) throw std::runtime_error("cannot write " + path_ + ": " + std::strerror(errno));

@@ -27,7 +27,7 @@ void raster::add(double t_ms, std::size_t neuron) {
     const auto col = static_cast<std::size_t>(std::clamp(t_ms / duration_ms_ * width_, 0.0, width_ - 1.0));
     // neuron 0 at the top
     const auto row = neuron * static_cast<std::size_t>(height_) / n_neurons_;
-    ++bins_[row * static_cast<std::size_t>(width_) + col];
+    ++bins_[col * static_cast<std::size_t>(height_) + row];
     ++per_column_[col];
 }
 
@@ -43,7 +43,7 @@ void raster::write_png(const std::string& path, double end_ms) const {
         const cv::Scalar c = palette[gi % std::size(palette)];
         for (int r = r0; r < r1; ++r)
             for (int col = 0; col < used_cols; ++col) {
-                const auto n = bins_[static_cast<std::size_t>(r) * width_ + col];
+                const auto n = bins_[static_cast<std::size_t>(col) * height_ + r];
                 if (!n) continue;
                 const double a = std::min(1.0, 0.35 + 0.2 * n);
                 auto& px = img.at<cv::Vec3b>(margin_top + r, margin_left + col);
@@ -61,7 +61,7 @@ void raster::write_png(const std::string& path, double end_ms) const {
         const int h = static_cast<int>(static_cast<double>(per_column_[static_cast<std::size_t>(col)]) / static_cast<double>(peak) * (strip - 5));
         cv::line(img, {margin_left + col, y0}, {margin_left + col, y0 - h}, {80, 80, 80});
     }
-    const double peak_hz = static_cast<double>(peak) / std::max<std::size_t>(n_neurons_, 1) / (col_ms * 1e-3);
+    const double peak_hz = static_cast<double>(peak) / static_cast<double>(std::max<std::size_t>(n_neurons_, 1)) / (col_ms * 1e-3);
     cv::putText(img, fmt::format("{:.0f} Hz", peak_hz), {8, y0 - strip + 12}, cv::FONT_HERSHEY_SIMPLEX, 0.45, {60, 60, 60}, 1, cv::LINE_AA);
     cv::putText(img, "rate", {8, y0 - 5}, cv::FONT_HERSHEY_SIMPLEX, 0.45, {60, 60, 60}, 1, cv::LINE_AA);
     // time axis

@@ -46,8 +46,15 @@ void recorder::spikes(const brain::brain_state& s, std::uint64_t first_step, std
         }
         last_spike_ms_[sp.neuron] = t;
         if (!pop.recorded) return;
-        // integer formatting of ticks: exact and several times faster than a float conversion
-        spikes_.print("{}.{:03},{},{}\n", t_us / core::ticks_per_ms, t_us % core::ticks_per_ms, pop.name, sp.neuron - pop.first);
+        // t_ms from integer ticks: exact, and no float formatting on the hottest output
+        spikes_.put_uint(static_cast<std::uint64_t>(t_us / core::ticks_per_ms));
+        spikes_.put('.');
+        spikes_.put_uint(static_cast<std::uint64_t>(t_us % core::ticks_per_ms), 3);
+        spikes_.put(',');
+        spikes_.put(pop.name);
+        spikes_.put(',');
+        spikes_.put_uint(sp.neuron - pop.first);
+        spikes_.end_row();
         raster_.add(t, sp.neuron);
     });
 }

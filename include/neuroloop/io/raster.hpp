@@ -25,7 +25,7 @@ private:
     double duration_ms_;
     int width_, height_;
     std::size_t n_neurons_ = 0;
-    std::vector<std::uint32_t> bins_;  ///< [row · width + column]
+    std::vector<std::uint32_t> bins_;  ///< [column · height + row]: the spikes of one step share a column, so a few cache lines
     std::vector<std::uint64_t> per_column_;
 };
 
