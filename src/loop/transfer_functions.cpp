@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "neuroloop/brain/brain.hpp"
+#include "neuroloop/core/registry.hpp"
 #include "neuroloop/core/suggest.hpp"
 #include "neuroloop/loop/transfer_function.hpp"
 
@@ -85,25 +86,20 @@ private:
 
 using factory = std::function<std::unique_ptr<transfer_function>(const tf_args&)>;
 
-const std::vector<std::pair<std::string, factory>>& registry() {
-    static const std::vector<std::pair<std::string, factory>> types{
+const core::registry<factory>& types() {
+    static const core::registry<factory> list{
         {"population_rate", [](const tf_args& a) { return std::make_unique<population_rate>(a); }},
         {"poisson_rate", [](const tf_args& a) { return std::make_unique<poisson_rate>(a); }},
     };
-    return types;
+    return list;
 }
 
 }  // namespace
 
-std::vector<std::string> transfer_function_types() {
-    std::vector<std::string> names;
-    for (const auto& [name, f] : registry()) names.push_back(name);
-    return names;
-}
+std::vector<std::string> transfer_function_types() { return types().names(); }
 
 std::unique_ptr<transfer_function> make_transfer_function(const tf_args& a) {
-    for (const auto& [name, f] : registry())
-        if (name == a.spec.type) return f(a);
+    if (const auto* make = types().find(a.spec.type)) return (*make)(a);
     throw core::input_error(a.spec.type_loc,
                             fmt::format("unknown transfer function type '{}'{}", a.spec.type, core::did_you_mean(a.spec.type, transfer_function_types())),
                             core::one_of(transfer_function_types()));

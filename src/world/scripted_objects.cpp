@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "neuroloop/core/registry.hpp"
 #include "neuroloop/core/suggest.hpp"
 #include "neuroloop/world/world.hpp"
 
@@ -56,27 +57,21 @@ private:
 
 using factory = std::function<std::unique_ptr<scripted_object>(const object_spec&, core::signal_bus&)>;
 
-const std::vector<std::pair<std::string, factory>>& registry() {
-    static const std::vector<std::pair<std::string, factory>> kinds{
+const core::registry<factory>& kinds() {
+    static const core::registry<factory> list{
         {"oscillator", [](const object_spec& s, core::signal_bus& b) { return std::make_unique<oscillator>(s, b); }},
         {"blinker", [](const object_spec& s, core::signal_bus& b) { return std::make_unique<blinker>(s, b); }},
     };
-    return kinds;
+    return list;
 }
 
 }  // namespace
 
-std::vector<std::string> object_kinds() {
-    std::vector<std::string> names;
-    for (const auto& [name, f] : registry()) names.push_back(name);
-    return names;
-}
+std::vector<std::string> object_kinds() { return kinds().names(); }
 
 world::world(const world_spec& spec, core::signal_bus& bus) {
     for (const auto& o : spec.objects) {
-        const factory* make = nullptr;
-        for (const auto& [name, f] : registry())
-            if (name == o.kind) make = &f;
+        const factory* make = kinds().find(o.kind);
         if (!make)
             throw core::input_error(o.kind_loc, fmt::format("unknown object kind '{}'{}", o.kind, core::did_you_mean(o.kind, object_kinds())),
                                     core::one_of(object_kinds()));
