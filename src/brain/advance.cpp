@@ -10,6 +10,7 @@
 // A buffer of parity p is rewritten two steps later, after everyone has passed the barrier of the
 // step in between, i.e. after everyone has finished reading it.
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -90,34 +91,45 @@ void deliver(const brain_model& m, brain_state& s, partition& part, std::uint64_
     for (const auto& src : s.partitions) {
         for (std::size_t k = 0; k < src.n_fired[parity]; ++k) {
             const std::uint32_t pre = src.fired[parity][k];
-            const std::uint32_t* t0 = syn.target.data() + syn.row[pre];
-            const std::uint32_t* t1 = syn.target.data() + syn.row[pre + 1];
-            const std::uint32_t* a = std::lower_bound(t0, t1, in_lo);
-            const std::uint32_t* b = std::lower_bound(a, t1, in_hi);
-            const std::size_t j0 = static_cast<std::size_t>(a - syn.target.data());
-            const std::size_t j1 = static_cast<std::size_t>(b - syn.target.data());
-            for (std::size_t j = j0; j < j1; ++j) {
+            for (std::uint64_t seg = syn.row[pre]; seg < syn.row[pre + 1]; ++seg) {
+                const std::uint32_t* t0 = syn.target.data() + syn.segment[seg];
+                const std::uint32_t* t1 = syn.target.data() + syn.segment[seg + 1];
+                const std::uint32_t* a = std::lower_bound(t0, t1, in_lo);
+                const std::uint32_t* b = std::lower_bound(a, t1, in_hi);
                 // delays are below `slots`, so one conditional subtraction replaces a division
-                std::size_t sl = now + syn.delay_steps[j];
+                std::size_t sl = now + syn.segment_delay[seg];
                 sl -= sl >= slots ? slots : 0;
-                ring[sl * n_inputs + syn.target[j]] += syn.weight_nS[j];
+                double* slot = ring + sl * n_inputs;
+                const float* w = syn.weight_nS.data() + (a - syn.target.data());
+                for (const std::uint32_t* t = a; t != b; ++t, ++w) slot[*t] += *w;
+                events += static_cast<std::uint64_t>(b - a);
             }
-            events += static_cast<std::uint64_t>(b - a);
         }
     }
     part.events += events;
+}
+
+// true when no value is inf or NaN (exponent bits all ones): an integer OR-reduction that
+// vectorises, so the per-step check costs a fraction of the neuron update
+bool all_finite(const double* x, std::size_t n) {
+    std::uint64_t bad = 0;
+    for (std::size_t i = 0; i < n; ++i) bad |= (std::bit_cast<std::uint64_t>(x[i]) & 0x7ff0000000000000ULL) == 0x7ff0000000000000ULL;
+    return bad == 0;
 }
 
 void check_partition(const brain_model& m, const brain_state& s, partition& part) {
     for (std::size_t p = 0; p < m.populations.size() && part.bad_neuron < 0; ++p) {
         const auto& pop = m.populations[p];
         const std::size_t lo = std::max(part.begin, pop.first), hi = std::min(part.end, pop.first + pop.size);
-        for (const auto& col : s.populations[p].vars)
+        if (lo >= hi) continue;
+        for (const auto& col : s.populations[p].vars) {
+            if (all_finite(col.data() + (lo - pop.first), hi - lo)) continue;
             for (std::size_t g = lo; g < hi; ++g)
                 if (!std::isfinite(col[g - pop.first])) {
                     part.bad_neuron = static_cast<std::int64_t>(g);
                     return;
                 }
+        }
     }
 }
 

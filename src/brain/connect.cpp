@@ -72,23 +72,27 @@ void connect(const brain_spec& spec, brain_model& m) {
                            static_cast<std::uint32_t>(post.input_base + j * nr + r), static_cast<float>(w), d});
         });
     }
-    // CSR by presynaptic neuron, targets ascending: delivery then touches memory in order and
-    // the summation order per target is fixed, whatever the thread count
+    // CSR by presynaptic neuron, then delay, targets ascending: delivery touches memory in order,
+    // and the summation order per target is fixed whatever the thread count
     std::stable_sort(all.begin(), all.end(), [](const draft_synapse& a, const draft_synapse& b) {
-        return a.pre != b.pre ? a.pre < b.pre : a.target < b.target;
+        if (a.pre != b.pre) return a.pre < b.pre;
+        return a.delay != b.delay ? a.delay < b.delay : a.target < b.target;
     });
     auto& s = m.synapses;
     s.row.assign(m.n_neurons + 1, 0);
-    for (const auto& d : all) ++s.row[d.pre + 1];
-    std::partial_sum(s.row.begin(), s.row.end(), s.row.begin());
     s.target.resize(all.size());
     s.weight_nS.resize(all.size());
-    s.delay_steps.resize(all.size());
     for (std::size_t k = 0; k < all.size(); ++k) {
         s.target[k] = all[k].target;
         s.weight_nS[k] = all[k].weight;
-        s.delay_steps[k] = all[k].delay;
+        if (k == 0 || all[k].pre != all[k - 1].pre || all[k].delay != all[k - 1].delay) {
+            s.segment.push_back(k);
+            s.segment_delay.push_back(all[k].delay);
+            ++s.row[all[k].pre + 1];
+        }
     }
+    s.segment.push_back(all.size());
+    std::partial_sum(s.row.begin(), s.row.end(), s.row.begin());
     m.max_delay_steps = max_delay;
 }
 

@@ -28,13 +28,21 @@ TEST(connect, fixed_probability_draws_binomial_counts) {
     for (std::size_t k = 0; k < m.synapses.size(); ++k) {
         ASSERT_GE(m.synapses.weight_nS[k], 1.0f);
         ASSERT_LT(m.synapses.weight_nS[k], 3.0f);
-        ASSERT_GE(m.synapses.delay_steps[k], 1);
-        ASSERT_LE(m.synapses.delay_steps[k], 20);
+    }
+    for (const auto d : m.synapses.segment_delay) {
+        ASSERT_GE(d, 1);
+        ASSERT_LE(d, 20);
     }
     EXPECT_EQ(m.max_delay_steps, 20);
-    // rows are sorted by target, which the partitioned delivery relies on
+    // each row's segments have distinct delays and cover the row; targets ascend within a segment,
+    // which the partitioned delivery relies on
+    const auto& s = m.synapses;
+    EXPECT_EQ(s.segment.back(), s.size());
     for (std::size_t i = 0; i < 400; ++i)
-        for (auto k = m.synapses.row[i] + 1; k < m.synapses.row[i + 1]; ++k) ASSERT_LT(m.synapses.target[k - 1], m.synapses.target[k]);
+        for (auto seg = s.row[i]; seg < s.row[i + 1]; ++seg) {
+            if (seg > s.row[i]) ASSERT_LT(s.segment_delay[seg - 1], s.segment_delay[seg]);
+            for (auto k = s.segment[seg] + 1; k < s.segment[seg + 1]; ++k) ASSERT_LT(s.target[k - 1], s.target[k]);
+        }
 }
 
 TEST(connect, all_to_all_without_self_and_one_to_one) {

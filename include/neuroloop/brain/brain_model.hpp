@@ -25,13 +25,15 @@ struct population {
     bool recorded = true;        ///< its spikes go to spikes.csv
 };
 
-/// All synapses, grouped by global presynaptic neuron (CSR), targets ascending within a row.
+/// All synapses, grouped by global presynaptic neuron (CSR) and, within a row, into segments of
+/// one delay, targets ascending within a segment: delivery then reads no per-synapse delay.
 /// A target is an index into the synaptic input space: input_base + local · n_receptors + r.
 struct synapse_table {
-    std::vector<std::uint64_t> row;     ///< size n_neurons + 1
+    std::vector<std::uint64_t> row;            ///< size n_neurons + 1, into the segments
+    std::vector<std::uint64_t> segment;        ///< size n_segments + 1, into target and weight
+    std::vector<std::uint16_t> segment_delay;  ///< [steps], size n_segments
     std::vector<std::uint32_t> target;
     std::vector<float> weight_nS;
-    std::vector<std::uint16_t> delay_steps;
     std::size_t size() const { return target.size(); }
 };
 

@@ -17,7 +17,7 @@ public:
     output_file(const output_file&) = delete;
     output_file& operator=(const output_file&) = delete;
 
-    /// Appends formatted text to an in-memory block that is written out every 256 KiB: no
+    /// Appends formatted text to an in-memory block that is written out every 64 KiB: no
     /// allocation and no stdio lock per row.
     template <class... Args>
     void print(fmt::format_string<Args...> f, Args&&... args) {
@@ -53,7 +53,7 @@ public:
     const std::string& path() const { return path_; }
 
 private:
-    static constexpr std::size_t block = 256 * 1024;
+    static constexpr std::size_t block = 64 * 1024;  // small enough not to evict the brain's state from L2
     void drain();
     std::string path_;
     std::FILE* file_ = nullptr;
