@@ -3,11 +3,22 @@
 namespace neuroloop::core {
 
 namespace {
+// a spin-wait hint: a waiting thread yields the core's execution units to a sibling hardware
+// thread instead of competing with it (measured: without it, two workers on this machine run
+// slower than one)
+inline void cpu_relax() {
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();
+#endif
+}
+
 // spin briefly, then give the core away: cheap when threads <= cores, still correct otherwise
 template <class Done>
 void wait_until(Done done) {
-    for (int spins = 0; !done(); ++spins)
+    for (int spins = 0; !done(); ++spins) {
+        cpu_relax();
         if (spins > 2000) std::this_thread::yield();
+    }
 }
 }  // namespace
 
