@@ -2,6 +2,8 @@
 // outside the timed region, time the advance.
 #include <benchmark/benchmark.h>
 
+#include <map>
+
 #include "neuroloop/brain/brain.hpp"
 #include "neuroloop/scenario/scenario.hpp"
 
@@ -9,15 +11,23 @@ namespace {
 
 using namespace neuroloop;
 
-const brain::brain_model& coba() {
-    static const brain::brain_model m = brain::build_brain(scenario::read_brain_file(NEUROLOOP_SOURCE_DIR "/brains/coba.yaml"), 1);
-    return m;
+// COBA, optionally scaled up `scale` times at a constant in-degree (p / scale), so the
+// working set outgrows the caches the two workers share
+const brain::brain_model& coba(int scale) {
+    static std::map<int, brain::brain_model> built;
+    if (!built.count(scale)) {
+        auto spec = scenario::read_brain_file(NEUROLOOP_SOURCE_DIR "/brains/coba.yaml");
+        for (auto& p : spec.populations) p.size *= static_cast<std::size_t>(scale);
+        for (auto& p : spec.projections) p.probability /= scale;
+        built.emplace(scale, brain::build_brain(spec, 1));
+    }
+    return built.at(scale);
 }
 
-// 100 ms of COBA (1000 brain steps) per iteration
+// 100 ms of COBA (1000 brain steps) per iteration; args: threads, scale
 void coba_advance(benchmark::State& st) {
     const auto threads = static_cast<std::size_t>(st.range(0));
-    const auto& m = coba();
+    const auto& m = coba(static_cast<int>(st.range(1)));
     core::thread_team team(threads);
     brain::brain_state warm(m, threads, 1000);
     brain::advance(m, warm, team, 2000);  // settle into the asynchronous-irregular regime
@@ -31,7 +41,7 @@ void coba_advance(benchmark::State& st) {
     st.counters["neuron_updates/s"] = benchmark::Counter(static_cast<double>(m.n_neurons) * 1000 * static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
     st.counters["sim_s/s"] = benchmark::Counter(0.1 * static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(coba_advance)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(coba_advance)->Args({1, 1})->Args({2, 1})->Args({1, 10})->Args({2, 10})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void thread_team_barrier(benchmark::State& st) {
     core::thread_team team(static_cast<std::size_t>(st.range(0)));
