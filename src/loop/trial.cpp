@@ -16,13 +16,12 @@
 
 #include <fmt/chrono.h>
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include "neuroloop/brain/brain.hpp"
 #include "neuroloop/core/thread_team.hpp"
-#include "neuroloop/io/output_file.hpp"
 #include "progress.hpp"
 #include "recorder.hpp"
+#include "summary.hpp"
 
 namespace neuroloop::loop {
 
@@ -104,19 +103,22 @@ run_result trial::impl::run() {
     recorder rec(result.out_dir, brain, bus, duration_ms);
     progress_line progress(opt.progress);
     const core::tick trace_period = std::max(step, (brain.trace_interval + step - 1) / step * step);
-    std::vector<std::uint64_t> counts(brain.populations.size(), 0);
 
     rec.event(0, "loop", "start", fmt::format("seed={} threads={} steps={}", seed, team.size(), n_steps));
     rec.traces(0, state, bus);
-    double t_advance = 0, t_world = 0, t_record = 0, t_transfer = 0;
-    std::uint64_t misses = 0, done_steps = 0;
+    run_profile prof;
+    prof.seed = seed;
+    prof.threads = team.size();
+    prof.brain_steps_per_step = brain_steps_per_step;
+    prof.realtime = opt.realtime;
+    std::uint64_t done_steps = 0;
     const std::function<void()> world_step = [&] {
         const auto t0 = clock_type::now();
         world.advance(static_cast<core::tick>(done_steps + 1) * step, bus);
-        t_world += seconds_since(t0);
+        prof.world_s += seconds_since(t0);
     };
     const std::function<void()> no_world;
-    const double setup_s = seconds_since(t_setup);
+    const double setup_s = prof.setup_s = seconds_since(t_setup);
     const auto t_run = clock_type::now();
     std::string failure;
     for (; done_steps < n_steps; ++done_steps) {
@@ -126,7 +128,7 @@ run_result trial::impl::run() {
         const std::uint64_t first = state.step;
         brain::advance(brain, state, team, brain_steps_per_step, world.empty() ? no_world : world_step);
         auto t1 = clock_type::now();
-        t_advance += std::chrono::duration<double>(t1 - t0).count();
+        prof.advance_s += std::chrono::duration<double>(t1 - t0).count();
         try {
             brain::check_finite(brain, state);
         } catch (const core::numerical_error& e) {
@@ -136,20 +138,20 @@ run_result trial::impl::run() {
         }
         rec.spikes(state, first, brain_steps_per_step);
         auto t2 = clock_type::now();
-        t_record += std::chrono::duration<double>(t2 - t1).count();
+        prof.record_s += std::chrono::duration<double>(t2 - t1).count();
         bus.publish();
         tf_context ctx{brain, state, bus, t_end, rec.counts()};
         for (auto& tf : tfs)
             if (t_end % tf.period == 0) tf.fn->run(ctx);
         bus.publish();
         auto t3 = clock_type::now();
-        t_transfer += std::chrono::duration<double>(t3 - t2).count();
+        prof.transfer_s += std::chrono::duration<double>(t3 - t2).count();
         if (t_end % trace_period == 0) rec.traces(core::to_ms(t_end), state, bus);
-        t_record += seconds_since(t3);
+        prof.record_s += seconds_since(t3);
         if (opt.realtime) {
             const auto deadline = t_run + std::chrono::microseconds(t_end);
             if (clock_type::now() > deadline + std::chrono::microseconds(step)) {
-                if (++misses <= 10) rec.event(core::to_ms(t_end), "loop", "deadline_miss", "behind the wall clock by more than one step");
+                if (++prof.deadline_misses <= 10) rec.event(core::to_ms(t_end), "loop", "deadline_miss", "behind the wall clock by more than one step");
             } else {
                 std::this_thread::sleep_until(deadline);
             }
@@ -162,55 +164,18 @@ run_result trial::impl::run() {
     const bool interrupted = done_steps < n_steps && failure.empty();
     if (interrupted) rec.event(sim_ms, "loop", "interrupted", "stopped by signal; outputs flushed");
     if (!failure.empty()) rec.event(sim_ms, "loop", "numerical_failure", failure);
-    if (misses > 10) rec.event(sim_ms, "loop", "deadline_misses", fmt::format("{} in all", misses));
+    if (prof.deadline_misses > 10) rec.event(sim_ms, "loop", "deadline_misses", fmt::format("{} in all", prof.deadline_misses));
     rec.event(sim_ms, "loop", "end", fmt::format("{} steps", done_steps));
     rec.finish(sim_ms);
 
-    // summary.json: the run-directory contract
-    nlohmann::json j;
-    std::uint64_t events = 0, spikes_all = 0, membrane_neurons = 0, membrane_spikes = 0;
-    for (const auto& p : state.partitions) events += p.events;
-    nlohmann::json spikes = nlohmann::json::object(), rates = nlohmann::json::object();
-    const double sim_s = sim_ms / 1000;
-    for (std::size_t p = 0; p < brain.populations.size(); ++p) {
-        const auto& pop = brain.populations[p];
-        const std::uint64_t n = rec.counts()[p];
-        spikes[pop.name] = n;
-        rates[pop.name] = sim_s > 0 ? static_cast<double>(n) / static_cast<double>(pop.size) / sim_s : 0.0;
-        spikes_all += n;
-        if (!pop.model->is_source()) membrane_neurons += pop.size, membrane_spikes += n;
-    }
-    j["scenario"] = spec.file;
-    j["name"] = spec.name;
-    j["seed"] = seed;
-    j["threads"] = team.size();
-    j["version"] = NEUROLOOP_VERSION;
-    j["simulated_s"] = sim_s;
-    j["setup_wall_s"] = setup_s;
-    j["run_wall_s"] = run_s;
-    j["wall_s"] = setup_s + run_s;
-    j["real_time_factor"] = run_s > 0 ? sim_s / run_s : 0.0;
-    j["steps"] = done_steps;
-    j["step_ms"] = core::to_ms(step);
-    j["steps_per_s"] = run_s > 0 ? static_cast<double>(done_steps) / run_s : 0.0;
-    j["brain_dt_ms"] = brain.dt_ms;
-    j["neuron_updates"] = static_cast<std::uint64_t>(brain.n_neurons) * done_steps * brain_steps_per_step;
-    j["synapses"] = brain.synapses.size();
-    j["synaptic_events"] = events;
-    j["component_s"] = {{"brain_and_world", t_advance}, {"world", t_world}, {"record", t_record}, {"transfer", t_transfer}};
-    j["deadline_misses"] = misses;
-    j["realtime"] = opt.realtime;
-    j["spikes"] = spikes;
-    j["rates_hz"] = rates;
-    j["interrupted"] = interrupted;
-    j["failure"] = failure;
-    j["metrics"] = {{"mean_rate_hz", membrane_neurons && sim_s > 0 ? static_cast<double>(membrane_spikes) / static_cast<double>(membrane_neurons) / sim_s : 0.0},
-                    {"isi_cv", rec.isi_cv()},
-                    {"total_spikes", spikes_all}};
-    io::write_file(result.out_dir + "/summary.json", j.dump(2) + "\n");
+    prof.run_s = run_s;
+    prof.steps = done_steps;
+    prof.interrupted = interrupted;
+    prof.failure = failure;
+    write_summary(result.out_dir + "/summary.json", spec, brain, state, rec, prof);
 
     result.wall_s = setup_s + run_s;
-    result.simulated_s = sim_s;
+    result.simulated_s = sim_ms / 1000;
     result.exit_code = !failure.empty() ? core::exit_numerical : interrupted ? core::exit_interrupted : core::exit_ok;
     return result;
 }

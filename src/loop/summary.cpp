@@ -1,0 +1,57 @@
+#include "summary.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include "neuroloop/io/output_file.hpp"
+
+namespace neuroloop::loop {
+
+void write_summary(const std::string& path, const scenario::scenario_spec& spec, const brain::brain_model& brain,
+                   const brain::brain_state& state, const recorder& rec, const run_profile& p) {
+    const double sim_s = static_cast<double>(p.steps) * core::to_s(spec.step);
+    const auto per_s = [&](double x) { return p.run_s > 0 ? x / p.run_s : 0.0; };
+    std::uint64_t events = 0, spikes_all = 0, membrane_neurons = 0, membrane_spikes = 0;
+    for (const auto& part : state.partitions) events += part.events;
+    nlohmann::json spikes = nlohmann::json::object(), rates = nlohmann::json::object();
+    for (std::size_t i = 0; i < brain.populations.size(); ++i) {
+        const auto& pop = brain.populations[i];
+        const std::uint64_t n = rec.counts()[i];
+        spikes[pop.name] = n;
+        rates[pop.name] = sim_s > 0 ? static_cast<double>(n) / static_cast<double>(pop.size) / sim_s : 0.0;
+        spikes_all += n;
+        if (!pop.model->is_source()) membrane_neurons += pop.size, membrane_spikes += n;
+    }
+    const double mean_rate = membrane_neurons && sim_s > 0
+                                 ? static_cast<double>(membrane_spikes) / static_cast<double>(membrane_neurons) / sim_s
+                                 : 0.0;
+    const nlohmann::json j = {
+        {"scenario", spec.file},
+        {"name", spec.name},
+        {"seed", p.seed},
+        {"threads", p.threads},
+        {"version", NEUROLOOP_VERSION},
+        {"simulated_s", sim_s},
+        {"setup_wall_s", p.setup_s},
+        {"run_wall_s", p.run_s},
+        {"wall_s", p.setup_s + p.run_s},
+        {"real_time_factor", per_s(sim_s)},
+        {"steps", p.steps},
+        {"step_ms", core::to_ms(spec.step)},
+        {"steps_per_s", per_s(static_cast<double>(p.steps))},
+        {"brain_dt_ms", brain.dt_ms},
+        {"neuron_updates", static_cast<std::uint64_t>(brain.n_neurons) * p.steps * p.brain_steps_per_step},
+        {"synapses", brain.synapses.size()},
+        {"synaptic_events", events},
+        {"component_s", {{"brain_and_world", p.advance_s}, {"world", p.world_s}, {"record", p.record_s}, {"transfer", p.transfer_s}}},
+        {"deadline_misses", p.deadline_misses},
+        {"realtime", p.realtime},
+        {"spikes", spikes},
+        {"rates_hz", rates},
+        {"interrupted", p.interrupted},
+        {"failure", p.failure},
+        {"metrics", {{"mean_rate_hz", mean_rate}, {"isi_cv", rec.isi_cv()}, {"total_spikes", spikes_all}}},
+    };
+    io::write_file(path, j.dump(2) + "\n");
+}
+
+}  // namespace neuroloop::loop

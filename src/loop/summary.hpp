@@ -1,0 +1,25 @@
+#pragma once
+// summary.json of the run-directory contract.
+#include <cstdint>
+#include <string>
+
+#include "neuroloop/brain/brain_state.hpp"
+#include "neuroloop/scenario/scenario.hpp"
+#include "recorder.hpp"
+
+namespace neuroloop::loop {
+
+/// What the trial measured about itself.
+struct run_profile {
+    std::uint64_t seed = 0, steps = 0, brain_steps_per_step = 1, deadline_misses = 0;
+    std::size_t threads = 1;
+    double setup_s = 0, run_s = 0;                                  ///< wall time
+    double advance_s = 0, world_s = 0, record_s = 0, transfer_s = 0;  ///< per stage
+    bool realtime = false, interrupted = false;
+    std::string failure;
+};
+
+void write_summary(const std::string& path, const scenario::scenario_spec& spec, const brain::brain_model& brain,
+                   const brain::brain_state& state, const recorder& rec, const run_profile& p);
+
+}  // namespace neuroloop::loop
