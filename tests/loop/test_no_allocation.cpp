@@ -7,9 +7,9 @@
 #include <cstdlib>
 #include <new>
 
-#include "brain_fixture.hpp"
+#include "../brain/brain_fixture.hpp"
 #include "neuroloop/loop/trial.hpp"
-#include "test_network.hpp"
+#include "../brain/test_network.hpp"
 
 using neuroloop::test::brain_run;
 
