@@ -24,13 +24,6 @@ namespace {
 
 constexpr std::size_t max_state_columns = 16;
 
-// index of (neuron, receptor 0) in the synaptic input space; n_neurons maps to its end
-std::size_t input_of(const brain_model& m, std::size_t global_neuron) {
-    if (global_neuron >= m.n_neurons) return m.n_inputs;
-    const auto& pop = m.populations[m.population_of(global_neuron)];
-    return pop.input_base + (global_neuron - pop.first) * pop.receptors.size();
-}
-
 void apply_stimuli(const brain_model& m, brain_state& s, const partition& part, std::uint64_t step) {
     for (std::size_t p = 0; p < m.populations.size(); ++p) {
         const auto& pop = m.populations[p];
@@ -81,8 +74,8 @@ void advance_neurons(const brain_model& m, brain_state& s, partition& part, std:
 void deliver(const brain_model& m, brain_state& s, partition& part, std::uint64_t step) {
     const int parity = static_cast<int>(step & 1);
     const auto& syn = m.synapses;
-    const std::uint32_t in_lo = static_cast<std::uint32_t>(input_of(m, part.begin));
-    const std::uint32_t in_hi = static_cast<std::uint32_t>(input_of(m, part.end));
+    const std::size_t n_split = s.partitions.size() + 1, own = static_cast<std::size_t>(&part - s.partitions.data());
+    const std::uint64_t* split = s.split.data();
     const std::size_t slots = s.ring_slots;
     double* ring = s.ring.data();
     const std::size_t n_inputs = m.n_inputs;
@@ -92,10 +85,8 @@ void deliver(const brain_model& m, brain_state& s, partition& part, std::uint64_
         for (std::size_t k = 0; k < src.n_fired[parity]; ++k) {
             const std::uint32_t pre = src.fired[parity][k];
             for (std::uint64_t seg = syn.row[pre]; seg < syn.row[pre + 1]; ++seg) {
-                const std::uint32_t* t0 = syn.target.data() + syn.segment[seg];
-                const std::uint32_t* t1 = syn.target.data() + syn.segment[seg + 1];
-                const std::uint32_t* a = std::lower_bound(t0, t1, in_lo);
-                const std::uint32_t* b = std::lower_bound(a, t1, in_hi);
+                const std::uint32_t* a = syn.target.data() + split[seg * n_split + own];
+                const std::uint32_t* b = syn.target.data() + split[seg * n_split + own + 1];
                 // delays are below `slots`, so one conditional subtraction replaces a division
                 std::size_t sl = now + syn.segment_delay[seg];
                 sl -= sl >= slots ? slots : 0;

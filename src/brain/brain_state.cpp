@@ -51,6 +51,17 @@ brain_state::brain_state(const brain_model& m, std::size_t n_partitions, std::si
         part.scratch.assign(size, 0);
         part.log.resize(size * max_steps_per_advance);
     }
+    const auto& syn = m.synapses;
+    const std::size_t n_segments = syn.segment_delay.size();
+    split.resize(n_segments * (n + 1));
+    for (std::size_t seg = 0; seg < n_segments; ++seg) {
+        const std::uint32_t* t0 = syn.target.data() + syn.segment[seg];
+        const std::uint32_t* t1 = syn.target.data() + syn.segment[seg + 1];
+        for (std::size_t k = 0; k <= n; ++k) {
+            const auto in = static_cast<std::uint32_t>(m.input_of(k < n ? partitions[k].begin : m.n_neurons));
+            split[seg * (n + 1) + k] = static_cast<std::uint64_t>(std::lower_bound(t0, t1, in) - syn.target.data());
+        }
+    }
 }
 
 }  // namespace neuroloop::brain

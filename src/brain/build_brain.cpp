@@ -24,6 +24,12 @@ std::size_t brain_model::population_of(std::size_t g) const {
     return p;
 }
 
+std::size_t brain_model::input_of(std::size_t g) const {
+    if (g >= n_neurons) return n_inputs;
+    const auto& pop = populations[population_of(g)];
+    return pop.input_base + (g - pop.first) * pop.receptors.size();
+}
+
 namespace {
 
 std::vector<std::string> population_names(const brain_model& m) {

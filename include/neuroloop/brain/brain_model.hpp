@@ -71,6 +71,8 @@ struct brain_model {
     int find_population(const std::string& name) const;
     /// The population holding global neuron `g`.
     std::size_t population_of(std::size_t g) const;
+    /// Index of (neuron g, receptor 0) in the synaptic input space; n_neurons maps to its end.
+    std::size_t input_of(std::size_t g) const;
 };
 
 /// Validates the spec against the neuron models and draws connectivity from `seed`.

@@ -43,6 +43,9 @@ struct brain_state {
     std::vector<double> ring;  ///< synaptic input [slot · n_inputs + input], slot = step mod (max delay + 1)
     std::size_t ring_slots = 2;
     std::vector<partition> partitions;
+    /// [segment · (partitions + 1) + k]: first synapse of the segment whose target lies in
+    /// partition k or later, so a worker finds its share of a spike's synapses without searching
+    std::vector<std::uint64_t> split;
     std::uint64_t step = 0;    ///< brain steps completed
     std::size_t max_steps_per_advance = 1;  ///< capacity of the partition logs
 };
