@@ -28,7 +28,7 @@ int run_command(const run_args& a, const std::atomic<bool>& interrupt) {
         loop::trial t(spec, o);
         const auto r = t.run();
         if (r.exit_code == core::exit_numerical)
-            fmt::print(stderr, "neuroloop: numerical failure, see {}/events.csv\n", r.out_dir);
+            fmt::print(stderr, "neuroloop: {}; outputs up to it in {}\n", r.failure, r.out_dir);
         else if (r.exit_code == core::exit_interrupted)
             fmt::print(stderr, "neuroloop: interrupted at {:.3f} s; outputs in {}\n", r.simulated_s, r.out_dir);
         else

@@ -176,6 +176,7 @@ run_result trial::impl::run() {
 
     result.wall_s = setup_s + run_s;
     result.simulated_s = sim_ms / 1000;
+    result.failure = failure;
     result.exit_code = !failure.empty() ? core::exit_numerical : interrupted ? core::exit_interrupted : core::exit_ok;
     return result;
 }

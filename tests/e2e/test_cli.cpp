@@ -122,3 +122,26 @@ TEST(cli, info_and_version) {
     EXPECT_NE(r.output.find("poisson_rate"), std::string::npos);
     EXPECT_EQ(run_neuroloop("frobnicate").status, 2);
 }
+
+TEST(cli, numerical_blow_up_exits_3_naming_the_neuron_and_time) {
+    temp_dir d;
+    // a negative conductance larger than the leak makes v run away exponentially
+    d.file("brain.yaml", R"(dt_ms: 0.1
+populations:
+  - name: n
+    size: 3
+    model: lif_cond
+    integrator: euler
+    receptors: [{name: e, tau_ms: 1000, e_rev_mV: 0}]
+    init: {g_e: -1000}
+)");
+    const auto scene = d.file("scene.yaml", "brain: brain.yaml\nduration_s: 2\n");
+    const auto r = run_neuroloop("run " + scene + " --out " + d / "r");
+    EXPECT_EQ(r.status, 3) << r.output;
+    EXPECT_NE(r.output.find("numerical failure in neuron n[0] at t = "), std::string::npos) << r.output;
+    const std::string events = read_file(d / "r" + "/events.csv");
+    EXPECT_NE(events.find("numerical_failure,numerical failure in neuron n[0] at t = "), std::string::npos) << events;
+    const auto s = summary_of(d / "r");
+    EXPECT_LT(s["simulated_s"].get<double>(), 2.0);  // it stopped where it failed
+    EXPECT_NE(s["failure"].get<std::string>().find("n[0]"), std::string::npos);
+}

@@ -26,6 +26,7 @@ struct run_result {
     int exit_code = 0;
     std::string out_dir;
     double wall_s = 0, simulated_s = 0;
+    std::string failure;  ///< the numerical failure that ended the run, if any
 };
 
 class trial {
