@@ -145,3 +145,15 @@ populations:
     EXPECT_LT(s["simulated_s"].get<double>(), 2.0);  // it stopped where it failed
     EXPECT_NE(s["failure"].get<std::string>().find("n[0]"), std::string::npos);
 }
+
+TEST(cli, realtime_paces_to_the_wall_clock) {
+    temp_dir d;
+    const auto r = run_neuroloop("run " + source("scenes/closed_loop_demo.yaml") + " --realtime --duration-s 0.5 --out " + d / "r");
+    ASSERT_EQ(r.status, 0) << r.output;
+    const auto s = summary_of(d / "r");
+    EXPECT_TRUE(s["realtime"].get<bool>());
+    // as fast as possible this scene runs over 10x real time; paced, it takes the simulated time
+    EXPECT_GE(s["run_wall_s"].get<double>(), 0.5 - 0.002);
+    EXPECT_NEAR(s["real_time_factor"].get<double>(), 1.0, 0.1);
+    EXPECT_LE(s["deadline_misses"].get<int>(), 50);  // a loaded CI machine may miss a few
+}
