@@ -6,35 +6,40 @@
 
 namespace neuroloop::brain {
 
-brain_state::brain_state(const brain_model& m, std::size_t n_partitions, std::size_t steps_per_advance) {
-    populations.resize(m.populations.size());
-    for (std::size_t p = 0; p < m.populations.size(); ++p) {
-        const auto& pop = m.populations[p];
-        auto& ps = populations[p];
-        const auto& names = pop.model->state_names();
-        const auto defaults = pop.model->default_state();
-        const std::size_t nr = pop.receptors.size();
-        ps.vars.resize(names.size());
-        for (std::size_t v = 0; v < names.size(); ++v) ps.vars[v].assign(pop.size, defaults[v]);
-        ps.g.assign(pop.size * nr, 0.0);
-        ps.i_ext.assign(pop.size, 0.0);
-        ps.refractory.assign(pop.size, 0);
-        // one stream per (population, variable), drawn neuron by neuron
-        for (const auto& [var, dist] : pop.init) {
+namespace {
+
+population_state initial_state(const brain_model& m, const population& pop) {
+    population_state ps;
+    const auto& names = pop.model->state_names();
+    const auto defaults = pop.model->default_state();
+    const std::size_t nr = pop.receptors.size();
+    ps.vars.resize(names.size());
+    for (std::size_t v = 0; v < names.size(); ++v) ps.vars[v].assign(pop.size, defaults[v]);
+    ps.g.assign(pop.size * nr, 0.0);
+    ps.i_ext.assign(pop.size, 0.0);
+    ps.refractory.assign(pop.size, 0);
+    // one stream per (population, variable), drawn neuron by neuron
+    for (const auto& [var, dist] : pop.init) {
+        const auto it = std::find(names.begin(), names.end(), var);
+        if (it != names.end()) {
             core::rng_stream rng(m.seed, "init." + pop.name + "." + var);
-            const auto it = std::find(names.begin(), names.end(), var);
-            if (it != names.end()) {
-                for (auto& x : ps.vars[static_cast<std::size_t>(it - names.begin())]) x = draw(dist, rng);
-                continue;
-            }
-            // g_<receptor> or g (every receptor)
-            for (std::size_t r = 0; r < nr; ++r) {
-                if (var != "g" && var != "g_" + pop.receptors.names[r]) continue;
-                core::rng_stream rr(m.seed, "init." + pop.name + ".g_" + pop.receptors.names[r]);
-                for (std::size_t i = 0; i < pop.size; ++i) ps.g[i * nr + r] = draw(dist, rr);  // negative draws kept, as in the published benchmark
-            }
+            for (auto& x : ps.vars[static_cast<std::size_t>(it - names.begin())]) x = draw(dist, rng);
+            continue;
+        }
+        // g_<receptor>, or g for every receptor; negative draws kept, as in the published benchmark
+        for (std::size_t r = 0; r < nr; ++r) {
+            if (var != "g" && var != "g_" + pop.receptors.names[r]) continue;
+            core::rng_stream rng(m.seed, "init." + pop.name + ".g_" + pop.receptors.names[r]);
+            for (std::size_t i = 0; i < pop.size; ++i) ps.g[i * nr + r] = draw(dist, rng);
         }
     }
+    return ps;
+}
+
+}  // namespace
+
+brain_state::brain_state(const brain_model& m, std::size_t n_partitions, std::size_t steps_per_advance) {
+    for (const auto& pop : m.populations) populations.push_back(initial_state(m, pop));
     ring_slots = static_cast<std::size_t>(m.max_delay_steps) + 1;
     ring.assign(ring_slots * m.n_inputs, 0.0);
 
@@ -51,6 +56,7 @@ brain_state::brain_state(const brain_model& m, std::size_t n_partitions, std::si
         part.scratch.assign(size, 0);
         part.log.resize(size * max_steps_per_advance);
     }
+
     const auto& syn = m.synapses;
     const std::size_t n_segments = syn.segment_delay.size();
     split.resize(n_segments * (n + 1));
