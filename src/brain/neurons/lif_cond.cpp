@@ -19,11 +19,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include <fmt/format.h>
-
 #include "../param_reader.hpp"
+#include "model_support.hpp"
 #include "neuron_models.hpp"
-#include "neuroloop/core/suggest.hpp"
 
 namespace neuroloop::brain {
 
@@ -45,14 +43,8 @@ public:
         dt_ = a.dt_ms;
         // held for the steps whose start lies inside [t_spike, t_spike + t_ref)
         ref_steps_ = static_cast<std::int32_t>(std::ceil(t_ref / dt_ - 1e-9));
-        if (a.spec.integrator.empty() || a.spec.integrator == "exponential_euler")
-            method_ = integrator::exponential_euler;
-        else if (a.spec.integrator == "euler")
-            method_ = integrator::euler;
-        else
-            throw core::input_error(a.spec.integrator_loc,
-                                    fmt::format("unknown integrator '{}' for lif_cond", a.spec.integrator),
-                                    core::one_of({"euler", "exponential_euler"}));
+        method_ = pick_integrator(a.spec, {{"euler", integrator::euler}, {"exponential_euler", integrator::exponential_euler}},
+                                  integrator::exponential_euler);
     }
 
     const std::vector<std::string>& state_names() const override { return names_; }

@@ -14,6 +14,8 @@ const core::registry<neuron_factory>& models() {
     static const core::registry<neuron_factory> list{
         {"lif_cond", make_lif_cond},
         {"poisson", make_poisson},
+        {"adex", make_adex},
+        {"izhikevich", make_izhikevich},
     };
     return list;
 }
