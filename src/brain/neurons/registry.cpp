@@ -16,6 +16,7 @@ const core::registry<neuron_factory>& models() {
         {"poisson", make_poisson},
         {"adex", make_adex},
         {"izhikevich", make_izhikevich},
+        {"hh", make_hh},
     };
     return list;
 }

@@ -1,0 +1,133 @@
+// Hodgkin–Huxley squid axon, single compartment (Hodgkin & Huxley 1952, V in mV, rest −65 mV).
+//
+//   C dV/dt = ḡ_Na m³h (E_Na − V) + ḡ_K n⁴ (E_K − V) + g_L (E_L − V) + Σ_r g_r (E_r − V) + I_ext
+//   dx/dt = α_x(V)(1 − x) − β_x(V) x,  x ∈ {m, h, n}
+//   α_m = 0.1(V+40)/(1−e^{−(V+40)/10})   β_m = 4 e^{−(V+65)/18}
+//   α_h = 0.07 e^{−(V+65)/20}            β_h = 1/(1+e^{−(V+35)/10})
+//   α_n = 0.01(V+55)/(1−e^{−(V+55)/10})  β_n = 0.125 e^{−(V+65)/80}
+//   a spike is an upward crossing of V_th; there is no reset
+//
+// | parameter     | default  | unit    |
+// |---------------|----------|---------|
+// | C_uF_cm2      | 1        | µF/cm²  |
+// | gNa_mS_cm2    | 120      | mS/cm²  |
+// | gK_mS_cm2     | 36       | mS/cm²  |
+// | gL_mS_cm2     | 0.3      | mS/cm²  |
+// | ENa_mV        | 50       | mV      |
+// | EK_mV         | −77      | mV      |
+// | EL_mV         | −54.387  | mV      |
+// | area_um2      | 10000    | µm²     |  (at 10⁴ µm², 1 nA is 10 µA/cm²)
+// | V_th_mV       | 0        | mV      |
+//
+// Gates start at their steady state for V = −65 mV. Integrators:
+//   exponential_euler  Rush–Larsen: every variable advanced exactly with the others frozen at the
+//                      start of the step (first order; Brian 2's scheme)
+//   crank_nicolson     Strang splitting (the default): gates exactly over dt/2 at V_n, V by
+//                      Crank–Nicolson with those gates, gates over dt/2 at V_{n+1} (second order)
+#include <cmath>
+
+#include "../param_reader.hpp"
+#include "model_support.hpp"
+#include "neuron_models.hpp"
+
+namespace neuroloop::brain {
+
+namespace {
+
+enum class integrator { exponential_euler, crank_nicolson };
+
+// x / (1 − e^{−x/k}), continuous at x = 0
+double linoid(double x, double k) { return std::abs(x) < 1e-7 ? k : x / (1 - std::exp(-x / k)); }
+
+struct rates {
+    double am, bm, ah, bh, an, bn;
+    explicit rates(double v)
+        : am(0.1 * linoid(v + 40, 10)),
+          bm(4 * std::exp(-(v + 65) / 18)),
+          ah(0.07 * std::exp(-(v + 65) / 20)),
+          bh(1 / (1 + std::exp(-(v + 35) / 10))),
+          an(0.01 * linoid(v + 55, 10)),
+          bn(0.125 * std::exp(-(v + 65) / 80)) {}
+};
+
+// exact update of dx/dt = α(1 − x) − βx over dt at frozen rates
+double gate_step(double x, double a, double b, double dt) {
+    const double s = a + b, inf = a / s;
+    return inf + (x - inf) * std::exp(-dt * s);
+}
+
+class hh final : public neuron_model {
+public:
+    explicit hh(const model_args& a) : receptors_(a.receptors), dt_(a.dt_ms) {
+        param_reader p(a.spec.params, a.spec.loc);
+        const double area_cm2 = p.get("area_um2", 10000, 1e-6) * 1e-8;
+        c_ = p.get("C_uF_cm2", 1, 1e-9) * area_cm2 * 1e6;  // µF → pF
+        g_na_ = p.get("gNa_mS_cm2", 120, 0) * area_cm2 * 1e6;  // mS → nS
+        g_k_ = p.get("gK_mS_cm2", 36, 0) * area_cm2 * 1e6;
+        g_l_ = p.get("gL_mS_cm2", 0.3, 0) * area_cm2 * 1e6;
+        e_na_ = p.get("ENa_mV", 50);
+        e_k_ = p.get("EK_mV", -77);
+        e_l_ = p.get("EL_mV", -54.387);
+        v_th_ = p.get("V_th_mV", 0);
+        p.finish();
+        method_ = pick_integrator(a.spec, {{"exponential_euler", integrator::exponential_euler}, {"crank_nicolson", integrator::crank_nicolson}},
+                                  integrator::crank_nicolson);
+    }
+
+    const std::vector<std::string>& state_names() const override { return names_; }
+    std::vector<double> default_state() const override {
+        const rates r(-65);
+        return {-65, r.am / (r.am + r.bm), r.ah / (r.ah + r.bh), r.an / (r.an + r.bn)};
+    }
+
+    void advance(neuron_block& b) const override {
+        double *v = b.vars[0], *m = b.vars[1], *h = b.vars[2], *n = b.vars[3];
+        std::size_t fired = 0;
+        for (std::size_t i = b.begin; i < b.end; ++i) {
+            const auto [g_syn, ge_syn] = step_conductances(receptors_, b.g, b.input, i);
+            const double v0 = v[i];
+            const double drive = ge_syn + b.i_ext[i];
+            if (method_ == integrator::exponential_euler) {
+                const rates r(v0);
+                const auto [g, ge] = membrane(m[i], h[i], n[i], g_syn, drive);
+                const double v_inf = ge / g;
+                v[i] = v_inf + (v0 - v_inf) * std::exp(-dt_ * g / c_);
+                m[i] = gate_step(m[i], r.am, r.bm, dt_);
+                h[i] = gate_step(h[i], r.ah, r.bh, dt_);
+                n[i] = gate_step(n[i], r.an, r.bn, dt_);
+            } else {
+                const rates r0(v0);
+                m[i] = gate_step(m[i], r0.am, r0.bm, dt_ / 2);
+                h[i] = gate_step(h[i], r0.ah, r0.bh, dt_ / 2);
+                n[i] = gate_step(n[i], r0.an, r0.bn, dt_ / 2);
+                const auto [g, ge] = membrane(m[i], h[i], n[i], g_syn, drive);
+                // C (V1 − V0)/dt = ge − g (V0 + V1)/2
+                v[i] = (v0 * (c_ / dt_ - g / 2) + ge) / (c_ / dt_ + g / 2);
+                const rates r1(v[i]);
+                m[i] = gate_step(m[i], r1.am, r1.bm, dt_ / 2);
+                h[i] = gate_step(h[i], r1.ah, r1.bh, dt_ / 2);
+                n[i] = gate_step(n[i], r1.an, r1.bn, dt_ / 2);
+            }
+            if (v0 < v_th_ && v[i] >= v_th_) b.fired[fired++] = static_cast<std::uint32_t>(i);
+        }
+        b.n_fired = fired;
+    }
+
+private:
+    // total conductance [nS] and Σ g·E + I [pA] at the given gates
+    std::pair<double, double> membrane(double m, double h, double n, double g_syn, double drive) const {
+        const double gna = g_na_ * m * m * m * h, gk = g_k_ * n * n * n * n;
+        return {gna + gk + g_l_ + g_syn, gna * e_na_ + gk * e_k_ + g_l_ * e_l_ + drive};
+    }
+
+    inline static const std::vector<std::string> names_{"v", "m", "h", "n"};
+    const receptor_table receptors_;  // a copy: the model outlives moves of the population list
+    double dt_, c_, g_na_, g_k_, g_l_, e_na_, e_k_, e_l_, v_th_;
+    integrator method_;
+};
+
+}  // namespace
+
+std::unique_ptr<neuron_model> make_hh(const model_args& a) { return std::make_unique<hh>(a); }
+
+}  // namespace neuroloop::brain
