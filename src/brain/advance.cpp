@@ -56,6 +56,7 @@ void advance_neurons(const brain_model& m, brain_state& s, partition& part, std:
         b.end = hi - pop.first;
         b.vars = cols;
         b.g = ps.g.data();
+        b.g_aux = ps.g_aux.data();
         b.input = s.ring.data() + slot * m.n_inputs + pop.input_base;
         b.i_ext = ps.i_ext.data();
         b.refractory = ps.refractory.data();
@@ -91,7 +92,7 @@ void deliver(const brain_model& m, brain_state& s, partition& part, std::uint64_
                 std::size_t sl = now + syn.segment_delay[seg];
                 sl -= sl >= slots ? slots : 0;
                 double* slot = ring + sl * n_inputs;
-                const float* w = syn.weight_nS.data() + (a - syn.target.data());
+                const float* w = syn.weight.data() + (a - syn.target.data());
                 for (const std::uint32_t* t = a; t != b; ++t, ++w) slot[*t] += *w;
                 events += static_cast<std::uint64_t>(b - a);
             }

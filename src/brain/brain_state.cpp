@@ -16,6 +16,7 @@ population_state initial_state(const brain_model& m, const population& pop) {
     ps.vars.resize(names.size());
     for (std::size_t v = 0; v < names.size(); ++v) ps.vars[v].assign(pop.size, defaults[v]);
     ps.g.assign(pop.size * nr, 0.0);
+    ps.g_aux.assign(pop.size * nr, 0.0);
     ps.i_ext.assign(pop.size, 0.0);
     ps.refractory.assign(pop.size, 0);
     // one stream per (population, variable), drawn neuron by neuron

@@ -12,6 +12,12 @@ namespace neuroloop::brain {
 
 using core::input_error;
 
+bool receptor_table::all_exponential_conductances() const {
+    for (std::size_t k = 0; k < size(); ++k)
+        if (shape[k] != receptor_spec::shape::exponential || !conductance[k]) return false;
+    return true;
+}
+
 int brain_model::find_population(const std::string& name) const {
     for (std::size_t i = 0; i < populations.size(); ++i)
         if (populations[i].name == name) return static_cast<int>(i);
@@ -48,6 +54,29 @@ std::size_t require_population(const brain_model& m, const std::string& name, co
 
 std::uint64_t steps_of(double ms, double dt_ms) { return static_cast<std::uint64_t>(std::llround(ms / dt_ms)); }
 
+void add_receptor(receptor_table& t, const receptor_spec& r, double dt) {
+    using shape = receptor_spec::shape;
+    double rise = 0, jump = 1;
+    if (r.kind == shape::alpha) {
+        rise = dt / r.tau_ms;
+        jump = std::exp(1.0);  // peak of w at t = τ
+    } else if (r.kind == shape::dual_exponential) {
+        if (!(r.tau_rise_ms < r.tau_ms))
+            throw input_error(r.loc, fmt::format("receptor '{}': tau_rise_ms {} is not below tau_ms {}", r.name, r.tau_rise_ms, r.tau_ms),
+                              "tau_rise_ms < tau_ms");
+        rise = std::exp(-dt / r.tau_rise_ms);
+        const double t_peak = r.tau_ms * r.tau_rise_ms / (r.tau_ms - r.tau_rise_ms) * std::log(r.tau_ms / r.tau_rise_ms);
+        jump = 1 / (std::exp(-t_peak / r.tau_ms) - std::exp(-t_peak / r.tau_rise_ms));  // peak of w
+    }
+    t.names.push_back(r.name);
+    t.shape.push_back(r.kind);
+    t.decay.push_back(std::exp(-dt / r.tau_ms));
+    t.decay_rise.push_back(rise);
+    t.jump.push_back(jump);
+    t.e_rev_mV.push_back(r.e_rev_mV.value_or(0));
+    t.conductance.push_back(r.e_rev_mV.has_value());
+}
+
 void build_populations(const brain_spec& spec, brain_model& m) {
     for (const auto& ps : spec.populations) {
         if (m.find_population(ps.name) >= 0)
@@ -60,9 +89,7 @@ void build_populations(const brain_spec& spec, brain_model& m) {
         for (const auto& r : ps.receptors) {
             if (std::find(p.receptors.names.begin(), p.receptors.names.end(), r.name) != p.receptors.names.end())
                 throw input_error(r.loc, fmt::format("receptor '{}' is defined twice", r.name), "unique receptor names");
-            p.receptors.names.push_back(r.name);
-            p.receptors.decay.push_back(std::exp(-spec.dt_ms / r.tau_ms));
-            p.receptors.e_rev_mV.push_back(r.e_rev_mV);
+            add_receptor(p.receptors, r, spec.dt_ms);
         }
         m.populations.push_back(std::move(p));
         auto& built = m.populations.back();
@@ -91,6 +118,11 @@ void check_projections(const brain_spec& spec, const brain_model& m) {
             throw input_error(p.receptor_loc,
                               fmt::format("population '{}' has no receptor '{}'{}", p.post, p.receptor, core::did_you_mean(p.receptor, names)),
                               names.empty() ? "a population with receptors" : "one of " + core::one_of(names));
+        const std::size_t r = static_cast<std::size_t>(std::find(names.begin(), names.end(), p.receptor) - names.begin());
+        if (post.receptors.conductance[r] == p.weight_in_pA)
+            throw input_error(p.weight.loc,
+                              fmt::format("receptor '{}' of '{}' is a {}", p.receptor, p.post, p.weight_in_pA ? "conductance" : "current"),
+                              p.weight_in_pA ? "weight_nS for a conductance receptor" : "weight_pA for a receptor without e_rev_mV");
         const double d_min = p.delay_ms.a;  // constant value or uniform low
         if (p.delay_ms.k != distribution::kind::normal && d_min < spec.dt_ms - 1e-12)
             throw input_error(p.delay_ms.loc, fmt::format("delay below one time step (got {} ms)", d_min),

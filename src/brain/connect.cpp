@@ -64,7 +64,8 @@ void connect(const brain_spec& spec, brain_model& m) {
                                     "populations of the same size");
         core::rng_stream rng(m.seed, "projection." + p.name);
         for_each_pair(p, pre.size, post.size, p.pre == p.post, rng, [&](std::size_t i, std::size_t j) {
-            const double w = std::max(0.0, draw(p.weight_nS, rng));  // a conductance cannot be negative
+            const double raw = draw(p.weight, rng);
+            const double w = p.weight_in_pA ? raw : std::max(0.0, raw);  // a conductance cannot be negative
             const double d_steps = std::round(draw(p.delay_ms, rng) / m.dt_ms);
             const auto d = static_cast<std::uint16_t>(std::clamp(d_steps, 1.0, 65535.0));
             max_delay = std::max(max_delay, d);
@@ -81,10 +82,10 @@ void connect(const brain_spec& spec, brain_model& m) {
     auto& s = m.synapses;
     s.row.assign(m.n_neurons + 1, 0);
     s.target.resize(all.size());
-    s.weight_nS.resize(all.size());
+    s.weight.resize(all.size());
     for (std::size_t k = 0; k < all.size(); ++k) {
         s.target[k] = all[k].target;
-        s.weight_nS[k] = all[k].weight;
+        s.weight[k] = all[k].weight;
         if (k == 0 || all[k].pre != all[k - 1].pre || all[k].delay != all[k - 1].delay) {
             s.segment.push_back(k);
             s.segment_delay.push_back(all[k].delay);

@@ -58,7 +58,15 @@ population_spec read_population(const yaml_value& v) {
             rs.loc = r.loc();
             rs.name = r.at("name").as_string();
             rs.tau_ms = r.at("tau_ms").as_number(1e-6);
-            rs.e_rev_mV = r.at("e_rev_mV").as_number();
+            if (auto e = r.get("e_rev_mV")) rs.e_rev_mV = e->as_number();
+            if (auto kind = r.get("kind")) {
+                const std::string k = kind->as_string();
+                if (k == "exponential") rs.kind = receptor_spec::shape::exponential;
+                else if (k == "alpha") rs.kind = receptor_spec::shape::alpha;
+                else if (k == "dual_exponential") rs.kind = receptor_spec::shape::dual_exponential;
+                else kind->fail(fmt::format("unknown receptor kind '{}'", k), "'exponential', 'alpha' or 'dual_exponential'");
+            }
+            if (rs.kind == receptor_spec::shape::dual_exponential) rs.tau_rise_ms = r.at("tau_rise_ms").as_number(1e-6);
             r.finish();
             p.receptors.push_back(rs);
         }
@@ -91,7 +99,12 @@ projection_spec read_projection(const yaml_value& v, double dt_ms) {
     p.rule = read_rule(v.at("rule"));
     if (p.rule == connect_rule::fixed_probability) p.probability = v.at("p").as_number(0, 1);
     p.allow_self = v.has("allow_self") ? v.at("allow_self").as_bool() : true;
-    p.weight_nS = read_distribution(v.at("weight_nS"));
+    if (v.has("weight_pA") && !v.has("weight_nS")) {
+        p.weight = read_distribution(v.at("weight_pA"));
+        p.weight_in_pA = true;
+    } else {
+        p.weight = read_distribution(v.at("weight_nS"));
+    }
     if (auto d = v.get("delay_ms")) {
         p.delay_ms = read_distribution(*d, 0);
     } else {

@@ -26,8 +26,8 @@ TEST(connect, fixed_probability_draws_binomial_counts) {
     const double mean = 400.0 * 400 * 0.1, sd = std::sqrt(mean * 0.9);
     EXPECT_NEAR(static_cast<double>(m.synapses.size()), mean, 4 * sd);
     for (std::size_t k = 0; k < m.synapses.size(); ++k) {
-        ASSERT_GE(m.synapses.weight_nS[k], 1.0f);
-        ASSERT_LT(m.synapses.weight_nS[k], 3.0f);
+        ASSERT_GE(m.synapses.weight[k], 1.0f);
+        ASSERT_LT(m.synapses.weight[k], 3.0f);
     }
     for (const auto d : m.synapses.segment_delay) {
         ASSERT_GE(d, 1);

@@ -33,7 +33,7 @@ struct synapse_table {
     std::vector<std::uint64_t> segment;        ///< size n_segments + 1, into target and weight
     std::vector<std::uint16_t> segment_delay;  ///< [steps], size n_segments
     std::vector<std::uint32_t> target;
-    std::vector<float> weight_nS;
+    std::vector<float> weight;  ///< [nS] or, onto current receptors, [pA]
     std::size_t size() const { return target.size(); }
 };
 

@@ -30,11 +30,15 @@ struct distribution {
     source_loc loc;
 };
 
-/// A synaptic input of a population: an exponentially decaying conductance with a reversal potential.
+/// A synaptic input of a population: a conductance with a reversal potential, or a current when
+/// e_rev_mV is absent; its time course after a spike is exponential, alpha or dual-exponential.
 struct receptor_spec {
+    enum class shape { exponential, alpha, dual_exponential };
     std::string name;
-    double tau_ms = 5;
-    double e_rev_mV = 0;
+    shape kind = shape::exponential;
+    double tau_ms = 5;       ///< decay (exponential, dual), or time to peak (alpha)
+    double tau_rise_ms = 1;  ///< dual_exponential only
+    std::optional<double> e_rev_mV;
     source_loc loc;
 };
 
@@ -57,7 +61,8 @@ struct projection_spec {
     connect_rule rule = connect_rule::all_to_all;
     double probability = 1;
     bool allow_self = true;
-    distribution weight_nS;
+    distribution weight;     ///< [nS] onto a conductance receptor, [pA] onto a current one
+    bool weight_in_pA = false;  ///< written as weight_pA
     distribution delay_ms;
     source_loc loc, pre_loc, post_loc, receptor_loc;
 };

@@ -12,6 +12,7 @@ namespace neuroloop::brain {
 struct population_state {
     std::vector<std::vector<double>> vars;  ///< [state column][neuron]
     std::vector<double> g;                  ///< [neuron · n_receptors + r]
+    std::vector<double> g_aux;              ///< second receptor state (alpha, dual-exponential), same layout
     std::vector<double> i_ext;              ///< [pA]
     std::vector<std::int32_t> refractory;
 };

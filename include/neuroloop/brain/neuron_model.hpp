@@ -17,7 +17,8 @@ namespace neuroloop::brain {
 struct neuron_block {
     std::size_t begin = 0, end = 0;
     double* const* vars = nullptr;   ///< state columns, in state_names() order
-    double* g = nullptr;             ///< receptor conductances [nS], [i * n_receptors + r]
+    double* g = nullptr;             ///< receptor conductances [nS] or currents [pA], [i * n_receptors + r]
+    double* g_aux = nullptr;         ///< second state of alpha and dual-exponential receptors, same layout
     double* input = nullptr;         ///< increments arriving this step, same layout; the model adds and zeroes them
     const double* i_ext = nullptr;   ///< injected current [pA]
     std::int32_t* refractory = nullptr;  ///< whole steps of refractoriness left
@@ -26,12 +27,18 @@ struct neuron_block {
     std::size_t n_fired = 0;         ///< out
 };
 
-/// The receptors of a population, compiled: per-step decay factors and reversal potentials.
+/// The receptors of a population, compiled: propagators, reversal potentials, kinds.
 struct receptor_table {
     std::vector<std::string> names;
-    std::vector<double> decay;     ///< exp(-dt/tau)
-    std::vector<double> e_rev_mV;
+    std::vector<receptor_spec::shape> shape;
+    std::vector<double> decay;       ///< exp(−dt/τ)
+    std::vector<double> decay_rise;  ///< exp(−dt/τ_rise) (dual), dt/τ (alpha)
+    std::vector<double> jump;        ///< what one unit of weight adds: 1, e (alpha), peak normalisation (dual)
+    std::vector<double> e_rev_mV;    ///< 0 for a current receptor
+    std::vector<bool> conductance;   ///< false: a current receptor
     std::size_t size() const { return names.size(); }
+    /// Every receptor an exponential conductance: the models' vectorised path applies.
+    bool all_exponential_conductances() const;
 };
 
 /// What a model factory is given.

@@ -63,7 +63,7 @@ public:
         double* w = b.vars[1];
         std::size_t n = 0;
         for (std::size_t i = b.begin; i < b.end; ++i) {
-            const auto [g_syn, ge_syn] = step_conductances(receptors_, b.g, b.input, i);
+            const auto [g_syn, ge_syn] = step_conductances(receptors_, b.g, b.g_aux, b.input, i);
             const double drive = ge_syn + b.i_ext[i];  // frozen over the step
             if (b.refractory[i] > 0 && --b.refractory[i] > 0) {
                 w[i] += dt_ * dw(v[i], w[i]);

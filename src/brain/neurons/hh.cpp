@@ -84,7 +84,7 @@ public:
         double *v = b.vars[0], *m = b.vars[1], *h = b.vars[2], *n = b.vars[3];
         std::size_t fired = 0;
         for (std::size_t i = b.begin; i < b.end; ++i) {
-            const auto [g_syn, ge_syn] = step_conductances(receptors_, b.g, b.input, i);
+            const auto [g_syn, ge_syn] = step_conductances(receptors_, b.g, b.g_aux, b.input, i);
             const double v0 = v[i];
             const double drive = ge_syn + b.i_ext[i];
             if (method_ == integrator::exponential_euler) {

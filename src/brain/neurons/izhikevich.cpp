@@ -48,7 +48,7 @@ public:
         double* u = b.vars[1];
         std::size_t n = 0;
         for (std::size_t i = b.begin; i < b.end; ++i) {
-            const auto [g_syn, ge_syn] = step_conductances(receptors_, b.g, b.input, i);
+            const auto [g_syn, ge_syn] = step_conductances(receptors_, b.g, b.g_aux, b.input, i);
             const double v0 = v[i], u0 = u[i];
             // pA → the model's units (1 nA = 1)
             const auto current = [&](double vv) { return (ge_syn - g_syn * vv + b.i_ext[i]) * 1e-3; };

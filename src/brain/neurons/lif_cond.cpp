@@ -1,7 +1,7 @@
 // Conductance-based leaky integrate-and-fire neuron.
 //
-//   C dv/dt = g_L (E_L − v) + Σ_r g_r (E_r − v) + I_ext
-//   dg_r/dt = −g_r / τ_r,   g_r += w on each incoming spike
+//   C dv/dt = g_L (E_L − v) + Σ_r g_r (E_r − v) + Σ_c I_c + I_ext
+//   g_r, I_c: receptor time courses (exponential, alpha, dual-exponential) stepped by w per spike
 //   v > V_th  →  spike, v ← V_reset, v held for t_ref
 //
 // | parameter   | default | unit |
@@ -13,7 +13,8 @@
 // | V_reset_mV  | −60     | mV   |
 // | t_ref_ms    | 5       | ms   |
 //
-// Conductances decay exactly (propagator exp(−dt/τ)); v is advanced with the population's
+// Receptors follow their exact propagators (exponential, alpha, dual-exponential; conductance or
+// current); v is advanced with the population's
 // integrator: `euler` (forward Euler, the benchmark convention) or `exponential_euler` (exact for
 // v at frozen conductances, stable for any dt).
 #include <algorithm>
@@ -58,14 +59,16 @@ public:
 private:
     template <integrator Method>
     void dispatch(neuron_block& b) const {
+        // alpha, dual-exponential and current receptors take the general (scalar) receptor step
+        if (!receptors_.all_exponential_conductances()) return run<Method, 0, true>(b);
         switch (receptors_.size()) {  // fixed receptor counts let the compiler unroll and vectorise
-            case 1: return run<Method, 1>(b);
-            case 2: return run<Method, 2>(b);
-            default: return run<Method, 0>(b);
+            case 1: return run<Method, 1, false>(b);
+            case 2: return run<Method, 2, false>(b);
+            default: return run<Method, 0, false>(b);
         }
     }
 
-    template <integrator Method, std::size_t FixedR>
+    template <integrator Method, std::size_t FixedR, bool General>
     void run(neuron_block& b) const {
         // locals and restrict pointers: the vectoriser must see that nothing aliases
         const std::size_t nr = FixedR ? FixedR : receptors_.size();
@@ -83,12 +86,18 @@ private:
         const std::size_t begin = b.begin, end = b.end;
         for (std::size_t i = begin; i < end; ++i) {
             double g_sum = g_l, ge_sum = gl_el;
-            for (std::size_t r = 0; r < nr; ++r) {
-                const double gr = g[i * nr + r] * decay[r] + in[i * nr + r];
-                in[i * nr + r] = 0;
-                g[i * nr + r] = gr;
-                g_sum += gr;
-                ge_sum += gr * e_rev[r];
+            if constexpr (General) {
+                const auto [gs, drive] = step_conductances(receptors_, g, b.g_aux, in, i);
+                g_sum += gs;
+                ge_sum += drive;
+            } else {
+                for (std::size_t r = 0; r < nr; ++r) {
+                    const double gr = g[i * nr + r] * decay[r] + in[i * nr + r];
+                    in[i * nr + r] = 0;
+                    g[i * nr + r] = gr;
+                    g_sum += gr;
+                    ge_sum += gr * e_rev[r];
+                }
             }
             const double vi = v[i];
             double vn;
