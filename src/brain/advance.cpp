@@ -17,6 +17,7 @@
 
 #include "neuroloop/brain/brain.hpp"
 #include "neuroloop/core/assert.hpp"
+#include "short_term.hpp"
 
 namespace neuroloop::brain {
 
@@ -66,6 +67,7 @@ void advance_neurons(const brain_model& m, brain_state& s, partition& part, std:
         for (std::size_t k = 0; k < b.n_fired; ++k) {
             const auto g = static_cast<std::uint32_t>(pop.first + b.fired[k]);
             part.fired[parity][n_fired++] = g;
+            short_term_spike(m, s, g, step);
             part.log[part.n_log++] = {step, g};
         }
     }
@@ -93,7 +95,13 @@ void deliver(const brain_model& m, brain_state& s, partition& part, std::uint64_
                 sl -= sl >= slots ? slots : 0;
                 double* slot = ring + sl * n_inputs;
                 const float* w = syn.weight.data() + (a - syn.target.data());
-                for (const std::uint32_t* t = a; t != b; ++t, ++w) slot[*t] += *w;
+                const std::int64_t stp = syn.segment_stp[seg];
+                if (stp < 0) {
+                    for (const std::uint32_t* t = a; t != b; ++t, ++w) slot[*t] += *w;
+                } else {
+                    const double efficacy = s.stp_efficacy[parity][static_cast<std::size_t>(stp)];
+                    for (const std::uint32_t* t = a; t != b; ++t, ++w) slot[*t] += *w * efficacy;
+                }
                 events += static_cast<std::uint64_t>(b - a);
             }
         }

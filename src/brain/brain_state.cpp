@@ -44,6 +44,14 @@ brain_state::brain_state(const brain_model& m, std::size_t n_partitions, std::si
     ring_slots = static_cast<std::size_t>(m.max_delay_steps) + 1;
     ring.assign(ring_slots * m.n_inputs, 0.0);
 
+    const std::size_t n_stp = m.short_term.size();
+    stp_u.assign(n_stp, 0.0);
+    stp_r.assign(n_stp, 1.0);
+    stp_a.assign(n_stp, 1.0);
+    stp_efficacy[0].assign(n_stp, 1.0);
+    stp_efficacy[1].assign(n_stp, 1.0);
+    stp_last_step.assign(n_stp, -1);
+
     max_steps_per_advance = std::max<std::size_t>(1, steps_per_advance);
     const std::size_t n = std::max<std::size_t>(1, n_partitions);
     partitions.resize(n);

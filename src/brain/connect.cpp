@@ -16,7 +16,16 @@ struct draft_synapse {
     std::uint32_t pre, target;
     float weight;
     std::uint16_t delay;
+    std::int64_t stp_slot;  ///< −1: static
 };
+
+// one slot per (plastic projection, presynaptic neuron)
+std::int64_t add_stp_slots(short_term_table& t, const short_term_spec& s, std::size_t n_pre) {
+    const auto base = static_cast<std::int64_t>(t.slot_projection.size());
+    t.projections.push_back({s.U, s.tau_rec_ms, s.tau_facil_ms, s.aug_delta, s.tau_aug_ms});
+    t.slot_projection.insert(t.slot_projection.end(), n_pre, static_cast<std::uint32_t>(t.projections.size() - 1));
+    return base;
+}
 
 
 // post neurons j of pre neuron i, ascending
@@ -62,6 +71,7 @@ void connect(const brain_spec& spec, brain_model& m) {
             throw core::input_error(p.loc, fmt::format("one_to_one needs equal sizes ('{}' has {}, '{}' has {})", p.pre,
                                                        pre.size, p.post, post.size),
                                     "populations of the same size");
+        const std::int64_t stp_base = p.short_term ? add_stp_slots(m.short_term, *p.short_term, pre.size) : -1;
         core::rng_stream rng(m.seed, "projection." + p.name);
         for_each_pair(p, pre.size, post.size, p.pre == p.post, rng, [&](std::size_t i, std::size_t j) {
             const double raw = draw(p.weight, rng);
@@ -70,13 +80,15 @@ void connect(const brain_spec& spec, brain_model& m) {
             const auto d = static_cast<std::uint16_t>(std::clamp(d_steps, 1.0, 65535.0));
             max_delay = std::max(max_delay, d);
             all.push_back({static_cast<std::uint32_t>(pre.first + i),
-                           static_cast<std::uint32_t>(post.input_base + j * nr + r), static_cast<float>(w), d});
+                           static_cast<std::uint32_t>(post.input_base + j * nr + r), static_cast<float>(w), d,
+                           stp_base < 0 ? -1 : stp_base + static_cast<std::int64_t>(i)});
         });
     }
     // CSR by presynaptic neuron, then delay, targets ascending: delivery touches memory in order,
     // and the summation order per target is fixed whatever the thread count
     std::stable_sort(all.begin(), all.end(), [](const draft_synapse& a, const draft_synapse& b) {
         if (a.pre != b.pre) return a.pre < b.pre;
+        if (a.stp_slot != b.stp_slot) return a.stp_slot < b.stp_slot;
         return a.delay != b.delay ? a.delay < b.delay : a.target < b.target;
     });
     auto& s = m.synapses;
@@ -86,15 +98,28 @@ void connect(const brain_spec& spec, brain_model& m) {
     for (std::size_t k = 0; k < all.size(); ++k) {
         s.target[k] = all[k].target;
         s.weight[k] = all[k].weight;
-        if (k == 0 || all[k].pre != all[k - 1].pre || all[k].delay != all[k - 1].delay) {
+        if (k == 0 || all[k].pre != all[k - 1].pre || all[k].delay != all[k - 1].delay || all[k].stp_slot != all[k - 1].stp_slot) {
             s.segment.push_back(k);
             s.segment_delay.push_back(all[k].delay);
+            s.segment_stp.push_back(all[k].stp_slot);
             ++s.row[all[k].pre + 1];
         }
     }
     s.segment.push_back(all.size());
     std::partial_sum(s.row.begin(), s.row.end(), s.row.begin());
     m.max_delay_steps = max_delay;
+
+    // the slots each neuron drives, so its spike updates them once, in its own partition
+    auto& t = m.short_term;
+    std::vector<std::vector<std::uint64_t>> slots_of(m.n_neurons);
+    for (std::size_t k = 0; k < all.size(); ++k)
+        if (all[k].stp_slot >= 0 && (slots_of[all[k].pre].empty() || slots_of[all[k].pre].back() != static_cast<std::uint64_t>(all[k].stp_slot)))
+            slots_of[all[k].pre].push_back(static_cast<std::uint64_t>(all[k].stp_slot));
+    t.pre_row.assign(m.n_neurons + 1, 0);
+    for (std::size_t g = 0; g < m.n_neurons; ++g) {
+        t.pre_row[g + 1] = t.pre_row[g] + slots_of[g].size();
+        t.pre_slots.insert(t.pre_slots.end(), slots_of[g].begin(), slots_of[g].end());
+    }
 }
 
 }  // namespace neuroloop::brain

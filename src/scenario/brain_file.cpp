@@ -105,6 +105,17 @@ projection_spec read_projection(const yaml_value& v, double dt_ms) {
     } else {
         p.weight = read_distribution(v.at("weight_nS"));
     }
+    if (auto st = v.get("short_term")) {
+        short_term_spec s;
+        s.loc = st->loc();
+        s.U = st->at("U").as_number(1e-9, 1);
+        s.tau_rec_ms = st->number("tau_rec_ms", 0, 0);
+        s.tau_facil_ms = st->number("tau_facil_ms", 0, 0);
+        s.aug_delta = st->number("aug_delta", 0, 0);
+        s.tau_aug_ms = st->number("tau_aug_ms", 0, 0);
+        st->finish();
+        p.short_term = s;
+    }
     if (auto d = v.get("delay_ms")) {
         p.delay_ms = read_distribution(*d, 0);
     } else {

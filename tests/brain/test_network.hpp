@@ -1,6 +1,6 @@
 #pragma once
 namespace neuroloop::test {
-// a small COBA-like network with a Poisson drive, a pulse train and mixed delays
+// a small COBA-like network with a Poisson drive, a pulse train, mixed delays and short-term plasticity
 inline const char* network = R"(
 dt_ms: 0.1
 populations:
@@ -22,7 +22,7 @@ populations:
 projections:
   - {from: drive, to: exc, receptor: e, rule: fixed_probability, p: 0.2, weight_nS: 3}
   - {from: exc, to: exc, receptor: e, rule: fixed_probability, p: 0.05, weight_nS: {normal: [2, 0.5]}, delay_ms: {uniform: [0.1, 3]}}
-  - {from: exc, to: inh, receptor: e, rule: fixed_probability, p: 0.05, weight_nS: 3}
+  - {from: exc, to: inh, receptor: e, rule: fixed_probability, p: 0.05, weight_nS: 3, short_term: {U: 0.3, tau_rec_ms: 200, tau_facil_ms: 50}}
   - {from: inh, to: exc, receptor: i, rule: fixed_probability, p: 0.1, weight_nS: 20, delay_ms: 0.5}
 stimuli:
   - {target: exc, kind: pulse_train, first: 0, count: 40, amplitude_nA: 3, width_ms: 1, period_ms: 20}

@@ -34,7 +34,22 @@ struct synapse_table {
     std::vector<std::uint16_t> segment_delay;  ///< [steps], size n_segments
     std::vector<std::uint32_t> target;
     std::vector<float> weight;  ///< [nS] or, onto current receptors, [pA]
+    /// per segment: the short-term plasticity slot whose efficacy scales it, or −1
+    std::vector<std::int64_t> segment_stp;
     std::size_t size() const { return target.size(); }
+};
+
+/// Short-term plasticity, compiled. A slot is one (plastic projection, presynaptic neuron) pair:
+/// all its synapses see the same spike train, so they share u, R and A.
+struct short_term_table {
+    struct params {
+        double U, tau_rec_ms, tau_facil_ms, aug_delta, tau_aug_ms;
+    };
+    std::vector<params> projections;
+    std::vector<std::uint32_t> slot_projection;  ///< per slot
+    std::vector<std::uint64_t> pre_row;          ///< CSR by global neuron: the slots it drives
+    std::vector<std::uint64_t> pre_slots;
+    std::size_t size() const { return slot_projection.size(); }
 };
 
 struct stimulus {
@@ -62,6 +77,7 @@ struct brain_model {
     std::vector<population> populations;
     std::size_t n_neurons = 0, n_inputs = 0;
     synapse_table synapses;
+    short_term_table short_term;
     std::uint16_t max_delay_steps = 1;
     std::vector<stimulus> stimuli;
     std::vector<trace_probe> probes;

@@ -55,6 +55,16 @@ struct population_spec {
 
 enum class connect_rule { all_to_all, one_to_one, fixed_probability };
 
+/// Short-term plasticity of a projection: Tsodyks–Markram depression and facilitation with an
+/// augmentation term as in NCS. A spike after an interval Δ carries w · u · R · A, where
+///   u ← U + u (1 − U) e^{−Δ/τ_facil},  R ← 1 + (R − u R − 1) e^{−Δ/τ_rec},
+///   A ← 1 + (A + δ_aug − 1) e^{−Δ/τ_aug},   with u = U, R = 1, A = 1 at the first spike.
+/// A time constant of 0 switches its term off.
+struct short_term_spec {
+    double U = 0.5, tau_rec_ms = 0, tau_facil_ms = 0, aug_delta = 0, tau_aug_ms = 0;
+    source_loc loc;
+};
+
 struct projection_spec {
     std::string name;
     std::string pre, post, receptor;
@@ -63,6 +73,7 @@ struct projection_spec {
     bool allow_self = true;
     distribution weight;     ///< [nS] onto a conductance receptor, [pA] onto a current one
     bool weight_in_pA = false;  ///< written as weight_pA
+    std::optional<short_term_spec> short_term;
     distribution delay_ms;
     source_loc loc, pre_loc, post_loc, receptor_loc;
 };

@@ -47,6 +47,11 @@ struct brain_state {
     /// [segment · (partitions + 1) + k]: first synapse of the segment whose target lies in
     /// partition k or later, so a worker finds its share of a spike's synapses without searching
     std::vector<std::uint64_t> split;
+    /// short-term plasticity per slot; efficacy u·R·A of the slot's spike in a step of each
+    /// parity, double-buffered like the spike buffers: delivery of step n reads [n mod 2] while
+    /// the owner may already write step n+1's
+    std::vector<double> stp_u, stp_r, stp_a, stp_efficacy[2];
+    std::vector<std::int64_t> stp_last_step;  ///< −1 before the first spike
     std::uint64_t step = 0;    ///< brain steps completed
     std::size_t max_steps_per_advance = 1;  ///< capacity of the partition logs
 };
