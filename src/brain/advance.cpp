@@ -18,6 +18,7 @@
 #include "neuroloop/brain/brain.hpp"
 #include "neuroloop/core/assert.hpp"
 #include "short_term.hpp"
+#include "stdp.hpp"
 
 namespace neuroloop::brain {
 
@@ -68,6 +69,7 @@ void advance_neurons(const brain_model& m, brain_state& s, partition& part, std:
             const auto g = static_cast<std::uint32_t>(pop.first + b.fired[k]);
             part.fired[parity][n_fired++] = g;
             short_term_spike(m, s, g, step);
+            if (!m.stdp.empty()) stdp_spike(m, s, g, step);
             part.log[part.n_log++] = {step, g};
         }
     }
@@ -94,9 +96,18 @@ void deliver(const brain_model& m, brain_state& s, partition& part, std::uint64_
                 std::size_t sl = now + syn.segment_delay[seg];
                 sl -= sl >= slots ? slots : 0;
                 double* slot = ring + sl * n_inputs;
-                const float* w = syn.weight.data() + (a - syn.target.data());
+                float* w = s.weights.data() + (a - syn.target.data());
                 const std::int64_t stp = syn.segment_stp[seg];
-                if (stp < 0) {
+                const std::int32_t rule = m.stdp.segment_rule[seg];
+                if (rule >= 0) {
+                    const auto& p = m.stdp.rules[static_cast<std::size_t>(rule)];
+                    const double efficacy = stp < 0 ? 1.0 : s.stp_efficacy[parity][static_cast<std::size_t>(stp)];
+                    for (const std::uint32_t* t = a; t != b; ++t, ++w) {
+                        slot[*t] += *w * efficacy;  // delivered at the weight before this spike's depression
+                        const double y = stdp_trace(m, s, s.trace_post, p.decay_minus_per_step, static_cast<std::size_t>(rule), m.stdp.input_neuron[*t], step);
+                        *w = stdp_depress(p, *w, y);
+                    }
+                } else if (stp < 0) {
                     for (const std::uint32_t* t = a; t != b; ++t, ++w) slot[*t] += *w;
                 } else {
                     const double efficacy = s.stp_efficacy[parity][static_cast<std::size_t>(stp)];
@@ -107,6 +118,8 @@ void deliver(const brain_model& m, brain_state& s, partition& part, std::uint64_
         }
     }
     part.events += events;
+    if (m.stdp.empty()) return;
+    for (std::size_t k = 0; k < part.n_fired[parity]; ++k) stdp_potentiate(m, s, part.fired[parity][k], step);
 }
 
 // true when no value is inf or NaN (exponent bits all ones): an integer OR-reduction that
@@ -150,6 +163,8 @@ void advance(const brain_model& m, brain_state& s, core::thread_team& team, std:
             advance_neurons(m, s, part, step);
             team.sync();
             deliver(m, s, part, step);
+            // with STDP, traces written in the next neuron phase are read during this delivery
+            if (!m.stdp.empty()) team.sync();
         }
         check_partition(m, s, part);
     });

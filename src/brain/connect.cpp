@@ -16,8 +16,14 @@ struct draft_synapse {
     std::uint32_t pre, target;
     float weight;
     std::uint16_t delay;
-    std::int64_t stp_slot;  ///< −1: static
+    std::int64_t stp_slot;    ///< −1: no short-term plasticity
+    std::int32_t stdp_rule;   ///< −1: no STDP
 };
+
+std::int32_t add_stdp_rule(stdp_table& t, const stdp_spec& s, double dt) {
+    t.rules.push_back({s.multiplicative, s.a_plus, s.a_minus, std::exp(-dt / s.tau_plus_ms), std::exp(-dt / s.tau_minus_ms), s.w_min, s.w_max});
+    return static_cast<std::int32_t>(t.rules.size() - 1);
+}
 
 // one slot per (plastic projection, presynaptic neuron)
 std::int64_t add_stp_slots(short_term_table& t, const short_term_spec& s, std::size_t n_pre) {
@@ -56,6 +62,31 @@ void for_each_pair(const projection_spec& p, std::size_t n_pre, std::size_t n_po
     }
 }
 
+// for every neuron, the plastic synapses ending on it, and the neuron behind each input
+void index_plastic_inputs(const std::vector<draft_synapse>& all, brain_model& m) {
+    auto& t = m.stdp;
+    t.input_neuron.resize(m.n_inputs);
+    for (const auto& pop : m.populations)
+        for (std::size_t i = 0; i < pop.size; ++i)
+            for (std::size_t r = 0; r < pop.receptors.size(); ++r)
+                t.input_neuron[pop.input_base + i * pop.receptors.size() + r] = static_cast<std::uint32_t>(pop.first + i);
+    t.in_row.assign(m.n_neurons + 1, 0);
+    for (const auto& d : all)
+        if (d.stdp_rule >= 0) ++t.in_row[t.input_neuron[d.target] + 1];
+    std::partial_sum(t.in_row.begin(), t.in_row.end(), t.in_row.begin());
+    t.in_synapse.resize(t.in_row.back());
+    t.in_pre.resize(t.in_row.back());
+    t.in_rule.resize(t.in_row.back());
+    std::vector<std::uint64_t> fill(t.in_row.begin(), t.in_row.end() - 1);
+    for (std::size_t k = 0; k < all.size(); ++k) {
+        if (all[k].stdp_rule < 0) continue;
+        const std::uint64_t at = fill[t.input_neuron[all[k].target]]++;
+        t.in_synapse[at] = k;
+        t.in_pre[at] = all[k].pre;
+        t.in_rule[at] = static_cast<std::uint32_t>(all[k].stdp_rule);
+    }
+}
+
 }  // namespace
 
 void connect(const brain_spec& spec, brain_model& m) {
@@ -72,6 +103,7 @@ void connect(const brain_spec& spec, brain_model& m) {
                                                        pre.size, p.post, post.size),
                                     "populations of the same size");
         const std::int64_t stp_base = p.short_term ? add_stp_slots(m.short_term, *p.short_term, pre.size) : -1;
+        const std::int32_t stdp_rule = p.stdp ? add_stdp_rule(m.stdp, *p.stdp, m.dt_ms) : -1;
         core::rng_stream rng(m.seed, "projection." + p.name);
         for_each_pair(p, pre.size, post.size, p.pre == p.post, rng, [&](std::size_t i, std::size_t j) {
             const double raw = draw(p.weight, rng);
@@ -81,7 +113,7 @@ void connect(const brain_spec& spec, brain_model& m) {
             max_delay = std::max(max_delay, d);
             all.push_back({static_cast<std::uint32_t>(pre.first + i),
                            static_cast<std::uint32_t>(post.input_base + j * nr + r), static_cast<float>(w), d,
-                           stp_base < 0 ? -1 : stp_base + static_cast<std::int64_t>(i)});
+                           stp_base < 0 ? -1 : stp_base + static_cast<std::int64_t>(i), stdp_rule});
         });
     }
     // CSR by presynaptic neuron, then delay, targets ascending: delivery touches memory in order,
@@ -89,6 +121,7 @@ void connect(const brain_spec& spec, brain_model& m) {
     std::stable_sort(all.begin(), all.end(), [](const draft_synapse& a, const draft_synapse& b) {
         if (a.pre != b.pre) return a.pre < b.pre;
         if (a.stp_slot != b.stp_slot) return a.stp_slot < b.stp_slot;
+        if (a.stdp_rule != b.stdp_rule) return a.stdp_rule < b.stdp_rule;
         return a.delay != b.delay ? a.delay < b.delay : a.target < b.target;
     });
     auto& s = m.synapses;
@@ -98,16 +131,20 @@ void connect(const brain_spec& spec, brain_model& m) {
     for (std::size_t k = 0; k < all.size(); ++k) {
         s.target[k] = all[k].target;
         s.weight[k] = all[k].weight;
-        if (k == 0 || all[k].pre != all[k - 1].pre || all[k].delay != all[k - 1].delay || all[k].stp_slot != all[k - 1].stp_slot) {
+        if (k == 0 || all[k].pre != all[k - 1].pre || all[k].delay != all[k - 1].delay || all[k].stp_slot != all[k - 1].stp_slot ||
+            all[k].stdp_rule != all[k - 1].stdp_rule) {
             s.segment.push_back(k);
             s.segment_delay.push_back(all[k].delay);
             s.segment_stp.push_back(all[k].stp_slot);
+            m.stdp.segment_rule.push_back(all[k].stdp_rule);
             ++s.row[all[k].pre + 1];
         }
     }
     s.segment.push_back(all.size());
     std::partial_sum(s.row.begin(), s.row.end(), s.row.begin());
     m.max_delay_steps = max_delay;
+
+    index_plastic_inputs(all, m);
 
     // the slots each neuron drives, so its spike updates them once, in its own partition
     auto& t = m.short_term;

@@ -105,6 +105,21 @@ projection_spec read_projection(const yaml_value& v, double dt_ms) {
     } else {
         p.weight = read_distribution(v.at("weight_nS"));
     }
+    if (auto sv = v.get("stdp")) {
+        stdp_spec s;
+        s.loc = sv->loc();
+        const std::string rule = sv->string("rule", "additive");
+        if (rule != "additive" && rule != "multiplicative") sv->at("rule").fail(fmt::format("unknown rule '{}'", rule), "'additive' or 'multiplicative'");
+        s.multiplicative = rule == "multiplicative";
+        s.a_plus = sv->number("a_plus", s.a_plus, 0, 1);
+        s.a_minus = sv->number("a_minus", s.a_minus, 0, 1);
+        s.tau_plus_ms = sv->number("tau_plus_ms", s.tau_plus_ms, 1e-6);
+        s.tau_minus_ms = sv->number("tau_minus_ms", s.tau_minus_ms, 1e-6);
+        s.w_min = sv->number(p.weight_in_pA ? "w_min_pA" : "w_min_nS", 0);
+        s.w_max = sv->at(p.weight_in_pA ? "w_max_pA" : "w_max_nS").as_number(s.w_min);
+        sv->finish();
+        p.stdp = s;
+    }
     if (auto st = v.get("short_term")) {
         short_term_spec s;
         s.loc = st->loc();

@@ -24,6 +24,7 @@ TEST(determinism, spikes_and_state_identical_for_1_2_and_3_workers) {
             EXPECT_EQ(one.state.populations[p].vars, many.state.populations[p].vars);
             EXPECT_EQ(one.state.populations[p].g, many.state.populations[p].g);
         }
+        EXPECT_EQ(one.state.weights, many.state.weights);
     }
 }
 

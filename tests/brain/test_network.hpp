@@ -1,6 +1,6 @@
 #pragma once
 namespace neuroloop::test {
-// a small COBA-like network with a Poisson drive, a pulse train, mixed delays and short-term plasticity
+// a small COBA-like network with a Poisson drive, a pulse train, mixed delays, short-term plasticity and STDP
 inline const char* network = R"(
 dt_ms: 0.1
 populations:
@@ -21,7 +21,8 @@ populations:
     init: {v: {normal: [-55, 3]}}
 projections:
   - {from: drive, to: exc, receptor: e, rule: fixed_probability, p: 0.2, weight_nS: 3}
-  - {from: exc, to: exc, receptor: e, rule: fixed_probability, p: 0.05, weight_nS: {normal: [2, 0.5]}, delay_ms: {uniform: [0.1, 3]}}
+  - {from: exc, to: exc, receptor: e, rule: fixed_probability, p: 0.05, weight_nS: {normal: [2, 0.5]}, delay_ms: {uniform: [0.1, 3]},
+     stdp: {a_plus: 0.02, a_minus: 0.021, w_max_nS: 4}}
   - {from: exc, to: inh, receptor: e, rule: fixed_probability, p: 0.05, weight_nS: 3, short_term: {U: 0.3, tau_rec_ms: 200, tau_facil_ms: 50}}
   - {from: inh, to: exc, receptor: i, rule: fixed_probability, p: 0.1, weight_nS: 20, delay_ms: 0.5}
 stimuli:

@@ -39,6 +39,23 @@ struct synapse_table {
     std::size_t size() const { return target.size(); }
 };
 
+/// STDP, compiled: one rule per plastic projection, each synapse's rule by segment, and for every
+/// neuron the plastic synapses that end on it (to potentiate them when it fires).
+struct stdp_table {
+    struct params {
+        bool multiplicative;
+        double a_plus, a_minus, decay_plus_per_step, decay_minus_per_step, w_min, w_max;
+    };
+    std::vector<params> rules;
+    std::vector<std::int32_t> segment_rule;  ///< per segment, −1: static
+    std::vector<std::uint64_t> in_row;       ///< CSR by global post neuron
+    std::vector<std::uint64_t> in_synapse;
+    std::vector<std::uint32_t> in_pre;
+    std::vector<std::uint32_t> in_rule;
+    std::vector<std::uint32_t> input_neuron;  ///< global neuron of each synaptic input
+    bool empty() const { return rules.empty(); }
+};
+
 /// Short-term plasticity, compiled. A slot is one (plastic projection, presynaptic neuron) pair:
 /// all its synapses see the same spike train, so they share u, R and A.
 struct short_term_table {
@@ -78,6 +95,7 @@ struct brain_model {
     std::size_t n_neurons = 0, n_inputs = 0;
     synapse_table synapses;
     short_term_table short_term;
+    stdp_table stdp;
     std::uint16_t max_delay_steps = 1;
     std::vector<stimulus> stimuli;
     std::vector<trace_probe> probes;

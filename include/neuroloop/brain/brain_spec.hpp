@@ -55,6 +55,16 @@ struct population_spec {
 
 enum class connect_rule { all_to_all, one_to_one, fixed_probability };
 
+/// Pair-based STDP with traces x_pre (τ+) and y_post (τ−), each +1 per spike. A postsynaptic
+/// spike potentiates by A+ · x_pre, a presynaptic one depresses by A− · y_post (pairs in the
+/// same step do not count); additive: Δw = ±A · w_max, multiplicative: +A+ (w_max − w), −A− w.
+/// Weights stay in [w_min, w_max].
+struct stdp_spec {
+    bool multiplicative = false;
+    double a_plus = 0.01, a_minus = 0.012, tau_plus_ms = 20, tau_minus_ms = 20, w_min = 0, w_max = 1;
+    source_loc loc;
+};
+
 /// Short-term plasticity of a projection: Tsodyks–Markram depression and facilitation with an
 /// augmentation term as in NCS. A spike after an interval Δ carries w · u · R · A, where
 ///   u ← U + u (1 − U) e^{−Δ/τ_facil},  R ← 1 + (R − u R − 1) e^{−Δ/τ_rec},
@@ -74,6 +84,7 @@ struct projection_spec {
     distribution weight;     ///< [nS] onto a conductance receptor, [pA] onto a current one
     bool weight_in_pA = false;  ///< written as weight_pA
     std::optional<short_term_spec> short_term;
+    std::optional<stdp_spec> stdp;
     distribution delay_ms;
     source_loc loc, pre_loc, post_loc, receptor_loc;
 };

@@ -52,6 +52,10 @@ struct brain_state {
     /// the owner may already write step n+1's
     std::vector<double> stp_u, stp_r, stp_a, stp_efficacy[2];
     std::vector<std::int64_t> stp_last_step;  ///< −1 before the first spike
+    std::vector<float> weights;  ///< every synapse's weight, changed by STDP
+    /// STDP traces per (rule, neuron): value just after the last spike, and its step (−1: none)
+    std::vector<double> trace_pre, trace_post;
+    std::vector<std::int64_t> trace_step;
     std::uint64_t step = 0;    ///< brain steps completed
     std::size_t max_steps_per_advance = 1;  ///< capacity of the partition logs
 };
