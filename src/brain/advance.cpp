@@ -17,6 +17,7 @@
 
 #include "neuroloop/brain/brain.hpp"
 #include "neuroloop/core/assert.hpp"
+#include "neuroloop/core/rng.hpp"
 #include "short_term.hpp"
 #include "stdp.hpp"
 
@@ -34,10 +35,24 @@ void apply_stimuli(const brain_model& m, brain_state& s, const partition& part, 
         if (lo >= hi) continue;
         auto& i_ext = s.populations[p].i_ext;
         std::fill(i_ext.begin() + (lo - pop.first), i_ext.begin() + (hi - pop.first), 0.0);
-        for (const auto& st : m.stimuli) {
-            if (st.population != p || !st.active(step)) continue;
+        for (std::size_t k = 0; k < m.stimuli.size(); ++k) {
+            const auto& st = m.stimuli[k];
+            if (st.population != p || !st.within(step)) continue;
             const std::size_t a = std::max(lo, pop.first + st.first), b = std::min(hi, pop.first + st.first + st.count);
-            for (std::size_t g = a; g < b; ++g) i_ext[g - pop.first] += st.amplitude_pA;
+            if (!st.probabilistic) {
+                if (st.active(step))
+                    for (std::size_t g = a; g < b; ++g) i_ext[g - pop.first] += st.amplitude_pA;
+                continue;
+            }
+            // a draw per neuron every period, counter-based so any partition draws the same
+            const bool draw = (step - st.start_step) % st.period_steps == 0;
+            const double* prob = s.stimulus_probability[k].data();
+            std::uint64_t* end = s.pulse_end[k].data();
+            for (std::size_t g = a; g < b; ++g) {
+                const std::size_t j = g - pop.first - st.first;
+                if (draw && core::counter_uniform(st.rng_key, j, step) < prob[j]) end[j] = step + st.width_steps;
+                if (step < end[j]) i_ext[g - pop.first] += st.amplitude_pA;
+            }
         }
     }
 }

@@ -44,6 +44,10 @@ brain_state::brain_state(const brain_model& m, std::size_t n_partitions, std::si
     ring_slots = static_cast<std::size_t>(m.max_delay_steps) + 1;
     ring.assign(ring_slots * m.n_inputs, 0.0);
 
+    for (const auto& st : m.stimuli) {
+        stimulus_probability.emplace_back(st.probabilistic ? st.count : 0, st.initial_probability);
+        pulse_end.emplace_back(st.probabilistic ? st.count : 0, 0);
+    }
     weights = m.synapses.weight;
     trace_pre.assign(m.stdp.rules.size() * m.n_neurons, 0.0);
     trace_post.assign(m.stdp.rules.size() * m.n_neurons, 0.0);

@@ -18,6 +18,12 @@ bool receptor_table::all_exponential_conductances() const {
     return true;
 }
 
+int brain_model::find_stimulus(const std::string& name) const {
+    for (std::size_t i = 0; i < stimuli.size(); ++i)
+        if (stimuli[i].name == name) return static_cast<int>(i);
+    return -1;
+}
+
 int brain_model::find_population(const std::string& name) const {
     for (std::size_t i = 0; i < populations.size(); ++i)
         if (populations[i].name == name) return static_cast<int>(i);
@@ -133,6 +139,9 @@ void check_projections(const brain_spec& spec, const brain_model& m) {
 void build_stimuli(const brain_spec& spec, brain_model& m) {
     for (const auto& st : spec.stimuli) {
         stimulus s;
+        s.name = st.name;
+        if (m.find_stimulus(st.name) >= 0)
+            throw input_error(st.loc, fmt::format("stimulus '{}' is defined twice", st.name), "unique stimulus names");
         s.population = require_population(m, st.target, st.target_loc);
         auto& pop = m.populations[s.population];
         const std::size_t count = st.count.value_or(pop.size > st.first ? pop.size - st.first : 0);
@@ -144,10 +153,13 @@ void build_stimuli(const brain_spec& spec, brain_model& m) {
         s.amplitude_pA = st.amplitude_nA * 1000;
         s.start_step = steps_of(st.start_ms, m.dt_ms);
         s.stop_step = st.stop_ms > 1e200 ? UINT64_MAX : steps_of(st.stop_ms, m.dt_ms);
-        if (st.k == stimulus_spec::kind::pulse_train) {
+        if (st.k != stimulus_spec::kind::step) {
             s.width_steps = std::max<std::uint64_t>(1, steps_of(st.width_ms, m.dt_ms));
             s.period_steps = std::max<std::uint64_t>(s.width_steps, steps_of(st.period_ms, m.dt_ms));
         }
+        s.probabilistic = st.k == stimulus_spec::kind::probability_pulses;
+        s.initial_probability = st.probability;
+        s.rng_key = core::stream_key(m.seed, "stimulus." + st.name);
         pop.stimulated = true;
         m.stimuli.push_back(s);
     }

@@ -3,6 +3,8 @@
 //                    a signal (default brain.<population>.rate_hz), e.g. to drive a motor
 //   poisson_rate     robot→neuron: sets the rate of a Poisson population from a signal,
 //                    rate = max(0, offset_hz + gain_hz · signal)
+//   pulse_probability  robot→neuron: sets the probability of a probability_pulses stimulus
+//                    from a signal, p = clamp(offset + gain · signal, 0, 1)
 #include <algorithm>
 #include <functional>
 
@@ -28,6 +30,17 @@ std::size_t population_setting(const tf_args& a, core::settings_reader& r) {
                                 "one of " + core::one_of(names));
     }
     return static_cast<std::size_t>(p);
+}
+
+std::size_t signal_setting(const tf_args& a, core::settings_reader& r) {
+    const std::string signal = r.text("signal");
+    const auto s = a.signals.find(signal);
+    if (!s)
+        throw core::input_error(r.loc("signal"),
+                                fmt::format("{}: no signal named '{}'{}", a.spec.name, signal, core::did_you_mean(signal, a.signals.names())),
+                                a.signals.names().empty() ? "a signal published by the world or another transfer function"
+                                                          : "one of " + core::one_of(a.signals.names()));
+    return *s;
 }
 
 class population_rate final : public transfer_function {
@@ -61,14 +74,7 @@ public:
             throw core::input_error(r.loc("population"), fmt::format("{}: population '{}' is not a Poisson source", a.spec.name,
                                                                      a.brain.populations[pop_].name),
                                     "a population of model 'poisson'");
-        const std::string signal = r.text("signal");
-        const auto s = a.signals.find(signal);
-        if (!s)
-            throw core::input_error(r.loc("signal"),
-                                    fmt::format("{}: no signal named '{}'{}", a.spec.name, signal, core::did_you_mean(signal, a.signals.names())),
-                                    a.signals.names().empty() ? "a signal published by the world or another transfer function"
-                                                              : "one of " + core::one_of(a.signals.names()));
-        signal_ = *s;
+        signal_ = signal_setting(a, r);
         gain_ = r.number("gain_hz", 1, -1e9, 1e9);
         offset_ = r.number("offset_hz", 0, -1e9, 1e9);
         r.finish();
@@ -84,12 +90,43 @@ private:
     double gain_, offset_;
 };
 
+class pulse_probability final : public transfer_function {
+public:
+    explicit pulse_probability(const tf_args& a) {
+        core::settings_reader r(a.spec.settings, a.spec.name);
+        const std::string name = r.text("stimulus");
+        const int k = a.brain.find_stimulus(name);
+        std::vector<std::string> names;
+        for (const auto& st : a.brain.stimuli)
+            if (st.probabilistic) names.push_back(st.name);
+        if (k < 0 || !a.brain.stimuli[static_cast<std::size_t>(k)].probabilistic)
+            throw core::input_error(r.loc("stimulus"),
+                                    fmt::format("{}: no probability_pulses stimulus named '{}'{}", a.spec.name, name, core::did_you_mean(name, names)),
+                                    names.empty() ? "a stimulus of kind probability_pulses" : "one of " + core::one_of(names));
+        stimulus_ = static_cast<std::size_t>(k);
+        signal_ = signal_setting(a, r);
+        gain_ = r.number("gain", 1, -1e9, 1e9);
+        offset_ = r.number("offset", 0, -1e9, 1e9);
+        r.finish();
+    }
+    void run(tf_context& c) override {
+        const double p = std::clamp(offset_ + gain_ * c.signals.read(signal_), 0.0, 1.0);
+        auto& prob = c.state.stimulus_probability[stimulus_];
+        std::fill(prob.begin(), prob.end(), p);
+    }
+
+private:
+    std::size_t stimulus_, signal_;
+    double gain_, offset_;
+};
+
 using factory = std::function<std::unique_ptr<transfer_function>(const tf_args&)>;
 
 const core::registry<factory>& types() {
     static const core::registry<factory> list{
         {"population_rate", [](const tf_args& a) { return std::make_unique<population_rate>(a); }},
         {"poisson_rate", [](const tf_args& a) { return std::make_unique<poisson_rate>(a); }},
+        {"pulse_probability", [](const tf_args& a) { return std::make_unique<pulse_probability>(a); }},
     };
     return list;
 }

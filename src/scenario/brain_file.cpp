@@ -141,18 +141,19 @@ projection_spec read_projection(const yaml_value& v, double dt_ms) {
     return p;
 }
 
-stimulus_spec read_stimulus(const yaml_value& v) {
+stimulus_spec read_stimulus(const yaml_value& v, std::size_t index) {
     stimulus_spec s;
     s.loc = v.loc();
     const auto target = v.at("target");
     s.target = target.as_string();
     s.target_loc = target.loc();
-    s.name = v.string("name", "stimulus." + s.target);
+    s.name = v.string("name", fmt::format("stimulus_{}", index));  // unnamed ones stay unique
     const auto kind = v.at("kind");
     const std::string k = kind.as_string();
     if (k == "step") s.k = stimulus_spec::kind::step;
     else if (k == "pulse_train") s.k = stimulus_spec::kind::pulse_train;
-    else kind.fail(fmt::format("unknown stimulus kind '{}'", k), "'step' or 'pulse_train'");
+    else if (k == "probability_pulses") s.k = stimulus_spec::kind::probability_pulses;
+    else kind.fail(fmt::format("unknown stimulus kind '{}'", k), "'step', 'pulse_train' or 'probability_pulses'");
     if (auto first = v.get("first")) s.first = first->as_count();
     if (auto count = v.get("count")) s.count = count->as_count(1);
     s.amplitude_nA = v.at("amplitude_nA").as_number();
@@ -161,6 +162,10 @@ stimulus_spec read_stimulus(const yaml_value& v) {
     if (s.k == stimulus_spec::kind::pulse_train) {
         s.width_ms = v.at("width_ms").as_number(1e-6);
         s.period_ms = v.at("period_ms").as_number(s.width_ms);
+    } else if (s.k == stimulus_spec::kind::probability_pulses) {
+        s.width_ms = v.number("width_ms", 1, 1e-6);
+        s.period_ms = v.number("period_ms", s.width_ms, s.width_ms);
+        s.probability = v.number("probability", 0, 0, 1);
     }
     v.finish();
     return s;
@@ -207,7 +212,7 @@ brain_spec read_brain_file(const std::string& file) {
     if (auto projections = root.get("projections"))
         for (const auto& p : projections->items()) b.projections.push_back(read_projection(p, b.dt_ms));
     if (auto stimuli = root.get("stimuli"))
-        for (const auto& s : stimuli->items()) b.stimuli.push_back(read_stimulus(s));
+        for (const auto& s : stimuli->items()) b.stimuli.push_back(read_stimulus(s, b.stimuli.size()));
     b.record.loc = root.loc();
     if (auto record = root.get("record")) b.record = read_record(*record);
     root.finish();

@@ -70,12 +70,17 @@ struct short_term_table {
 };
 
 struct stimulus {
+    std::string name;
     std::size_t population = 0, first = 0, count = 0;
     double amplitude_pA = 0;
     std::uint64_t start_step = 0, stop_step = 0, width_steps = 0, period_steps = 0;  ///< period 0: a step
+    bool probabilistic = false;   ///< probability_pulses: each neuron draws its own pulses
+    double initial_probability = 0;
+    std::uint64_t rng_key = 0;
+    bool within(std::uint64_t step) const { return step >= start_step && step < stop_step; }
+    /// For steps and pulse trains: the current is on in this step.
     bool active(std::uint64_t step) const {
-        if (step < start_step || step >= stop_step) return false;
-        return period_steps == 0 || (step - start_step) % period_steps < width_steps;
+        return within(step) && (period_steps == 0 || (step - start_step) % period_steps < width_steps);
     }
 };
 
@@ -101,6 +106,8 @@ struct brain_model {
     std::vector<trace_probe> probes;
     core::tick trace_interval = 1000;
 
+    /// Index of the stimulus called `name`, or −1.
+    int find_stimulus(const std::string& name) const;
     /// Index of the population called `name`, or −1.
     int find_population(const std::string& name) const;
     /// The population holding global neuron `g`.

@@ -89,15 +89,18 @@ struct projection_spec {
     source_loc loc, pre_loc, post_loc, receptor_loc;
 };
 
-/// Injected current into neurons [first, first+count) of a population: a step, or a pulse
-/// train of width_ms every period_ms, between start_ms and stop_ms.
+/// Injected current into neurons [first, first+count) of a population between start_ms and
+/// stop_ms: a step; a pulse train of width_ms every period_ms; or probability pulses, where every
+/// period_ms each neuron starts a pulse of width_ms with its own probability (NCS's input from a
+/// spike-probability vector, which a transfer function sets while the trial runs).
 struct stimulus_spec {
-    enum class kind { step, pulse_train };
+    enum class kind { step, pulse_train, probability_pulses };
     std::string name, target;
     kind k = kind::step;
     std::size_t first = 0;
     std::optional<std::size_t> count;  ///< all neurons from `first` when absent
     double amplitude_nA = 0, start_ms = 0, stop_ms = 1e300, width_ms = 1, period_ms = 0;
+    double probability = 0;  ///< probability_pulses: the initial probability of every neuron
     source_loc loc, target_loc;
 };
 

@@ -52,6 +52,10 @@ struct brain_state {
     /// the owner may already write step n+1's
     std::vector<double> stp_u, stp_r, stp_a, stp_efficacy[2];
     std::vector<std::int64_t> stp_last_step;  ///< −1 before the first spike
+    /// probability pulses, per stimulus and its neurons: the probability (set by transfer
+    /// functions) and the step at which the current pulse ends
+    std::vector<std::vector<double>> stimulus_probability;
+    std::vector<std::vector<std::uint64_t>> pulse_end;
     std::vector<float> weights;  ///< every synapse's weight, changed by STDP
     /// STDP traces per (rule, neuron): value just after the last spike, and its step (−1: none)
     std::vector<double> trace_pre, trace_post;
