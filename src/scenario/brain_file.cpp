@@ -70,6 +70,13 @@ population_spec read_population(const yaml_value& v) {
             r.finish();
             p.receptors.push_back(rs);
         }
+    if (auto times = v.get("spike_times_ms")) {
+        p.spike_times_loc = times->loc();
+        for (const auto& neuron : times->items()) {
+            p.spike_times_ms.emplace_back();
+            for (const auto& t : neuron.items()) p.spike_times_ms.back().push_back(t.as_number(0));
+        }
+    }
     if (auto init = v.get("init"))
         for (const auto& [key, value] : init->entries()) p.init[key] = read_distribution(value);
     v.finish();

@@ -53,3 +53,23 @@ TEST(exp_synapse, projection_to_a_missing_receptor_names_the_line) {
         EXPECT_NE(std::string(e.what()).find(":10:36: population 'dst' has no receptor 'nmda'"), std::string::npos) << e.what();
     }
 }
+
+TEST(spike_generator, fires_at_the_given_times) {
+    brain_run b(R"(
+dt_ms: 0.1
+populations:
+  - name: gen
+    size: 2
+    model: spike_generator
+    spike_times_ms: [[0.05, 1.0, 1.04, 7.3], [2.5]]
+)");
+    b.steps(100);
+    ASSERT_EQ(b.spikes.size(), 4u);  // 1.0 and 1.04 share a step
+    EXPECT_EQ(b.spikes[0].step, 0u);
+    EXPECT_EQ(b.spikes[1].step, 10u);
+    EXPECT_EQ(b.spikes[2].step, 25u);
+    EXPECT_EQ(b.spikes[2].neuron, 1u);
+    EXPECT_EQ(b.spikes[3].step, 73u);
+    EXPECT_THROW(brain_run("dt_ms: 0.1\npopulations:\n  - {name: g, size: 3, model: spike_generator, spike_times_ms: [[1]]}\n"),
+                 neuroloop::core::input_error);
+}

@@ -50,7 +50,8 @@ struct population_spec {
     param_map params;
     std::map<std::string, distribution> init;  ///< initial value per state variable
     std::vector<receptor_spec> receptors;
-    source_loc loc, model_loc, integrator_loc;
+    std::vector<std::vector<double>> spike_times_ms;  ///< spike_generator: per neuron
+    source_loc loc, model_loc, integrator_loc, spike_times_loc;
 };
 
 enum class connect_rule { all_to_all, one_to_one, fixed_probability };
