@@ -120,7 +120,7 @@ void deliver(const brain_model& m, brain_state& s, partition& part, std::uint64_
                     for (const std::uint32_t* t = a; t != b; ++t, ++w) {
                         slot[*t] += *w * efficacy;  // delivered at the weight before this spike's depression
                         const double y = stdp_trace(m, s, s.trace_post, p.decay_minus_per_step, static_cast<std::size_t>(rule), m.stdp.input_neuron[*t], step);
-                        *w = stdp_depress(p, *w, y);
+                        stdp_change(p, s, static_cast<std::size_t>(w - s.weights.data()), stdp_depression(p, *w, y), step);
                     }
                 } else if (stp < 0) {
                     for (const std::uint32_t* t = a; t != b; ++t, ++w) slot[*t] += *w;

@@ -52,6 +52,10 @@ brain_state::brain_state(const brain_model& m, std::size_t n_partitions, std::si
     trace_pre.assign(m.stdp.rules.size() * m.n_neurons, 0.0);
     trace_post.assign(m.stdp.rules.size() * m.n_neurons, 0.0);
     trace_step.assign(m.stdp.rules.size() * m.n_neurons, -1);
+    if (m.stdp.any_reward_modulated()) {
+        eligibility.assign(m.synapses.size(), 0.0);
+        eligibility_step.assign(m.synapses.size(), 0);
+    }
     const std::size_t n_stp = m.short_term.size();
     stp_u.assign(n_stp, 0.0);
     stp_r.assign(n_stp, 1.0);

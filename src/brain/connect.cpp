@@ -21,7 +21,8 @@ struct draft_synapse {
 };
 
 std::int32_t add_stdp_rule(stdp_table& t, const stdp_spec& s, double dt) {
-    t.rules.push_back({s.multiplicative, s.a_plus, s.a_minus, std::exp(-dt / s.tau_plus_ms), std::exp(-dt / s.tau_minus_ms), s.w_min, s.w_max});
+    t.rules.push_back({s.multiplicative, s.reward_modulated, s.a_plus, s.a_minus, std::exp(-dt / s.tau_plus_ms),
+                       std::exp(-dt / s.tau_minus_ms), s.w_min, s.w_max, std::exp(-dt / s.tau_elig_ms), s.learning_rate});
     return static_cast<std::int32_t>(t.rules.size() - 1);
 }
 

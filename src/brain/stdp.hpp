@@ -2,7 +2,7 @@
 // Pair-based STDP with traces (equations in brain_spec.hpp, stdp_spec). Traces are event-driven:
 // each keeps its value just after the neuron's last spike and is decayed when read.
 //   neuron phase (owner of the spiking neuron): stdp_spike() bumps its traces
-//   delivery phase (owner of the targets): stdp_depress() on each delivered plastic synapse,
+//   delivery phase (owner of the targets): stdp_depression() on each delivered plastic synapse,
 //     then stdp_potentiate() on the synapses ending on the worker's own neurons that fired
 // Every synapse is changed only by the worker owning its target, and traces are written only in
 // the neuron phase and read only in the delivery phase, so no two workers race.
@@ -34,10 +34,24 @@ inline void stdp_spike(const brain_model& m, brain_state& s, std::uint32_t g, st
     }
 }
 
-/// The weight after a presynaptic spike onto a neuron with post trace y.
-inline float stdp_depress(const stdp_table::params& p, float w, double y) {
-    const double dw = p.multiplicative ? p.a_minus * w * y : p.a_minus * p.w_max * y;
-    return static_cast<float>(std::clamp(w - dw, p.w_min, p.w_max));
+/// Eligibility of synapse k at `step`.
+inline double stdp_eligibility(const stdp_table::params& p, const brain_state& s, std::size_t k, std::uint64_t step) {
+    return s.eligibility[k] * std::pow(p.decay_elig_per_step, static_cast<double>(step - static_cast<std::uint64_t>(s.eligibility_step[k])));
+}
+
+/// Applies an STDP change dw to synapse k: to its weight, or under reward modulation to its eligibility.
+inline void stdp_change(const stdp_table::params& p, brain_state& s, std::size_t k, double dw, std::uint64_t step) {
+    if (!p.reward_modulated) {
+        s.weights[k] = static_cast<float>(std::clamp(s.weights[k] + dw, p.w_min, p.w_max));
+        return;
+    }
+    s.eligibility[k] = stdp_eligibility(p, s, k, step) + dw;
+    s.eligibility_step[k] = static_cast<std::int64_t>(step);
+}
+
+/// The change a presynaptic spike makes to a synapse of weight w onto a neuron with post trace y.
+inline double stdp_depression(const stdp_table::params& p, double w, double y) {
+    return -(p.multiplicative ? p.a_minus * w * y : p.a_minus * p.w_max * y);
 }
 
 /// Potentiates the plastic synapses ending on neuron `post`, which fired in `step`.
@@ -46,9 +60,8 @@ inline void stdp_potentiate(const brain_model& m, brain_state& s, std::uint32_t 
     for (std::uint64_t k = t.in_row[post]; k < t.in_row[post + 1]; ++k) {
         const auto& p = t.rules[t.in_rule[k]];
         const double x = stdp_trace(m, s, s.trace_pre, p.decay_plus_per_step, t.in_rule[k], t.in_pre[k], step);
-        float& w = s.weights[t.in_synapse[k]];
-        const double dw = p.multiplicative ? p.a_plus * (p.w_max - w) * x : p.a_plus * p.w_max * x;
-        w = static_cast<float>(std::clamp(w + dw, p.w_min, p.w_max));
+        const double w = s.weights[t.in_synapse[k]];
+        stdp_change(p, s, t.in_synapse[k], p.multiplicative ? p.a_plus * (p.w_max - w) * x : p.a_plus * p.w_max * x, step);
     }
 }
 

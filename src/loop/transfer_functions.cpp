@@ -3,6 +3,8 @@
 //                    a signal (default brain.<population>.rate_hz), e.g. to drive a motor
 //   poisson_rate     robot→neuron: sets the rate of a Poisson population from a signal,
 //                    rate = max(0, offset_hz + gain_hz · signal)
+//   reward           robot→neuron: a reward gain · signal for reward-modulated STDP, applied
+//                    whenever it is not zero (seed 000's reward by voice or touch)
 //   pulse_probability  robot→neuron: sets the probability of a probability_pulses stimulus
 //                    from a signal, p = clamp(offset + gain · signal, 0, 1)
 #include <algorithm>
@@ -120,6 +122,24 @@ private:
     double gain_, offset_;
 };
 
+class reward final : public transfer_function {
+public:
+    explicit reward(const tf_args& a) {
+        core::settings_reader r(a.spec.settings, a.spec.name);
+        if (!a.brain.stdp.any_reward_modulated())
+            throw core::input_error(a.spec.loc, fmt::format("{}: the brain has no reward-modulated STDP", a.spec.name),
+                                    "a projection with stdp: {reward_modulated: true}");
+        signal_ = signal_setting(a, r);
+        gain_ = r.number("gain", 1, -1e9, 1e9);
+        r.finish();
+    }
+    void run(tf_context& c) override { brain::apply_reward(c.brain, c.state, gain_ * c.signals.read(signal_)); }
+
+private:
+    std::size_t signal_;
+    double gain_;
+};
+
 using factory = std::function<std::unique_ptr<transfer_function>(const tf_args&)>;
 
 const core::registry<factory>& types() {
@@ -127,6 +147,7 @@ const core::registry<factory>& types() {
         {"population_rate", [](const tf_args& a) { return std::make_unique<population_rate>(a); }},
         {"poisson_rate", [](const tf_args& a) { return std::make_unique<poisson_rate>(a); }},
         {"pulse_probability", [](const tf_args& a) { return std::make_unique<pulse_probability>(a); }},
+        {"reward", [](const tf_args& a) { return std::make_unique<reward>(a); }},
     };
     return list;
 }

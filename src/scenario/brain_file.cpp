@@ -122,6 +122,9 @@ projection_spec read_projection(const yaml_value& v, double dt_ms) {
         s.a_minus = sv->number("a_minus", s.a_minus, 0, 1);
         s.tau_plus_ms = sv->number("tau_plus_ms", s.tau_plus_ms, 1e-6);
         s.tau_minus_ms = sv->number("tau_minus_ms", s.tau_minus_ms, 1e-6);
+        if (auto rm = sv->get("reward_modulated")) s.reward_modulated = rm->as_bool();
+        s.tau_elig_ms = sv->number("tau_elig_ms", s.tau_elig_ms, 1e-6);
+        s.learning_rate = sv->number("learning_rate", s.learning_rate, 0);
         s.w_min = sv->number(p.weight_in_pA ? "w_min_pA" : "w_min_nS", 0);
         s.w_max = sv->at(p.weight_in_pA ? "w_max_pA" : "w_max_nS").as_number(s.w_min);
         sv->finish();

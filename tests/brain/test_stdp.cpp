@@ -65,3 +65,15 @@ TEST(stdp, plastic_weights_change_what_is_delivered) {
     b.steps(602);  // the second pre spike (step 600) acts in step 601
     EXPECT_NEAR(b.state.populations[1].g[0], 2 + 0.1 * 10 * std::exp(-5.0 / 20), 1e-5);
 }
+
+TEST(stdp, reward_modulated_changes_wait_for_the_reward) {
+    std::string yaml = pair(10, 15, "additive", 2);
+    yaml.replace(yaml.find("w_min_pA: 0"), 11, "w_min_pA: 0, reward_modulated: true, tau_elig_ms: 200, learning_rate: 0.5");
+    brain_run b(yaml);
+    b.steps(1150);  // to t = 115 ms
+    EXPECT_FLOAT_EQ(b.state.weights.at(0), 2.0f);  // the pairing only made the synapse eligible
+    neuroloop::brain::apply_reward(b.model, b.state, 2.0);
+    // eligibility A+ w_max e^{−5/20} set at 15 ms, decayed over 100 ms
+    const double e = 0.1 * 10 * std::exp(-5.0 / 20) * std::exp(-100.0 / 200);
+    EXPECT_NEAR(b.state.weights.at(0), 2 + 0.5 * 2.0 * e, 1e-5);
+}

@@ -30,6 +30,10 @@ void for_each_spike(const brain_state& s, std::uint64_t first_step, std::uint64_
 /// Throws core::numerical_error naming the population and neuron if the last advance went non-finite.
 void check_finite(const brain_model& m, const brain_state& s);
 
+/// A reward R now (between advances): every synapse under reward-modulated STDP moves by
+/// learning_rate · R · eligibility, within its bounds.
+void apply_reward(const brain_model& m, brain_state& s, double reward);
+
 /// Current value of a probe.
 double read_probe(const brain_model& m, const brain_state& s, const trace_probe& p);
 

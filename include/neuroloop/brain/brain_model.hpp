@@ -43,9 +43,15 @@ struct synapse_table {
 /// neuron the plastic synapses that end on it (to potentiate them when it fires).
 struct stdp_table {
     struct params {
-        bool multiplicative;
+        bool multiplicative, reward_modulated;
         double a_plus, a_minus, decay_plus_per_step, decay_minus_per_step, w_min, w_max;
+        double decay_elig_per_step, learning_rate;
     };
+    bool any_reward_modulated() const {
+        for (const auto& r : rules)
+            if (r.reward_modulated) return true;
+        return false;
+    }
     std::vector<params> rules;
     std::vector<std::int32_t> segment_rule;  ///< per segment, −1: static
     std::vector<std::uint64_t> in_row;       ///< CSR by global post neuron

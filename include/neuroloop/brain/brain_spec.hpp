@@ -59,9 +59,13 @@ enum class connect_rule { all_to_all, one_to_one, fixed_probability };
 /// Pair-based STDP with traces x_pre (τ+) and y_post (τ−), each +1 per spike. A postsynaptic
 /// spike potentiates by A+ · x_pre, a presynaptic one depresses by A− · y_post (pairs in the
 /// same step do not count); additive: Δw = ±A · w_max, multiplicative: +A+ (w_max − w), −A− w.
-/// Weights stay in [w_min, w_max].
+/// Weights stay in [w_min, w_max]. Reward-modulated: the changes go to a per-synapse eligibility
+/// trace e (decaying with τ_elig) instead, and a reward R (set by a transfer function) moves the
+/// weight by learning_rate · R · e at that moment.
 struct stdp_spec {
     bool multiplicative = false;
+    bool reward_modulated = false;
+    double tau_elig_ms = 1000, learning_rate = 1;
     double a_plus = 0.01, a_minus = 0.012, tau_plus_ms = 20, tau_minus_ms = 20, w_min = 0, w_max = 1;
     source_loc loc;
 };

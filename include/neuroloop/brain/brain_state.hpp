@@ -60,6 +60,9 @@ struct brain_state {
     /// STDP traces per (rule, neuron): value just after the last spike, and its step (−1: none)
     std::vector<double> trace_pre, trace_post;
     std::vector<std::int64_t> trace_step;
+    /// reward-modulated STDP, per synapse: eligibility just after its last change, and that step
+    std::vector<double> eligibility;
+    std::vector<std::int64_t> eligibility_step;
     std::uint64_t step = 0;    ///< brain steps completed
     std::size_t max_steps_per_advance = 1;  ///< capacity of the partition logs
 };
