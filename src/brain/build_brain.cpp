@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "connect.hpp"
+#include "placement.hpp"
 #include "neuroloop/brain/brain_model.hpp"
 #include "neuroloop/core/rng.hpp"
 #include "neuroloop/core/suggest.hpp"
@@ -106,6 +107,7 @@ void build_populations(const brain_spec& spec, brain_model& m) {
                 throw input_error(dist.loc, fmt::format("'{}' has no state variable '{}'{}", ps.model, var, core::did_you_mean(var, vars)),
                                   "one of " + core::one_of(vars));
         built.init = ps.init;
+        built.position = place(ps, m.seed);
         m.n_neurons += ps.size;
         m.n_inputs += ps.size * built.receptors.size();
     }

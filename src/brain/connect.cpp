@@ -35,32 +35,77 @@ std::int64_t add_stp_slots(short_term_table& t, const short_term_spec& s, std::s
 }
 
 
-// post neurons j of pre neuron i, ascending
+// the (pre i, post j) pairs of a projection; order does not matter, connect() sorts
 template <class Emit>
-void for_each_pair(const projection_spec& p, std::size_t n_pre, std::size_t n_post, bool same,
+void for_each_pair(const projection_spec& p, const population& pre, const population& post, bool same,
                    core::rng_stream& rng, Emit emit) {
-    for (std::size_t i = 0; i < n_pre; ++i) {
-        switch (p.rule) {
-            case connect_rule::all_to_all:
+    const std::size_t n_pre = pre.size, n_post = post.size;
+    const auto allowed = [&](std::size_t i, std::size_t j) { return p.allow_self || !same || i != j; };
+    switch (p.rule) {
+        case connect_rule::all_to_all:
+            for (std::size_t i = 0; i < n_pre; ++i)
                 for (std::size_t j = 0; j < n_post; ++j)
-                    if (p.allow_self || !same || i != j) emit(i, j);
-                break;
-            case connect_rule::one_to_one:
-                emit(i, i);
-                break;
-            case connect_rule::fixed_probability: {
-                if (p.probability <= 0) break;
-                // geometric skips: one draw per synapse instead of one per pair
-                const double log_q = std::log1p(-std::min(p.probability, 1.0 - 1e-16));
+                    if (allowed(i, j)) emit(i, j);
+            break;
+        case connect_rule::one_to_one:
+            for (std::size_t i = 0; i < n_pre; ++i) emit(i, i);
+            break;
+        case connect_rule::fixed_probability: {
+            if (p.probability <= 0) break;
+            // geometric skips: one draw per synapse instead of one per pair
+            const double log_q = std::log1p(-std::min(p.probability, 1.0 - 1e-16));
+            for (std::size_t i = 0; i < n_pre; ++i)
                 for (std::size_t j = 0;; ++j) {
                     if (p.probability < 1) j += static_cast<std::size_t>(std::log(1.0 - rng.uniform()) / log_q);
                     if (j >= n_post) break;
-                    if (p.allow_self || !same || i != j) emit(i, j);
+                    if (allowed(i, j)) emit(i, j);
                 }
-                break;
-            }
+            break;
         }
+        case connect_rule::fixed_indegree: {
+            // Floyd's sampling: `indegree` distinct partners per target, each subset equally likely
+            const std::size_t pool = same && !p.allow_self ? n_pre - 1 : n_pre;
+            std::vector<std::size_t> chosen;
+            for (std::size_t j = 0; j < n_post; ++j) {
+                chosen.clear();
+                for (std::size_t t = pool - p.indegree; t < pool; ++t) {
+                    const std::size_t r = static_cast<std::size_t>(rng.below(t + 1));
+                    chosen.push_back(std::find(chosen.begin(), chosen.end(), r) == chosen.end() ? r : t);
+                }
+                for (std::size_t c : chosen) emit(same && !p.allow_self && c >= j ? c + 1 : c, j);  // skip j itself
+            }
+            break;
+        }
+        case connect_rule::distance_dependent:
+            for (std::size_t i = 0; i < n_pre; ++i)
+                for (std::size_t j = 0; j < n_post; ++j) {
+                    if (!allowed(i, j)) continue;
+                    const auto& a = pre.position[i];
+                    const auto& b = post.position[j];
+                    const double d = std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+                    if (d > p.max_distance_um) continue;
+                    const double fall = p.gaussian ? std::exp(-d * d / (2 * p.sigma_um * p.sigma_um)) : std::exp(-d / p.sigma_um);
+                    if (rng.uniform() < p.probability * fall) emit(i, j);
+                }
+            break;
+        case connect_rule::explicit_list:
+            for (const auto& [i, j] : p.pairs) emit(i, j);
+            break;
     }
+}
+
+void check_rule(const projection_spec& p, const population& pre, const population& post) {
+    if (p.rule == connect_rule::one_to_one && pre.size != post.size)
+        throw core::input_error(p.loc, fmt::format("one_to_one needs equal sizes ('{}' has {}, '{}' has {})", p.pre, pre.size, p.post, post.size),
+                                "populations of the same size");
+    const std::size_t pool = p.pre == p.post && !p.allow_self ? pre.size - 1 : pre.size;
+    if (p.rule == connect_rule::fixed_indegree && p.indegree > pool)
+        throw core::input_error(p.loc, fmt::format("indegree {} exceeds the {} possible partners in '{}'", p.indegree, pool, p.pre),
+                                fmt::format("indegree <= {}", pool));
+    for (const auto& [i, j] : p.pairs)
+        if (i >= pre.size || j >= post.size)
+            throw core::input_error(p.loc, fmt::format("pair [{}, {}] outside '{}' ({}) → '{}' ({})", i, j, p.pre, pre.size, p.post, post.size),
+                                    "indices below the population sizes");
 }
 
 // for every neuron, the plastic synapses ending on it, and the neuron behind each input
@@ -99,14 +144,11 @@ void connect(const brain_spec& spec, brain_model& m) {
         const auto& names = post.receptors.names;
         const std::size_t r = static_cast<std::size_t>(std::find(names.begin(), names.end(), p.receptor) - names.begin());
         const std::size_t nr = post.receptors.size();
-        if (p.rule == connect_rule::one_to_one && pre.size != post.size)
-            throw core::input_error(p.loc, fmt::format("one_to_one needs equal sizes ('{}' has {}, '{}' has {})", p.pre,
-                                                       pre.size, p.post, post.size),
-                                    "populations of the same size");
+        check_rule(p, pre, post);
         const std::int64_t stp_base = p.short_term ? add_stp_slots(m.short_term, *p.short_term, pre.size) : -1;
         const std::int32_t stdp_rule = p.stdp ? add_stdp_rule(m.stdp, *p.stdp, m.dt_ms) : -1;
         core::rng_stream rng(m.seed, "projection." + p.name);
-        for_each_pair(p, pre.size, post.size, p.pre == p.post, rng, [&](std::size_t i, std::size_t j) {
+        for_each_pair(p, pre, post, p.pre == p.post, rng, [&](std::size_t i, std::size_t j) {
             const double raw = draw(p.weight, rng);
             const double w = p.weight_in_pA ? raw : std::max(0.0, raw);  // a conductance cannot be negative
             const double d_steps = std::round(draw(p.delay_ms, rng) / m.dt_ms);

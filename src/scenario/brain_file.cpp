@@ -38,6 +38,39 @@ distribution read_distribution(const yaml_value& v, double lo = -1e300, double h
     return d;
 }
 
+// three numbers
+void read_triple(const yaml_value& v, double* out, double lo) {
+    const auto xs = v.items();
+    if (xs.size() != 3) v.fail(fmt::format("{} numbers given", xs.size()), "[x, y, z]");
+    for (int k = 0; k < 3; ++k) out[k] = xs[static_cast<std::size_t>(k)].as_number(lo);
+}
+
+placement_spec read_placement(const yaml_value& v) {
+    placement_spec p;
+    p.loc = v.loc();
+    const auto kind = v.at("kind");
+    const std::string k = kind.as_string();
+    if (k == "grid") {
+        p.k = placement_spec::kind::grid;
+        const auto shape = v.at("shape").items();
+        if (shape.size() != 3) v.at("shape").fail(fmt::format("{} numbers given", shape.size()), "[nx, ny, nz]");
+        for (int i = 0; i < 3; ++i) p.shape[i] = shape[static_cast<std::size_t>(i)].as_count(1);
+        if (auto s = v.get("spacing_um")) read_triple(*s, p.spacing_um, 0);
+    } else if (k == "box") {
+        p.k = placement_spec::kind::box;
+        read_triple(v.at("size_um"), p.size_um, 0);
+    } else if (k == "column") {
+        p.k = placement_spec::kind::column;
+        p.radius_um = v.at("radius_um").as_number(0);
+        p.height_um = v.at("height_um").as_number(0);
+    } else {
+        kind.fail(fmt::format("unknown placement '{}'", k), "'grid', 'box' or 'column'");
+    }
+    if (auto o = v.get("origin_um")) read_triple(*o, p.origin_um, -1e300);
+    v.finish();
+    return p;
+}
+
 population_spec read_population(const yaml_value& v) {
     population_spec p;
     p.loc = v.loc();
@@ -77,6 +110,7 @@ population_spec read_population(const yaml_value& v) {
             for (const auto& t : neuron.items()) p.spike_times_ms.back().push_back(t.as_number(0));
         }
     }
+    if (auto placement = v.get("placement")) p.placement = read_placement(*placement);
     if (auto init = v.get("init"))
         for (const auto& [key, value] : init->entries()) p.init[key] = read_distribution(value);
     v.finish();
@@ -88,7 +122,10 @@ connect_rule read_rule(const yaml_value& v) {
     if (s == "all_to_all") return connect_rule::all_to_all;
     if (s == "one_to_one") return connect_rule::one_to_one;
     if (s == "fixed_probability") return connect_rule::fixed_probability;
-    const std::vector<std::string> rules{"all_to_all", "one_to_one", "fixed_probability"};
+    if (s == "fixed_indegree") return connect_rule::fixed_indegree;
+    if (s == "distance_dependent") return connect_rule::distance_dependent;
+    if (s == "explicit") return connect_rule::explicit_list;
+    const std::vector<std::string> rules{"all_to_all", "one_to_one", "fixed_probability", "fixed_indegree", "distance_dependent", "explicit"};
     v.fail(fmt::format("unknown rule '{}'{}", s, core::did_you_mean(s, rules)), core::one_of(rules));
 }
 
@@ -105,6 +142,22 @@ projection_spec read_projection(const yaml_value& v, double dt_ms) {
     p.name = v.string("name", p.pre + "->" + p.post);
     p.rule = read_rule(v.at("rule"));
     if (p.rule == connect_rule::fixed_probability) p.probability = v.at("p").as_number(0, 1);
+    if (p.rule == connect_rule::fixed_indegree) p.indegree = v.at("indegree").as_count(1);
+    if (p.rule == connect_rule::distance_dependent) {
+        p.probability = v.at("p").as_number(0, 1);
+        p.sigma_um = v.at("sigma_um").as_number(1e-9);
+        const std::string profile = v.string("profile", "gaussian");
+        if (profile != "gaussian" && profile != "exponential")
+            v.at("profile").fail(fmt::format("unknown profile '{}'", profile), "'gaussian' or 'exponential'");
+        p.gaussian = profile == "gaussian";
+        p.max_distance_um = v.number("max_distance_um", 1e300, 0);
+    }
+    if (p.rule == connect_rule::explicit_list)
+        for (const auto& pair : v.at("pairs").items()) {
+            const auto ends = pair.items();
+            if (ends.size() != 2) pair.fail(fmt::format("{} numbers given", ends.size()), "[pre, post]");
+            p.pairs.emplace_back(ends[0].as_count(), ends[1].as_count());
+        }
     p.allow_self = v.has("allow_self") ? v.at("allow_self").as_bool() : true;
     if (v.has("weight_pA") && !v.has("weight_nS")) {
         p.weight = read_distribution(v.at("weight_pA"));

@@ -2,6 +2,7 @@
 // The compiled brain: validated, in canonical units, with flat index tables. Immutable after
 // build_brain(), so one model can back many states.
 #include <cstddef>
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -23,6 +24,7 @@ struct population {
     std::map<std::string, distribution> init;
     bool stimulated = false;     ///< some stimulus targets it, so i_ext is recomputed each step
     bool recorded = true;        ///< its spikes go to spikes.csv
+    std::vector<std::array<double, 3>> position;  ///< [µm]; all zero without a placement
 };
 
 /// All synapses, grouped by global presynaptic neuron (CSR) and, within a row, into segments of

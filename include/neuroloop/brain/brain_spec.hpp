@@ -42,6 +42,19 @@ struct receptor_spec {
     source_loc loc;
 };
 
+/// Where a population's neurons sit in 3-D [µm], as NCS lays out layers and columns: a regular
+/// grid (a layer is nz = 1), uniformly in a box, or uniformly in a vertical cylinder (a column).
+struct placement_spec {
+    enum class kind { none, grid, box, column };
+    kind k = kind::none;
+    std::size_t shape[3] = {1, 1, 1};       ///< grid: neurons along x, y, z (x fastest)
+    double spacing_um[3] = {10, 10, 10};     ///< grid
+    double size_um[3] = {100, 100, 100};     ///< box
+    double radius_um = 50, height_um = 100;  ///< column
+    double origin_um[3] = {0, 0, 0};         ///< grid corner, box corner, column base centre
+    source_loc loc;
+};
+
 struct population_spec {
     std::string name;
     std::size_t size = 0;
@@ -51,10 +64,11 @@ struct population_spec {
     std::map<std::string, distribution> init;  ///< initial value per state variable
     std::vector<receptor_spec> receptors;
     std::vector<std::vector<double>> spike_times_ms;  ///< spike_generator: per neuron
+    placement_spec placement;
     source_loc loc, model_loc, integrator_loc, spike_times_loc;
 };
 
-enum class connect_rule { all_to_all, one_to_one, fixed_probability };
+enum class connect_rule { all_to_all, one_to_one, fixed_probability, fixed_indegree, distance_dependent, explicit_list };
 
 /// Pair-based STDP with traces x_pre (τ+) and y_post (τ−), each +1 per spike. A postsynaptic
 /// spike potentiates by A+ · x_pre, a presynaptic one depresses by A− · y_post (pairs in the
@@ -84,7 +98,12 @@ struct projection_spec {
     std::string name;
     std::string pre, post, receptor;
     connect_rule rule = connect_rule::all_to_all;
-    double probability = 1;
+    double probability = 1;      ///< fixed_probability; distance_dependent: at distance 0
+    std::size_t indegree = 0;    ///< fixed_indegree: presynaptic partners of each target, distinct
+    double sigma_um = 100;       ///< distance_dependent: p(d) = p · e^{−d²/2σ²} (gaussian) or p · e^{−d/σ}
+    bool gaussian = true;
+    double max_distance_um = 1e300;
+    std::vector<std::pair<std::size_t, std::size_t>> pairs;  ///< explicit_list: (pre, post)
     bool allow_self = true;
     distribution weight;     ///< [nS] onto a conductance receptor, [pA] onto a current one
     bool weight_in_pA = false;  ///< written as weight_pA
