@@ -1,4 +1,10 @@
-// Hodgkin–Huxley squid axon, single compartment (Hodgkin & Huxley 1952, V in mV, rest −65 mV).
+// Hodgkin–Huxley neurons, single compartment, with compiled Na/K/leak channel sets:
+//   hh           the squid axon (Hodgkin & Huxley 1952, V in mV, rest −65 mV), rates below
+//   traub_miles  Traub & Miles 1991 as in the COBAHH benchmark: area 20 000 µm², ḡ_Na 100,
+//                ḡ_K 30, g_L 0.05 mS/cm², E_Na 50, E_K −90, E_L −60 mV, V_T −63 mV (`VT_mV`),
+//                spikes at −20 mV; α_m = 0.32(13−u)/(e^{(13−u)/4}−1), β_m = 0.28(u−40)/(e^{(u−40)/5}−1),
+//                α_h = 0.128 e^{(17−u)/18}, β_h = 4/(1+e^{(40−u)/5}), α_n = 0.032(15−u)/(e^{(15−u)/5}−1),
+//                β_n = 0.5 e^{(10−u)/40}, u = V − V_T
 //
 //   C dV/dt = ḡ_Na m³h (E_Na − V) + ḡ_K n⁴ (E_K − V) + g_L (E_L − V) + Σ_r g_r (E_r − V) + I_ext
 //   dx/dt = α_x(V)(1 − x) − β_x(V) x,  x ∈ {m, h, n}
@@ -7,7 +13,7 @@
 //   α_n = 0.01(V+55)/(1−e^{−(V+55)/10})  β_n = 0.125 e^{−(V+65)/80}
 //   a spike is an upward crossing of V_th; there is no reset
 //
-// | parameter     | default  | unit    |
+// | parameter (hh) | default  | unit    |
 // |---------------|----------|---------|
 // | C_uF_cm2      | 1        | µF/cm²  |
 // | gNa_mS_cm2    | 120      | mS/cm²  |
@@ -19,7 +25,7 @@
 // | area_um2      | 10000    | µm²     |  (at 10⁴ µm², 1 nA is 10 µA/cm²)
 // | V_th_mV       | 0        | mV      |
 //
-// Gates start at their steady state for V = −65 mV. Integrators:
+// Gates start at their steady state for the resting V. Integrators:
 //   exponential_euler  Rush–Larsen: every variable advanced exactly with the others frozen at the
 //                      start of the step (first order; Brian 2's scheme)
 //   crank_nicolson     Strang splitting (the default): gates exactly over dt/2 at V_n, V by
@@ -41,13 +47,29 @@ double linoid(double x, double k) { return std::abs(x) < 1e-7 ? k : x / (1 - std
 
 struct rates {
     double am, bm, ah, bh, an, bn;
-    explicit rates(double v)
-        : am(0.1 * linoid(v + 40, 10)),
-          bm(4 * std::exp(-(v + 65) / 18)),
-          ah(0.07 * std::exp(-(v + 65) / 20)),
-          bh(1 / (1 + std::exp(-(v + 35) / 10))),
-          an(0.01 * linoid(v + 55, 10)),
-          bn(0.125 * std::exp(-(v + 65) / 80)) {}
+};
+
+// Hodgkin & Huxley 1952, V in mV, rest −65 mV
+struct squid {
+    static constexpr const char* name = "hh";
+    static constexpr double area_um2 = 10000, gna = 120, gk = 36, gl = 0.3, ena = 50, ek = -77, el = -54.387, v_rest = -65, v_th = 0;
+    static constexpr bool uses_vt = false;
+    static rates at(double v, double) {
+        return {0.1 * linoid(v + 40, 10), 4 * std::exp(-(v + 65) / 18), 0.07 * std::exp(-(v + 65) / 20),
+                1 / (1 + std::exp(-(v + 35) / 10)), 0.01 * linoid(v + 55, 10), 0.125 * std::exp(-(v + 65) / 80)};
+    }
+};
+
+// Traub & Miles 1991 as in the COBAHH benchmark (Brette et al. 2007), shifted by V_T
+struct traub_miles {
+    static constexpr const char* name = "traub_miles";
+    static constexpr double area_um2 = 20000, gna = 100, gk = 30, gl = 0.05, ena = 50, ek = -90, el = -60, v_rest = -60, v_th = -20;
+    static constexpr bool uses_vt = true;
+    static rates at(double v, double vt) {
+        const double u = v - vt;
+        return {0.32 * linoid(u - 13, 4), 0.28 * linoid(40 - u, 5), 0.128 * std::exp((17 - u) / 18),
+                4 / (1 + std::exp((40 - u) / 5)), 0.032 * linoid(u - 15, 5), 0.5 * std::exp((10 - u) / 40)};
+    }
 };
 
 // exact update of dx/dt = α(1 − x) − βx over dt at frozen rates
@@ -56,19 +78,21 @@ double gate_step(double x, double a, double b, double dt) {
     return inf + (x - inf) * std::exp(-dt * s);
 }
 
+template <class Channels>
 class hh final : public neuron_model {
 public:
     explicit hh(const model_args& a) : receptors_(a.receptors), dt_(a.dt_ms) {
         param_reader p(a.spec.params, a.spec.loc);
-        const double area_cm2 = p.get("area_um2", 10000, 1e-6) * 1e-8;
+        const double area_cm2 = p.get("area_um2", Channels::area_um2, 1e-6) * 1e-8;
         c_ = p.get("C_uF_cm2", 1, 1e-9) * area_cm2 * 1e6;  // µF → pF
-        g_na_ = p.get("gNa_mS_cm2", 120, 0) * area_cm2 * 1e6;  // mS → nS
-        g_k_ = p.get("gK_mS_cm2", 36, 0) * area_cm2 * 1e6;
-        g_l_ = p.get("gL_mS_cm2", 0.3, 0) * area_cm2 * 1e6;
-        e_na_ = p.get("ENa_mV", 50);
-        e_k_ = p.get("EK_mV", -77);
-        e_l_ = p.get("EL_mV", -54.387);
-        v_th_ = p.get("V_th_mV", 0);
+        g_na_ = p.get("gNa_mS_cm2", Channels::gna, 0) * area_cm2 * 1e6;  // mS → nS
+        g_k_ = p.get("gK_mS_cm2", Channels::gk, 0) * area_cm2 * 1e6;
+        g_l_ = p.get("gL_mS_cm2", Channels::gl, 0) * area_cm2 * 1e6;
+        e_na_ = p.get("ENa_mV", Channels::ena);
+        e_k_ = p.get("EK_mV", Channels::ek);
+        e_l_ = p.get("EL_mV", Channels::el);
+        v_th_ = p.get("V_th_mV", Channels::v_th);
+        if constexpr (Channels::uses_vt) v_t_ = p.get("VT_mV", -63);
         p.finish();
         method_ = pick_integrator(a.spec, {{"exponential_euler", integrator::exponential_euler}, {"crank_nicolson", integrator::crank_nicolson}},
                                   integrator::crank_nicolson);
@@ -76,8 +100,8 @@ public:
 
     const std::vector<std::string>& state_names() const override { return names_; }
     std::vector<double> default_state() const override {
-        const rates r(-65);
-        return {-65, r.am / (r.am + r.bm), r.ah / (r.ah + r.bh), r.an / (r.an + r.bn)};
+        const rates r = Channels::at(Channels::v_rest, v_t_);
+        return {Channels::v_rest, r.am / (r.am + r.bm), r.ah / (r.ah + r.bh), r.an / (r.an + r.bn)};
     }
 
     void advance(neuron_block& b) const override {
@@ -88,7 +112,7 @@ public:
             const double v0 = v[i];
             const double drive = ge_syn + b.i_ext[i];
             if (method_ == integrator::exponential_euler) {
-                const rates r(v0);
+                const rates r = Channels::at(v0, v_t_);
                 const auto [g, ge] = membrane(m[i], h[i], n[i], g_syn, drive);
                 const double v_inf = ge / g;
                 v[i] = v_inf + (v0 - v_inf) * std::exp(-dt_ * g / c_);
@@ -96,14 +120,14 @@ public:
                 h[i] = gate_step(h[i], r.ah, r.bh, dt_);
                 n[i] = gate_step(n[i], r.an, r.bn, dt_);
             } else {
-                const rates r0(v0);
+                const rates r0 = Channels::at(v0, v_t_);
                 m[i] = gate_step(m[i], r0.am, r0.bm, dt_ / 2);
                 h[i] = gate_step(h[i], r0.ah, r0.bh, dt_ / 2);
                 n[i] = gate_step(n[i], r0.an, r0.bn, dt_ / 2);
                 const auto [g, ge] = membrane(m[i], h[i], n[i], g_syn, drive);
                 // C (V1 − V0)/dt = ge − g (V0 + V1)/2
                 v[i] = (v0 * (c_ / dt_ - g / 2) + ge) / (c_ / dt_ + g / 2);
-                const rates r1(v[i]);
+                const rates r1 = Channels::at(v[i], v_t_);
                 m[i] = gate_step(m[i], r1.am, r1.bm, dt_ / 2);
                 h[i] = gate_step(h[i], r1.ah, r1.bh, dt_ / 2);
                 n[i] = gate_step(n[i], r1.an, r1.bn, dt_ / 2);
@@ -122,12 +146,13 @@ private:
 
     inline static const std::vector<std::string> names_{"v", "m", "h", "n"};
     const receptor_table receptors_;  // a copy: the model outlives moves of the population list
-    double dt_, c_, g_na_, g_k_, g_l_, e_na_, e_k_, e_l_, v_th_;
+    double dt_, c_, g_na_, g_k_, g_l_, e_na_, e_k_, e_l_, v_th_, v_t_ = 0;
     integrator method_;
 };
 
 }  // namespace
 
-std::unique_ptr<neuron_model> make_hh(const model_args& a) { return std::make_unique<hh>(a); }
+std::unique_ptr<neuron_model> make_hh(const model_args& a) { return std::make_unique<hh<squid>>(a); }
+std::unique_ptr<neuron_model> make_traub_miles(const model_args& a) { return std::make_unique<hh<traub_miles>>(a); }
 
 }  // namespace neuroloop::brain

@@ -9,6 +9,7 @@ std::unique_ptr<neuron_model> make_poisson(const model_args&);
 std::unique_ptr<neuron_model> make_adex(const model_args&);
 std::unique_ptr<neuron_model> make_izhikevich(const model_args&);
 std::unique_ptr<neuron_model> make_hh(const model_args&);
+std::unique_ptr<neuron_model> make_traub_miles(const model_args&);
 std::unique_ptr<neuron_model> make_spike_generator(const model_args&);
 
 }  // namespace neuroloop::brain

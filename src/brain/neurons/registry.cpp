@@ -17,6 +17,7 @@ const core::registry<neuron_factory>& models() {
         {"adex", make_adex},
         {"izhikevich", make_izhikevich},
         {"hh", make_hh},
+        {"traub_miles", make_traub_miles},
         {"spike_generator", make_spike_generator},
     };
     return list;
