@@ -70,3 +70,19 @@ TEST(lif_cond, unknown_integrator_is_an_input_error_at_its_line) {
         EXPECT_NE(std::string(e.what()).find(":7:17: unknown integrator 'rk4'"), std::string::npos) << e.what();
     }
 }
+
+TEST(leaky_integrator, charges_exactly_and_never_spikes) {
+    // τ = C/g_L = 20 ms; 1 nA onto 10 nS settles 100 mV above E_L = 0
+    brain_run b(R"(
+dt_ms: 0.1
+populations:
+  - {name: m, size: 1, model: leaky_integrator}
+stimuli:
+  - {target: m, kind: step, amplitude_nA: 1}
+)");
+    b.steps(200);
+    EXPECT_NEAR(b.var("m", "v", 0), 100 * (1 - std::exp(-20.0 / 20)), 1e-9);
+    b.steps(2000);
+    EXPECT_NEAR(b.var("m", "v", 0), 100 * (1 - std::exp(-220.0 / 20)), 1e-9);
+    EXPECT_TRUE(b.spikes.empty());
+}

@@ -19,6 +19,7 @@ const core::registry<neuron_factory>& models() {
         {"hh", make_hh},
         {"traub_miles", make_traub_miles},
         {"spike_generator", make_spike_generator},
+        {"leaky_integrator", make_leaky_integrator},
     };
     return list;
 }
