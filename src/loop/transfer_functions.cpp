@@ -3,6 +3,9 @@
 //                    a signal (default brain.<population>.rate_hz), e.g. to drive a motor
 //   poisson_rate     robot→neuron: sets the rate of a Poisson population from a signal,
 //                    rate = max(0, offset_hz + gain_hz · signal)
+//   state_readout    neuron→robot: a state variable (default v) of one neuron, or its mean over
+//                    the population, as a signal offset + gain · value (e.g. leaky-integrator
+//                    motor neurons to a joint command)
 //   reward           robot→neuron: a reward gain · signal for reward-modulated STDP, applied
 //                    whenever it is not zero (seed 000's reward by voice or touch)
 //   pulse_probability  robot→neuron: sets the probability of a probability_pulses stimulus
@@ -122,6 +125,45 @@ private:
     double gain_, offset_;
 };
 
+class state_readout final : public transfer_function {
+public:
+    explicit state_readout(const tf_args& a) {
+        core::settings_reader r(a.spec.settings, a.spec.name);
+        pop_ = population_setting(a, r);
+        const auto& pop = a.brain.populations[pop_];
+        variable_ = r.text("variable", "v");
+        const auto& vars = pop.model->state_names();
+        const auto it = std::find(vars.begin(), vars.end(), variable_);
+        if (it == vars.end())
+            throw core::input_error(r.loc("variable"),
+                                    fmt::format("{}: '{}' has no state variable '{}'{}", a.spec.name, pop.name, variable_, core::did_you_mean(variable_, vars)),
+                                    "one of " + core::one_of(vars));
+        const double neuron = r.number("neuron", -1, -1, static_cast<double>(pop.size) - 1);
+        neuron_ = neuron < 0 ? -1 : static_cast<std::int64_t>(neuron);
+        gain_ = r.number("gain", 1, -1e9, 1e9);
+        offset_ = r.number("offset", 0, -1e9, 1e9);
+        out_ = a.signals.declare(r.text("output", fmt::format("brain.{}.{}", pop.name, variable_)));
+        r.finish();
+    }
+    void run(tf_context& c) override {
+        const auto& col = *brain::find_column(c.brain, c.state, pop_, variable_);
+        double value = 0;
+        if (neuron_ >= 0) {
+            value = col[static_cast<std::size_t>(neuron_)];
+        } else {
+            for (double x : col) value += x;
+            value /= static_cast<double>(col.size());
+        }
+        c.signals.write(out_, offset_ + gain_ * value);
+    }
+
+private:
+    std::size_t pop_, out_;
+    std::string variable_;
+    std::int64_t neuron_;
+    double gain_, offset_;
+};
+
 class reward final : public transfer_function {
 public:
     explicit reward(const tf_args& a) {
@@ -148,6 +190,7 @@ const core::registry<factory>& types() {
         {"poisson_rate", [](const tf_args& a) { return std::make_unique<poisson_rate>(a); }},
         {"pulse_probability", [](const tf_args& a) { return std::make_unique<pulse_probability>(a); }},
         {"reward", [](const tf_args& a) { return std::make_unique<reward>(a); }},
+        {"state_readout", [](const tf_args& a) { return std::make_unique<state_readout>(a); }},
     };
     return list;
 }

@@ -49,3 +49,26 @@ transfer_functions:
     EXPECT_EQ(traces.find("250.000,brain.col.rate_hz,0\n"), std::string::npos);
     EXPECT_NE(traces.find("350.000,brain.col.rate_hz,0\n"), std::string::npos);
 }
+
+TEST(transfer_functions, state_readout_publishes_a_leaky_integrator) {
+    temp_dir d;
+    d.file("brain.yaml", R"(dt_ms: 0.1
+populations:
+  - {name: motor, size: 2, model: leaky_integrator}
+stimuli:
+  - {target: motor, kind: step, amplitude_nA: 1, first: 1, count: 1}
+)");
+    const auto scene = d.file("scene.yaml", R"(brain: brain.yaml
+duration_s: 0.1
+transfer_functions:
+  - {name: read1, type: state_readout, rate_hz: 1000, population: motor, neuron: 1, gain: 0.01, output: motor.cmd}
+  - {name: mean, type: state_readout, rate_hz: 1000, population: motor}
+)");
+    neuroloop::loop::run_options o;
+    o.out_dir = d / "run";
+    ASSERT_EQ(neuroloop::loop::trial(neuroloop::scenario::read_scenario(scene), o).run().exit_code, 0);
+    const std::string traces = read_file(d / "run/traces.csv");
+    // at 20 ms, neuron 1 is at 100 (1 − e^{−1}) mV: 0.632 after the gain; the mean is half of it
+    EXPECT_NE(traces.find("20.000,motor.cmd,0.632120559"), std::string::npos);
+    EXPECT_NE(traces.find("20.000,brain.motor.v,31.6060279"), std::string::npos);
+}
