@@ -58,6 +58,10 @@ TEST(hh, crank_nicolson_matches_the_reference_at_second_order) {
     EXPECT_LT(r5.rms_v_mV, 0.35 * r10.rms_v_mV);  // second order: a quarter
 }
 
+TEST(hh, crank_nicolson_at_a_coarse_step) {
+    EXPECT_LE(run_hh("crank_nicolson", 0.05).worst_spike_ms, 0.1);
+}
+
 TEST(hh, exponential_euler_is_first_order) {
     // the reference's note: Brian 2's exponential Euler misses the spikes by 0.25 ms at dt 10 µs
     const auto r10 = run_hh("exponential_euler", 0.01), r5 = run_hh("exponential_euler", 0.005);
