@@ -1,7 +1,7 @@
 #!/usr/bin/python3
-"""Time neuroloop against Brian 2 (C++ standalone) on the COBA benchmark network.
+"""Time neuroloop against Brian 2 (C++ standalone) on the COBA or COBAHH benchmark network.
 
-    tools/compare_brian2.py [--duration-s 1] [--repeats 3] [--threads 1,2] [--json]
+    tools/compare_brian2.py [--network coba|cobahh] [--duration-s 1] [--repeats 3] [--threads 1,2] [--json]
 
 Both sides report the wall time of the simulation loop only (Brian:
 device._last_run_time, neuroloop: summary.json run_wall_s), so code
@@ -20,7 +20,7 @@ import tempfile
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 # python3-brian is installed for Debian's interpreter only, not the one on PATH.
 BRIAN_PYTHON = '/usr/bin/python3'
-BRIAN_MODEL = os.path.join(ROOT, 'tools', 'coba_brian2.py')
+BRIAN_MODEL = os.path.join(ROOT, 'tools', 'brette2007_brian2.py')
 TARGET = 0.5        # goal: neuroloop loop time <= 0.5 x Brian 2 at one thread
 
 
@@ -35,7 +35,7 @@ def call(cmd):
     return p.stdout
 
 
-def run_brian(duration_s, threads, build_dir, method):
+def run_brian(duration_s, threads, build_dir, method, network):
     # One thread = Brian without OpenMP (openmp_threads=0): its fastest serial
     # code; with OpenMP set to one thread it is markedly slower. The build
     # directory is kept, so only the first call compiles; later calls regenerate
@@ -43,7 +43,7 @@ def run_brian(duration_s, threads, build_dir, method):
     omp = 0 if threads == 1 else threads
     out = call([BRIAN_PYTHON, BRIAN_MODEL, '--duration-s', str(duration_s),
                 '--threads', str(omp), '--dir', build_dir, '--method', method,
-                '--json'])
+                '--network', network, '--json'])
     r = json.loads(out.strip().splitlines()[-1])['runs'][0]
     return r['run_wall_s'], r['mean_rate_hz']
 
@@ -60,15 +60,18 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
     ap.add_argument('--duration-s', type=float, default=1.0)
     ap.add_argument('--neuroloop', default=os.path.join(ROOT, 'build', 'neuroloop'))
-    ap.add_argument('--scene', default=os.path.join(ROOT, 'scenes', 'coba.yaml'))
+    ap.add_argument('--network', default='coba', choices=['coba', 'cobahh'])
+    ap.add_argument('--scene', help='neuroloop scene (default scenes/<network>.yaml)')
     ap.add_argument('--repeats', type=int, default=3)
     ap.add_argument('--threads', default='1,2', help='comma-separated thread counts')
     # Must match neuroloop's integrator: in Brian, exponential_euler costs ~3x
     # the loop time of euler on this network (one exp() per neuron and step).
-    ap.add_argument('--brian-method', default='euler',
-                    help="Brian integration method (euler, exponential_euler, ...)")
+    ap.add_argument('--brian-method',
+                    help="Brian integration method (default: euler for coba, exponential_euler for cobahh, as neuroloop's brain files)")
     ap.add_argument('--json', action='store_true', help='print the results as JSON')
     a = ap.parse_args()
+    a.scene = a.scene or os.path.join(ROOT, 'scenes', f'{a.network}.yaml')
+    a.brian_method = a.brian_method or ('euler' if a.network == 'coba' else 'exponential_euler')
     threads = sorted({int(t) for t in a.threads.split(',')})
     brian_threads = sorted({1} | set(threads))      # Brian at 1 thread is the reference
 
@@ -83,6 +86,7 @@ def main():
 
     samples = {(e, n): [] for e, ns in (('brian2', brian_threads), ('neuroloop', threads))
                for n in ns}
+    log(f"{a.network}: Brian 2 ({a.brian_method}) against {a.scene}")
     with tempfile.TemporaryDirectory(prefix='compare_brian2_') as tmp:
         for k in range(a.repeats):
             for n in brian_threads:
@@ -90,7 +94,7 @@ def main():
                     + (' (first call compiles)' if k == 0 else ''))
                 samples['brian2', n].append(
                     run_brian(a.duration_s, n, os.path.join(tmp, f'brian_t{n}'),
-                              a.brian_method))
+                              a.brian_method, a.network))
             for n in threads:
                 log(f"[{k + 1}/{a.repeats}] neuroloop {n} thread(s)")
                 out_dir = os.path.join(tmp, f'neuroloop_t{n}_{k}')
@@ -122,14 +126,14 @@ def main():
         warning = f"mean rates differ by more than 20% ({min(rates):.1f}-{max(rates):.1f} Hz)"
 
     if a.json:
-        json.dump(dict(duration_s=a.duration_s, repeats=a.repeats,
+        json.dump(dict(network=a.network, duration_s=a.duration_s, repeats=a.repeats,
                        brian_method=a.brian_method, rows=rows,
                        ratios=ratios, target=TARGET, target_ratio=ratio,
                        target_met=ratio <= TARGET, verdict=verdict,
                        warning=warning), sys.stdout, indent=2)
         print()
         return
-    print(f"COBA, 4000 neurons, {a.duration_s:g} s simulated, median of {a.repeats}, "
+    print(f"{a.network.upper()}, 4000 neurons, {a.duration_s:g} s simulated, median of {a.repeats}, "
           f"Brian method {a.brian_method}")
     print(f"{'engine':<10} {'threads':>7} {'loop wall [s]':>14} {'s / sim s':>10} {'rate [Hz]':>10}")
     for r in rows:
