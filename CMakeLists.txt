@@ -22,6 +22,7 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(Threads REQUIRED)
+find_package(muparser REQUIRED)
 
 add_library(neuroloop_warnings INTERFACE)
 target_compile_options(neuroloop_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
@@ -44,7 +45,7 @@ target_include_directories(neuroloop_engine PUBLIC include PRIVATE src)
 target_compile_definitions(neuroloop_engine PUBLIC NEUROLOOP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(neuroloop_engine
   PUBLIC fmt::fmt Threads::Threads
-  PRIVATE neuroloop_warnings yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11 ${OpenCV_LIBS})
+  PRIVATE neuroloop_warnings yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11 muparser::muparser ${OpenCV_LIBS})
 target_include_directories(neuroloop_engine SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
 add_executable(neuroloop src/app/main.cpp)

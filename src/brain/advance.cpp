@@ -25,8 +25,6 @@ namespace neuroloop::brain {
 
 namespace {
 
-constexpr std::size_t max_state_columns = 16;
-
 void apply_stimuli(const brain_model& m, brain_state& s, const partition& part, std::uint64_t step) {
     for (std::size_t p = 0; p < m.populations.size(); ++p) {
         const auto& pop = m.populations[p];

@@ -84,6 +84,16 @@ void add_receptor(receptor_table& t, const receptor_spec& r, double dt) {
     t.conductance.push_back(r.e_rev_mV.has_value());
 }
 
+std::shared_ptr<const channel_table> find_channel(const brain_model& m, const channel_use& use) {
+    std::vector<std::string> names;
+    for (const auto& c : m.channels) {
+        if (c->name == use.name) return c;
+        names.push_back(c->name);
+    }
+    throw input_error(use.loc, fmt::format("no channel named '{}'{}", use.name, core::did_you_mean(use.name, names)),
+                      names.empty() ? "a channel declared under `channels:`" : "one of " + core::one_of(names));
+}
+
 void build_populations(const brain_spec& spec, brain_model& m) {
     for (const auto& ps : spec.populations) {
         if (m.find_population(ps.name) >= 0)
@@ -100,8 +110,16 @@ void build_populations(const brain_spec& spec, brain_model& m) {
         }
         m.populations.push_back(std::move(p));
         auto& built = m.populations.back();
-        built.model = make_neuron_model({ps, spec.dt_ms, built.receptors, core::stream_key(m.seed, "population." + ps.name)});
+        model_args args{ps, spec.dt_ms, built.receptors, core::stream_key(m.seed, "population." + ps.name)};
+        for (const auto& use : ps.channels) args.channels.push_back({find_channel(m, use), use.g_mS_cm2});
+        built.model = make_neuron_model(args);
+        if (!ps.channels.empty() && !built.model->takes_channels())
+            throw input_error(ps.channels.front().loc, fmt::format("model '{}' takes no declared channels", ps.model),
+                              "a model with a Hodgkin–Huxley membrane (hh, traub_miles)");
         const auto& vars = built.model->state_names();
+        if (vars.size() > max_state_columns)
+            throw input_error(ps.loc, fmt::format("population '{}' has {} state variables", ps.name, vars.size()),
+                              fmt::format("at most {} (fewer declared gates)", max_state_columns));
         for (const auto& [var, dist] : ps.init)
             if (var != "g" && var.rfind("g_", 0) != 0 && std::find(vars.begin(), vars.end(), var) == vars.end())
                 throw input_error(dist.loc, fmt::format("'{}' has no state variable '{}'{}", ps.model, var, core::did_you_mean(var, vars)),
@@ -209,6 +227,11 @@ brain_model build_brain(const brain_spec& spec, std::uint64_t seed) {
     m.seed = seed;
     m.dt_ms = spec.dt_ms;
     m.dt_ticks = core::ticks_from_ms(spec.dt_ms, spec.dt_loc, "dt_ms");
+    for (const auto& c : spec.channels) {
+        for (const auto& other : m.channels)
+            if (other->name == c.name) throw input_error(c.loc, fmt::format("channel '{}' is declared twice", c.name), "unique channel names");
+        m.channels.push_back(compile_channel(c));
+    }
     build_populations(spec, m);
     check_projections(spec, m);
     if (m.n_neurons >= UINT32_MAX || m.n_inputs >= UINT32_MAX)

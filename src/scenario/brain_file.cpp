@@ -45,6 +45,35 @@ void read_triple(const yaml_value& v, double* out, double lo) {
     for (int k = 0; k < 3; ++k) out[k] = xs[static_cast<std::size_t>(k)].as_number(lo);
 }
 
+channel_spec read_channel(const yaml_value& v) {
+    channel_spec c;
+    c.loc = v.loc();
+    c.name = v.at("name").as_string();
+    c.e_rev_mV = v.at("e_rev_mV").as_number();
+    for (const auto& g : v.at("gates").items()) {
+        gate_spec gs;
+        gs.loc = g.loc();
+        gs.name = g.at("name").as_string();
+        gs.power = static_cast<int>(g.has("power") ? g.at("power").as_count(1, 8) : 1);
+        const auto text = [&](const char* key, std::string& out, source_loc& loc) {
+            if (auto e = g.get(key)) {
+                out = e->as_string();
+                loc = e->loc();
+            }
+        };
+        text("alpha", gs.alpha, gs.alpha_loc);
+        text("beta", gs.beta, gs.beta_loc);
+        text("inf", gs.inf, gs.inf_loc);
+        text("tau_ms", gs.tau_ms, gs.tau_loc);
+        const bool rates = !gs.alpha.empty() && !gs.beta.empty(), steady = !gs.inf.empty() && !gs.tau_ms.empty();
+        if (rates == steady) g.fail("a gate needs either alpha and beta, or inf and tau_ms", "{alpha: …, beta: …} or {inf: …, tau_ms: …}");
+        g.finish();
+        c.gates.push_back(gs);
+    }
+    v.finish();
+    return c;
+}
+
 placement_spec read_placement(const yaml_value& v) {
     placement_spec p;
     p.loc = v.loc();
@@ -111,6 +140,15 @@ population_spec read_population(const yaml_value& v) {
         }
     }
     if (auto placement = v.get("placement")) p.placement = read_placement(*placement);
+    if (auto channels = v.get("channels"))
+        for (const auto& c : channels->items()) {
+            channel_use u;
+            u.loc = c.loc();
+            u.name = c.at("name").as_string();
+            u.g_mS_cm2 = c.at("g_mS_cm2").as_number(0);
+            c.finish();
+            p.channels.push_back(u);
+        }
     if (auto init = v.get("init"))
         for (const auto& [key, value] : init->entries()) p.init[key] = read_distribution(value);
     v.finish();
@@ -271,6 +309,8 @@ brain_spec read_brain_file(const std::string& file) {
     const auto dt = root.at("dt_ms");
     b.dt_ms = dt.as_number(0.001, 10);
     b.dt_loc = dt.loc();
+    if (auto channels = root.get("channels"))
+        for (const auto& c : channels->items()) b.channels.push_back(read_channel(c));
     for (const auto& p : root.at("populations").items()) b.populations.push_back(read_population(p));
     if (auto projections = root.get("projections"))
         for (const auto& p : projections->items()) b.projections.push_back(read_projection(p, b.dt_ms));

@@ -104,6 +104,7 @@ struct brain_model {
     double dt_ms = 0.1;
     core::tick dt_ticks = 100;
     std::uint64_t seed = 0;
+    std::vector<std::shared_ptr<const channel_table>> channels;  ///< declared in the brain file
     std::vector<population> populations;
     std::size_t n_neurons = 0, n_inputs = 0;
     synapse_table synapses;

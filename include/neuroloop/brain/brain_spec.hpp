@@ -42,6 +42,31 @@ struct receptor_spec {
     source_loc loc;
 };
 
+/// A gating particle of a declared channel, raised to `power`: either rates α(v), β(v) [1/ms]
+/// with dx/dt = α(1 − x) − βx, or x∞(v) and τ(v) [ms] with dx/dt = (x∞ − x)/τ. Each is an
+/// expression of v [mV] (muparser syntax).
+struct gate_spec {
+    std::string name;
+    int power = 1;
+    std::string alpha, beta, inf, tau_ms;
+    source_loc loc, alpha_loc, beta_loc, inf_loc, tau_loc;
+};
+
+/// A channel declared in the brain file: ḡ Π x^p (E_rev − v), its gates given as expressions.
+struct channel_spec {
+    std::string name;
+    std::vector<gate_spec> gates;
+    double e_rev_mV = 0;
+    source_loc loc;
+};
+
+/// A declared channel placed in a population's membrane, at a conductance density.
+struct channel_use {
+    std::string name;
+    double g_mS_cm2 = 0;
+    source_loc loc;
+};
+
 /// Where a population's neurons sit in 3-D [µm], as NCS lays out layers and columns: a regular
 /// grid (a layer is nz = 1), uniformly in a box, or uniformly in a vertical cylinder (a column).
 struct placement_spec {
@@ -65,6 +90,7 @@ struct population_spec {
     std::vector<receptor_spec> receptors;
     std::vector<std::vector<double>> spike_times_ms;  ///< spike_generator: per neuron
     placement_spec placement;
+    std::vector<channel_use> channels;  ///< declared channels added to the membrane (hh, traub_miles)
     source_loc loc, model_loc, integrator_loc, spike_times_loc;
 };
 
@@ -147,6 +173,7 @@ struct brain_spec {
     std::string file;
     double dt_ms = 0.1;
     source_loc dt_loc;
+    std::vector<channel_spec> channels;
     std::vector<population_spec> populations;
     std::vector<projection_spec> projections;
     std::vector<stimulus_spec> stimuli;

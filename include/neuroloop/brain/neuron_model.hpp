@@ -9,8 +9,12 @@
 #include <vector>
 
 #include "neuroloop/brain/brain_spec.hpp"
+#include "neuroloop/brain/channel.hpp"
 
 namespace neuroloop::brain {
+
+/// Most state columns a model may have.
+inline constexpr std::size_t max_state_columns = 16;
 
 /// The neurons [begin, end) of one population that one worker advances by one dt. Columns are
 /// indexed by the population-local neuron index.
@@ -41,12 +45,19 @@ struct receptor_table {
     bool all_exponential_conductances() const;
 };
 
+/// A declared channel placed in a membrane.
+struct placed_channel {
+    std::shared_ptr<const channel_table> table;
+    double g_mS_cm2;
+};
+
 /// What a model factory is given.
 struct model_args {
     const population_spec& spec;
     double dt_ms;
     const receptor_table& receptors;
     std::uint64_t rng_key;  ///< the population's counter-based random stream
+    std::vector<placed_channel> channels = {};  ///< declared channels of spec.channels, resolved
 };
 
 class neuron_model {
@@ -56,6 +67,8 @@ public:
     virtual const std::vector<std::string>& state_names() const = 0;
     /// Value of each state column before `init` distributions apply.
     virtual std::vector<double> default_state() const = 0;
+    /// True for models whose membrane takes declared channels (population key `channels`).
+    virtual bool takes_channels() const { return false; }
     /// True for spike sources (Poisson, given times) that do not integrate a membrane.
     virtual bool is_source() const { return false; }
     /// Advances the block by one dt and lists the neurons that spiked. Never allocates or throws.

@@ -25,6 +25,8 @@
 // | area_um2      | 10000    | µm²     |  (at 10⁴ µm², 1 nA is 10 µA/cm²)
 // | V_th_mV       | 0        | mV      |
 //
+// Declared channels (population key `channels`, brain.channels) add ḡ Π x^p (E − V) with their
+// gates, named <channel>_<gate>, stepped from tabulated x∞(V), τ(V) like the compiled ones.
 // Gates start at their steady state for the resting V. Integrators:
 //   exponential_euler  Rush–Larsen: every variable advanced exactly with the others frozen at the
 //                      start of the step (first order; Brian 2's scheme)
@@ -94,6 +96,10 @@ public:
         v_th_ = p.get("V_th_mV", Channels::v_th);
         if constexpr (Channels::uses_vt) v_t_ = p.get("VT_mV", -63);
         p.finish();
+        for (const auto& ch : a.channels) {
+            declared_.push_back({ch.table, ch.g_mS_cm2 * area_cm2 * 1e6});
+            for (const auto& g : ch.table->gates) names_.push_back(ch.table->name + "_" + g.name);
+        }
         method_ = pick_integrator(a.spec, {{"exponential_euler", integrator::exponential_euler}, {"crank_nicolson", integrator::crank_nicolson}},
                                   integrator::crank_nicolson);
     }
@@ -101,36 +107,35 @@ public:
     const std::vector<std::string>& state_names() const override { return names_; }
     std::vector<double> default_state() const override {
         const rates r = Channels::at(Channels::v_rest, v_t_);
-        return {Channels::v_rest, r.am / (r.am + r.bm), r.ah / (r.ah + r.bh), r.an / (r.an + r.bn)};
+        std::vector<double> s{Channels::v_rest, r.am / (r.am + r.bm), r.ah / (r.ah + r.bh), r.an / (r.an + r.bn)};
+        for (const auto& ch : declared_)
+            for (const auto& g : ch.table->gates) {
+                double inf, tau;
+                g.at(Channels::v_rest, inf, tau);
+                s.push_back(inf);
+            }
+        return s;
     }
+    bool takes_channels() const override { return true; }
 
     void advance(neuron_block& b) const override {
-        double *v = b.vars[0], *m = b.vars[1], *h = b.vars[2], *n = b.vars[3];
+        double* v = b.vars[0];
         std::size_t fired = 0;
         for (std::size_t i = b.begin; i < b.end; ++i) {
             const auto [g_syn, ge_syn] = step_conductances(receptors_, b.g, b.g_aux, b.input, i);
             const double v0 = v[i];
             const double drive = ge_syn + b.i_ext[i];
             if (method_ == integrator::exponential_euler) {
-                const rates r = Channels::at(v0, v_t_);
-                const auto [g, ge] = membrane(m[i], h[i], n[i], g_syn, drive);
+                const auto [g, ge] = membrane(b.vars, i, g_syn, drive);
                 const double v_inf = ge / g;
                 v[i] = v_inf + (v0 - v_inf) * std::exp(-dt_ * g / c_);
-                m[i] = gate_step(m[i], r.am, r.bm, dt_);
-                h[i] = gate_step(h[i], r.ah, r.bh, dt_);
-                n[i] = gate_step(n[i], r.an, r.bn, dt_);
+                step_gates(b.vars, i, v0, dt_);
             } else {
-                const rates r0 = Channels::at(v0, v_t_);
-                m[i] = gate_step(m[i], r0.am, r0.bm, dt_ / 2);
-                h[i] = gate_step(h[i], r0.ah, r0.bh, dt_ / 2);
-                n[i] = gate_step(n[i], r0.an, r0.bn, dt_ / 2);
-                const auto [g, ge] = membrane(m[i], h[i], n[i], g_syn, drive);
+                step_gates(b.vars, i, v0, dt_ / 2);
+                const auto [g, ge] = membrane(b.vars, i, g_syn, drive);
                 // C (V1 − V0)/dt = ge − g (V0 + V1)/2
                 v[i] = (v0 * (c_ / dt_ - g / 2) + ge) / (c_ / dt_ + g / 2);
-                const rates r1 = Channels::at(v[i], v_t_);
-                m[i] = gate_step(m[i], r1.am, r1.bm, dt_ / 2);
-                h[i] = gate_step(h[i], r1.ah, r1.bh, dt_ / 2);
-                n[i] = gate_step(n[i], r1.an, r1.bn, dt_ / 2);
+                step_gates(b.vars, i, v[i], dt_ / 2);
             }
             if (v0 < v_th_ && v[i] >= v_th_) b.fired[fired++] = static_cast<std::uint32_t>(i);
         }
@@ -138,13 +143,48 @@ public:
     }
 
 private:
-    // total conductance [nS] and Σ g·E + I [pA] at the given gates
-    std::pair<double, double> membrane(double m, double h, double n, double g_syn, double drive) const {
-        const double gna = g_na_ * m * m * m * h, gk = g_k_ * n * n * n * n;
-        return {gna + gk + g_l_ + g_syn, gna * e_na_ + gk * e_k_ + g_l_ * e_l_ + drive};
+    struct declared {
+        std::shared_ptr<const channel_table> table;
+        double g_nS;
+    };
+
+    // every gate of neuron i exactly over dt_part at frozen v: the compiled ones from their
+    // rates, the declared ones from their tables
+    void step_gates(double* const* vars, std::size_t i, double v, double dt_part) const {
+        const rates r = Channels::at(v, v_t_);
+        vars[1][i] = gate_step(vars[1][i], r.am, r.bm, dt_part);
+        vars[2][i] = gate_step(vars[2][i], r.ah, r.bh, dt_part);
+        vars[3][i] = gate_step(vars[3][i], r.an, r.bn, dt_part);
+        std::size_t col = 4;
+        for (const auto& ch : declared_)
+            for (const auto& g : ch.table->gates) {
+                double inf, tau;
+                g.at(v, inf, tau);
+                vars[col][i] = inf + (vars[col][i] - inf) * std::exp(-dt_part / tau);
+                ++col;
+            }
     }
 
-    inline static const std::vector<std::string> names_{"v", "m", "h", "n"};
+    // total conductance [nS] and Σ g·E + I [pA] at the present gates
+    std::pair<double, double> membrane(const double* const* vars, std::size_t i, double g_syn, double drive) const {
+        const double m = vars[1][i], h = vars[2][i], n = vars[3][i];
+        const double gna = g_na_ * m * m * m * h, gk = g_k_ * n * n * n * n;
+        double g = gna + gk + g_l_ + g_syn, ge = gna * e_na_ + gk * e_k_ + g_l_ * e_l_ + drive;
+        std::size_t col = 4;
+        for (const auto& ch : declared_) {
+            double open = ch.g_nS;
+            for (const auto& gate : ch.table->gates) {
+                for (int k = 0; k < gate.power; ++k) open *= vars[col][i];
+                ++col;
+            }
+            g += open;
+            ge += open * ch.table->e_rev_mV;
+        }
+        return {g, ge};
+    }
+
+    std::vector<std::string> names_{"v", "m", "h", "n"};
+    std::vector<declared> declared_;
     const receptor_table receptors_;  // a copy: the model outlives moves of the population list
     double dt_, c_, g_na_, g_k_, g_l_, e_na_, e_k_, e_l_, v_th_, v_t_ = 0;
     integrator method_;
