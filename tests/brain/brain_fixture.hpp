@@ -16,6 +16,8 @@ struct brain_run {
 
     brain_run(const std::string& yaml, std::size_t threads = 1, std::uint64_t seed = 1)
         : model(build(yaml, seed)), team(threads), state(model, threads, 1) {}
+    explicit brain_run(const brain::brain_spec& spec, std::size_t threads = 1, std::uint64_t seed = 1)
+        : model(brain::build_brain(spec, seed)), team(threads), state(model, threads, 1) {}
 
     static brain::brain_model build(const std::string& yaml, std::uint64_t seed) {
         temp_dir d;
@@ -34,5 +36,10 @@ struct brain_run {
         return (*brain::find_column(model, state, static_cast<std::size_t>(model.find_population(pop)), v))[i];
     }
 };
+
+/// A brain of brains/reference/, to be adjusted by the test before it is built.
+inline brain::brain_spec reference_brain(const std::string& name) {
+    return scenario::read_brain_file(source("brains/reference/" + name + ".yaml"));
+}
 
 }  // namespace neuroloop::test

@@ -32,8 +32,9 @@ std::vector<double> reference_spikes(const std::string& model, const std::string
 }
 
 // worst |stamp + dt/2 − reference| over all spikes; -1 if the spike counts differ
-double worst_error(const std::string& model_block, const std::string& model, const std::string& variant, double dt) {
-    brain_run b("dt_ms: " + std::to_string(dt) + "\npopulations:\n" + model_block);
+double worst_error(neuroloop::brain::brain_spec spec, const std::string& model, const std::string& variant, double dt) {
+    spec.dt_ms = dt;
+    brain_run b(spec);
     b.steps(static_cast<std::uint64_t>(std::llround(450 / dt)));
     const auto ref = reference_spikes(model, variant);
     EXPECT_FALSE(ref.empty());
@@ -47,14 +48,15 @@ double worst_error(const std::string& model_block, const std::string& model, con
     return worst;
 }
 
-std::string adex(double v_cut, const std::string& integrator) {
-    return "  - {name: n, size: 1, model: adex, integrator: " + integrator + ", params: {V_cut_mV: " + std::to_string(v_cut) +
-           "}}\nstimuli:\n  - {target: n, kind: step, amplitude_nA: 1, start_ms: 0, stop_ms: 400}\n";
+// brains/reference/adex_tonic.yaml with another V_cut or integrator
+neuroloop::brain::brain_spec adex(double v_cut, const std::string& integrator) {
+    auto spec = neuroloop::test::reference_brain("adex_tonic");
+    spec.populations[0].params["V_cut_mV"].value = v_cut;
+    spec.populations[0].integrator = integrator;
+    return spec;
 }
 
-const char* izh_rs =
-    "  - {name: n, size: 1, model: izhikevich, integrator: rk2}\n"
-    "stimuli:\n  - {target: n, kind: step, amplitude_nA: 10, start_ms: 0, stop_ms: 400}\n";
+neuroloop::brain::brain_spec izh_rs() { return neuroloop::test::reference_brain("izhikevich_rs"); }
 
 }  // namespace
 
@@ -76,6 +78,6 @@ TEST(adex, error_shrinks_with_the_step_and_euler_is_worse) {
 }
 
 TEST(izhikevich, regular_spiking_matches_the_reference) {
-    EXPECT_LE(worst_error(izh_rs, "izh", "rs", 0.005), 0.1);
-    EXPECT_LT(worst_error(izh_rs, "izh", "rs", 0.01), 0.5 * worst_error(izh_rs, "izh", "rs", 0.02));
+    EXPECT_LE(worst_error(izh_rs(), "izh", "rs", 0.005), 0.1);
+    EXPECT_LT(worst_error(izh_rs(), "izh", "rs", 0.01), 0.5 * worst_error(izh_rs(), "izh", "rs", 0.02));
 }

@@ -1,5 +1,5 @@
-// Hodgkin–Huxley squid axon against the reference (tests/reference/README.md): 10 µA/cm² from
-// 10 to 60 ms; at area 10⁴ µm² that is 1 nA.
+// brains/reference/hh_squid.yaml against the reference (tests/reference/README.md): 10 µA/cm²
+// from 10 to 60 ms; at area 10⁴ µm² that is 1 nA.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -29,8 +29,10 @@ struct hh_result {
 };
 
 hh_result run_hh(const std::string& integrator, double dt) {
-    brain_run b("dt_ms: " + std::to_string(dt) + "\npopulations:\n  - {name: n, size: 1, model: hh, integrator: " + integrator +
-                "}\nstimuli:\n  - {target: n, kind: step, amplitude_nA: 1, start_ms: 10, stop_ms: 60}\n");
+    auto spec = neuroloop::test::reference_brain("hh_squid");
+    spec.dt_ms = dt;
+    spec.populations[0].integrator = integrator;
+    brain_run b(spec);
     const auto ref_v = column("hh_squid_step10_trace.csv", 1);
     const auto ref_t = column("hh_squid_step10_spikes.csv", 1);
     const auto per_sample = static_cast<std::uint64_t>(std::llround(0.1 / dt));

@@ -10,19 +10,13 @@ using neuroloop::test::brain_run;
 
 namespace {
 
-// src fires once per 40 nA pulse, in the first step of each 50 ms period; dst's receptor hardly
-// decays (τ = 10⁹ ms), so each arrival adds weight · efficacy to g
-std::vector<double> efficacies(const std::string& short_term, int spikes) {
-    brain_run b(R"(
-dt_ms: 0.1
-populations:
-  - {name: src, size: 1, model: lif_cond, integrator: euler, params: {t_ref_ms: 2}}
-  - {name: dst, size: 1, model: lif_cond, params: {V_th_mV: 1000}, receptors: [{name: r, tau_ms: 1.0e9, e_rev_mV: 0}]}
-projections:
-  - {from: src, to: dst, receptor: r, rule: one_to_one, weight_nS: 1, delay_ms: 0.1, short_term: )" + short_term + R"(}
-stimuli:
-  - {target: src, kind: pulse_train, amplitude_nA: 40, width_ms: 0.1, period_ms: 50}
-)");
+// brains/reference/stp_depressing.yaml with other short-term parameters: src fires once per
+// 40 nA pulse, in the first step of each 50 ms period; dst's receptor hardly decays (τ = 10⁹ ms),
+// so each arrival adds weight · efficacy to g
+std::vector<double> efficacies(double U, double tau_rec, double tau_facil, double aug, double tau_aug, int spikes) {
+    auto spec = neuroloop::test::reference_brain("stp_depressing");
+    spec.projections[0].short_term = neuroloop::brain::short_term_spec{U, tau_rec, tau_facil, aug, tau_aug, {}};
+    brain_run b(spec);
     const double decay = std::exp(-0.1 / 1.0e9);
     std::vector<double> out;
     for (int k = 0; k < spikes; ++k) {
@@ -61,19 +55,19 @@ void expect_equal(const std::vector<double>& got, const std::vector<double>& wan
 }  // namespace
 
 TEST(short_term, depression) {
-    const auto e = efficacies("{U: 0.5, tau_rec_ms: 800}", 8);
+    const auto e = efficacies(0.5, 800, 0, 0, 0, 8);
     expect_equal(e, recursion(0.5, 800, 0, 0, 0, 8));
     EXPECT_LT(e.back(), 0.5 * e.front());  // it depresses
 }
 
 TEST(short_term, facilitation) {
-    const auto e = efficacies("{U: 0.1, tau_rec_ms: 100, tau_facil_ms: 1000}", 8);
+    const auto e = efficacies(0.1, 100, 1000, 0, 0, 8);
     expect_equal(e, recursion(0.1, 100, 1000, 0, 0, 8));
     EXPECT_GT(e.back(), 2 * e.front());  // it facilitates
 }
 
 TEST(short_term, augmentation) {
-    const auto e = efficacies("{U: 0.5, aug_delta: 0.3, tau_aug_ms: 500}", 8);
+    const auto e = efficacies(0.5, 0, 0, 0.3, 500, 8);
     expect_equal(e, recursion(0.5, 0, 0, 0.3, 500, 8));
     EXPECT_GT(e.back(), e.front());
 }

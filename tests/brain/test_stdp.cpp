@@ -10,29 +10,28 @@ using neuroloop::test::brain_run;
 
 namespace {
 
-// src and dst each fire once per 40 nA pulse; the plastic synapse is a weak current so it cannot
-// make dst fire by itself
-std::string pair(double t_pre, double t_post, const std::string& rule, double w0, int repeats = 1) {
-    std::string stim;
+// brains/reference/stdp_pair.yaml with other spike times, rule and initial weight: src and dst
+// each fire once per 40 nA pulse; the plastic synapse is a weak current so it cannot make dst
+// fire by itself
+neuroloop::brain::brain_spec pair(double t_pre, double t_post, const std::string& rule, double w0, int repeats = 1) {
+    auto spec = neuroloop::test::reference_brain("stdp_pair");
+    spec.projections[0].weight.a = w0;
+    spec.projections[0].stdp->multiplicative = rule == "multiplicative";
+    const auto pre = spec.stimuli[0], post = spec.stimuli[1];
+    spec.stimuli.clear();
     for (int k = 0; k < repeats; ++k) {
-        const double off = 100.0 * k;
-        stim += "  - {target: src, kind: step, amplitude_nA: 40, start_ms: " + std::to_string(t_pre + off) + ", stop_ms: " + std::to_string(t_pre + off + 0.1) + "}\n";
-        stim += "  - {target: dst, kind: step, amplitude_nA: 40, start_ms: " + std::to_string(t_post + off) + ", stop_ms: " + std::to_string(t_post + off + 0.1) + "}\n";
+        for (auto [st, t] : {std::pair{pre, t_pre}, std::pair{post, t_post}}) {
+            st.name = "pulse_" + std::to_string(spec.stimuli.size());
+            st.start_ms = t + 100.0 * k;
+            st.stop_ms = st.start_ms + 0.1;
+            spec.stimuli.push_back(st);
+        }
     }
-    return R"(
-dt_ms: 0.1
-populations:
-  - {name: src, size: 1, model: lif_cond, integrator: euler, params: {t_ref_ms: 1}}
-  - {name: dst, size: 1, model: lif_cond, integrator: euler, params: {t_ref_ms: 1}, receptors: [{name: r, tau_ms: 2}]}
-projections:
-  - {from: src, to: dst, receptor: r, rule: one_to_one, weight_pA: )" + std::to_string(w0) + R"(,
-     stdp: {rule: )" + rule + R"(, a_plus: 0.1, a_minus: 0.12, tau_plus_ms: 20, tau_minus_ms: 30, w_min_pA: 0, w_max_pA: 10}}
-stimuli:
-)" + stim;
+    return spec;
 }
 
-float weight_after(const std::string& yaml, double ms) {
-    brain_run b(yaml);
+float weight_after(const neuroloop::brain::brain_spec& spec, double ms) {
+    brain_run b(spec);
     b.steps(static_cast<std::uint64_t>(std::llround(ms / 0.1)));
     return b.state.weights.at(0);
 }
@@ -61,15 +60,23 @@ TEST(stdp, repeated_pairing_saturates_at_the_bounds) {
 
 TEST(stdp, plastic_weights_change_what_is_delivered) {
     // after potentiation the same presynaptic spike injects more current
-    brain_run b(pair(10, 15, "additive", 2) + "  - {target: src, kind: step, amplitude_nA: 40, start_ms: 60, stop_ms: 60.1}\n");
+    auto spec = pair(10, 15, "additive", 2);
+    auto again = spec.stimuli[0];
+    again.name = "again";
+    again.start_ms = 60;
+    again.stop_ms = 60.1;
+    spec.stimuli.push_back(again);
+    brain_run b(spec);
     b.steps(602);  // the second pre spike (step 600) acts in step 601
     EXPECT_NEAR(b.state.populations[1].g[0], 2 + 0.1 * 10 * std::exp(-5.0 / 20), 1e-5);
 }
 
 TEST(stdp, reward_modulated_changes_wait_for_the_reward) {
-    std::string yaml = pair(10, 15, "additive", 2);
-    yaml.replace(yaml.find("w_min_pA: 0"), 11, "w_min_pA: 0, reward_modulated: true, tau_elig_ms: 200, learning_rate: 0.5");
-    brain_run b(yaml);
+    auto spec = pair(10, 15, "additive", 2);
+    spec.projections[0].stdp->reward_modulated = true;
+    spec.projections[0].stdp->tau_elig_ms = 200;
+    spec.projections[0].stdp->learning_rate = 0.5;
+    brain_run b(spec);
     b.steps(1150);  // to t = 115 ms
     EXPECT_FLOAT_EQ(b.state.weights.at(0), 2.0f);  // the pairing only made the synapse eligible
     neuroloop::brain::apply_reward(b.model, b.state, 2.0);
