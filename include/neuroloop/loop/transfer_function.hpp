@@ -1,7 +1,8 @@
 #pragma once
 // Transfer functions couple brain and world: robot→neuron (signals → brain inputs) and
 // neuron→robot (spikes → signals such as motor commands). Each runs at its declared rate, after the
-// step, on what that step published. New kinds register by name in transfer_functions.cpp.
+// step, on what that step published. A new kind is one file in src/loop/transfer_functions/
+// plus a line in its registry.cpp.
 #include <cstdint>
 #include <memory>
 #include <span>

@@ -1,0 +1,38 @@
+#pragma once
+// Settings the transfer functions share: a population or a signal named in the scenario, resolved
+// with a "did you mean" when it does not exist.
+#include <fmt/format.h>
+
+#include "neuroloop/core/settings.hpp"
+#include "neuroloop/core/suggest.hpp"
+#include "neuroloop/loop/transfer_function.hpp"
+
+namespace neuroloop::loop {
+
+/// The index of the population in setting `population`.
+inline std::size_t population_setting(const tf_args& a, core::settings_reader& r) {
+    const std::string name = r.text("population");
+    const int p = a.brain.find_population(name);
+    if (p < 0) {
+        std::vector<std::string> names;
+        for (const auto& pop : a.brain.populations) names.push_back(pop.name);
+        throw core::input_error(r.loc("population"),
+                                fmt::format("{}: no population named '{}'{}", a.spec.name, name, core::did_you_mean(name, names)),
+                                "one of " + core::one_of(names));
+    }
+    return static_cast<std::size_t>(p);
+}
+
+/// The index of the signal in setting `signal`.
+inline std::size_t signal_setting(const tf_args& a, core::settings_reader& r) {
+    const std::string signal = r.text("signal");
+    const auto s = a.signals.find(signal);
+    if (!s)
+        throw core::input_error(r.loc("signal"),
+                                fmt::format("{}: no signal named '{}'{}", a.spec.name, signal, core::did_you_mean(signal, a.signals.names())),
+                                a.signals.names().empty() ? "a signal published by the world or another transfer function"
+                                                          : "one of " + core::one_of(a.signals.names()));
+    return *s;
+}
+
+}  // namespace neuroloop::loop
