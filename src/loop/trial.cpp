@@ -1,6 +1,6 @@
 // The lockstep engine. One loop step k of length Δ:
 //   1. advance   brain by Δ/dt steps ‖ world to t+Δ   (one job on the thread team)
-//   2. check     a non-finite brain state ends the trial with exit 3, naming the neuron
+//   2. check     a non-finite brain state or body ends the trial with exit 3, naming the neuron or body
 //   3. record    the step's spikes → spikes.csv, raster, counts
 //   4. publish   what the world wrote becomes readable
 //   5. transfer  due transfer functions read it and the spikes, and write brain inputs and signals
@@ -19,6 +19,7 @@
 
 #include "neuroloop/brain/brain.hpp"
 #include "neuroloop/core/thread_team.hpp"
+#include "neuroloop/world/world.hpp"
 #include "progress.hpp"
 #include "recorder.hpp"
 #include "summary.hpp"
@@ -59,7 +60,7 @@ struct trial::impl {
           seed(o.seed.value_or(s.seed)),
           duration_s(o.duration_s.value_or(s.duration_s)),
           brain(brain::build_brain(s.brain, seed)),
-          world(s.world, bus) {
+          world(s.world, s.step, seed, bus) {
         if (s.step % brain.dt_ticks != 0)
             throw core::input_error(s.step_loc,
                                     fmt::format("loop step {} ms is not a whole number of brain steps of {} ms", core::to_ms(s.step), brain.dt_ms),
@@ -131,6 +132,10 @@ run_result trial::impl::run() {
         prof.advance_s += std::chrono::duration<double>(t1 - t0).count();
         try {
             brain::check_finite(brain, state);
+            if (const auto& f = world.failure(); !f.empty()) {
+                const auto colon = f.find(": ");
+                throw core::numerical_error(f.substr(0, colon), core::to_ms(t_end), f.substr(colon + 2));
+            }
         } catch (const core::numerical_error& e) {
             failure = e.what();
             ++done_steps;

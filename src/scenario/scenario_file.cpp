@@ -4,11 +4,9 @@
 #include <fmt/format.h>
 
 #include "neuroloop/scenario/scenario.hpp"
-#include "yaml_value.hpp"
+#include "sections.hpp"
 
 namespace neuroloop::scenario {
-
-namespace {
 
 core::settings read_settings(const yaml_value& v, std::initializer_list<const char*> reserved) {
     core::settings s;
@@ -21,22 +19,7 @@ core::settings read_settings(const yaml_value& v, std::initializer_list<const ch
     return s;
 }
 
-world::world_spec read_world(const yaml_value& v) {
-    world::world_spec w;
-    if (auto objects = v.get("objects"))
-        for (const auto& o : objects->items()) {
-            world::object_spec os;
-            os.loc = o.loc();
-            os.name = o.at("name").as_string();
-            const auto kind = o.at("kind");
-            os.kind = kind.as_string();
-            os.kind_loc = kind.loc();
-            os.settings = read_settings(o, {"name", "kind"});
-            w.objects.push_back(os);
-        }
-    v.finish();
-    return w;
-}
+namespace {
 
 loop::transfer_function_spec read_transfer_function(const yaml_value& v) {
     loop::transfer_function_spec t;
@@ -59,21 +42,24 @@ scenario_spec read_scenario(const std::string& file) {
     scenario_spec s;
     s.file = file;
     s.name = root.string("name", std::filesystem::path(file).stem().string());
-    const auto brain = root.at("brain");
-    const std::string brain_file = resolve_path(brain.as_string(), file);
-    if (!std::filesystem::exists(brain_file))
-        brain.fail(fmt::format("brain file '{}' not found", brain_file), "a path, relative to this file, of an existing brain file");
+    // a scene without a brain runs the world alone (robot tests, motor programs, benchmarks)
+    std::string brain_file;
+    if (const auto brain = root.get("brain")) {
+        brain_file = resolve_path(brain->as_string(), file);
+        if (!std::filesystem::exists(brain_file))
+            brain->fail(fmt::format("brain file '{}' not found", brain_file), "a path, relative to this file, of an existing brain file");
+    }
     s.duration_s = root.number("duration_s", 1, 1e-6, 1e7);
     s.seed = static_cast<std::uint64_t>(root.number("seed", 1, 0, 9.007199254740992e15));
     const auto step = root.get("step_ms");
     s.step_loc = step ? step->loc() : root.loc();
     s.step = core::ticks_from_ms(step ? step->as_number(0.001, 1000) : 1.0, s.step_loc, "step_ms");
     s.video = root.has("video") ? root.at("video").as_bool() : true;
-    if (auto world = root.get("world")) s.world = read_world(*world);
+    if (auto world = root.get("world")) s.world = read_world(*world, file);
     if (auto tfs = root.get("transfer_functions"))
         for (const auto& t : tfs->items()) s.transfer_functions.push_back(read_transfer_function(t));
     root.finish();
-    s.brain = read_brain_file(brain_file);
+    if (!brain_file.empty()) s.brain = read_brain_file(brain_file);
     return s;
 }
 

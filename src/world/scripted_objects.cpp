@@ -1,20 +1,17 @@
-// Scripted objects, registered by kind:
+// Scripted objects: state as a function of time, published on the bus.
 //   oscillator  world.<name>.pos.<axis> = offset_m + amplitude_m · sin(2π frequency_hz t + phase_deg)
 //   blinker     world.<name>.on = 1 during the first duty fraction of each period of 1/frequency_hz
 #include <cmath>
-#include <functional>
 
 #include <fmt/format.h>
 
-#include "neuroloop/core/registry.hpp"
-#include "neuroloop/core/suggest.hpp"
-#include "neuroloop/world/world.hpp"
+#include "scene_object.hpp"
 
 namespace neuroloop::world {
 
 namespace {
 
-class oscillator final : public scripted_object {
+class oscillator final : public scene_object {
 public:
     oscillator(const object_spec& s, core::signal_bus& bus) {
         core::settings_reader r(s.settings, s.name);
@@ -37,7 +34,7 @@ private:
     std::size_t channel_;
 };
 
-class blinker final : public scripted_object {
+class blinker final : public scene_object {
 public:
     blinker(const object_spec& s, core::signal_bus& bus) {
         core::settings_reader r(s.settings, s.name);
@@ -55,32 +52,9 @@ private:
     std::size_t channel_;
 };
 
-using factory = std::function<std::unique_ptr<scripted_object>(const object_spec&, core::signal_bus&)>;
-
-const core::registry<factory>& kinds() {
-    static const core::registry<factory> list{
-        {"oscillator", [](const object_spec& s, core::signal_bus& b) { return std::make_unique<oscillator>(s, b); }},
-        {"blinker", [](const object_spec& s, core::signal_bus& b) { return std::make_unique<blinker>(s, b); }},
-    };
-    return list;
-}
-
 }  // namespace
 
-std::vector<std::string> object_kinds() { return kinds().names(); }
-
-world::world(const world_spec& spec, core::signal_bus& bus) {
-    for (const auto& o : spec.objects) {
-        const factory* make = kinds().find(o.kind);
-        if (!make)
-            throw core::input_error(o.kind_loc, fmt::format("unknown object kind '{}'{}", o.kind, core::did_you_mean(o.kind, object_kinds())),
-                                    core::one_of(object_kinds()));
-        objects_.push_back((*make)(o, bus));
-    }
-}
-
-void world::advance(core::tick t, core::signal_bus& bus) const {
-    for (const auto& o : objects_) o->publish(t, bus);
-}
+std::unique_ptr<scene_object> make_oscillator(const object_spec& s, object_context& c) { return std::make_unique<oscillator>(s, c.bus); }
+std::unique_ptr<scene_object> make_blinker(const object_spec& s, object_context& c) { return std::make_unique<blinker>(s, c.bus); }
 
 }  // namespace neuroloop::world

@@ -8,7 +8,7 @@
 #include "neuroloop/brain/brain_spec.hpp"
 #include "neuroloop/core/ticks.hpp"
 #include "neuroloop/loop/transfer_function.hpp"
-#include "neuroloop/world/world.hpp"
+#include "neuroloop/world/world_spec.hpp"
 
 namespace neuroloop::scenario {
 

@@ -1,44 +1,52 @@
 #pragma once
-// The world: scripted objects whose state is a function of time (targets moving on a sine,
-// blinking LEDs), published on the signal bus as world.<object>.<quantity>. Rigid-body physics
-// with URDF robots extends this module.
+// The world: URDF robots in an ODE rigid-body simulation, static scenery (ground, boxes,
+// poles) and scripted objects whose state is a function of time (targets moving on a sine,
+// blinking LEDs). It advances in fixed physics substeps inside each loop step, reads joint
+// commands `cmd.<robot>.<joint>` from the signal bus and publishes what its sensors measure:
+//   world.<robot>.<joint>.angle / .velocity      encoders (rad, rad/s)
+//   world.<robot>.imu.roll … yaw, wx … wz, ax … az   the root link's IMU (rad, rad/s, m/s²)
+//   world.<robot>.pos.x / .y / .z               the root link's position (m)
+//   world.<robot>.<link>.touch                  contact force on a touch link (N)
+//   world.<object>.…                            what scripted objects publish
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "neuroloop/core/settings.hpp"
 #include "neuroloop/core/signal_bus.hpp"
 #include "neuroloop/core/ticks.hpp"
+#include "neuroloop/world/robot_model.hpp"
+#include "neuroloop/world/world_spec.hpp"
 
 namespace neuroloop::world {
 
-struct object_spec {
-    std::string name, kind;
-    core::settings settings;
-    core::source_loc loc, kind_loc;
-};
-
-struct world_spec {
-    std::vector<object_spec> objects;
-};
-
-/// A scripted object: publishes its quantities for time t.
-class scripted_object {
-public:
-    virtual ~scripted_object() = default;
-    virtual void publish(core::tick t, core::signal_bus& bus) const = 0;
-};
-
 class world {
 public:
-    /// Builds the objects and declares their channels on `bus`; throws input_error.
-    world(const world_spec& spec, core::signal_bus& bus);
-    /// Advances to time t (the end of the step) and writes the objects' channels.
-    void advance(core::tick t, core::signal_bus& bus) const;
-    bool empty() const { return objects_.empty(); }
+    /// Builds robots and objects and declares their channels on `bus`; throws input_error.
+    world(const world_spec& spec, core::tick loop_step, std::uint64_t seed, core::signal_bus& bus);
+    ~world();
+    world(const world&) = delete;
+    world& operator=(const world&) = delete;
+
+    /// Advances from the previous time to t (the end of the step) and writes the sensor channels.
+    /// A blow-up stops the physics and is reported by failure(), as it runs on a worker thread.
+    void advance(core::tick t, core::signal_bus& bus);
+    /// Empty, or which body failed and how ("world.<robot>.<link>: …").
+    const std::string& failure() const;
+    bool empty() const;
+
+    std::vector<std::string> robot_names() const;
+    /// The movable joints of a robot, in the order of its commands; empty for an unknown robot.
+    std::vector<std::string> joint_names(const std::string& robot) const;
+    /// World pose of a robot's link frame.
+    transform link_pose(const std::string& robot, const std::string& link) const;
+    const robot_model* robot_model_of(const std::string& robot) const;
+
+    /// n physics substeps with nothing of NeuroLoop's around them: the benchmark's raw-ODE reference.
+    void raw_physics_steps(std::size_t n);
 
 private:
-    std::vector<std::unique_ptr<scripted_object>> objects_;
+    struct impl;
+    std::unique_ptr<impl> impl_;
 };
 
 /// Names of the registered object kinds.

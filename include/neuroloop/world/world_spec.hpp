@@ -1,0 +1,62 @@
+#pragma once
+// What a scenario asks of the world: physics settings, URDF robots with their controllers and
+// sensors, and objects (static bodies such as ground, walls and poles; scripted ones such as
+// moving targets and blinking LEDs). The scenario module fills it; no YAML reaches this module.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "neuroloop/core/settings.hpp"
+#include "neuroloop/core/ticks.hpp"
+
+namespace neuroloop::world {
+
+struct physics_spec {
+    core::tick step = 500;  ///< physics substep; divides the loop step
+    core::source_loc step_loc;
+    std::array<double, 3> gravity{0, 0, -9.81};
+    int solver_iterations = 50;
+    double erp = 0.2, cfm = 1e-6;               ///< joint error reduction and constraint force mixing
+    double friction = 0.9;                      ///< Coulomb μ of every contact
+    double contact_erp = 0.2, contact_cfm = 1e-5;  ///< softness of contacts
+    double max_speed_mps = 50;                  ///< a body faster than this is a blow-up (exit 3)
+};
+
+enum class control_kind { position, velocity };
+
+/// A joint controller: position → PID → velocity command, or a velocity command directly; the
+/// command drives ODE's joint motor with the URDF effort as its force limit.
+struct joint_control {
+    control_kind kind = control_kind::position;
+    double kp = 20, ki = 0, kd = 0;  ///< position gains: (rad/s) per rad, per rad·s, per rad/s
+};
+
+struct robot_spec {
+    std::string name, urdf;
+    core::source_loc loc, urdf_loc;
+    std::array<double, 3> xyz_m{0, 0, 0}, rpy_rad{0, 0, 0};
+    std::vector<std::pair<std::string, double>> initial_rad;  ///< joint → initial angle (and target)
+    core::source_loc initial_loc;
+    joint_control default_control;
+    std::vector<std::pair<std::string, joint_control>> joint_controls;
+    core::source_loc controls_loc;
+    double sensor_rate_hz = 1000;  ///< encoders, IMU and touch
+    core::source_loc sensor_rate_loc;
+    std::vector<std::string> touch_links;
+    core::source_loc touch_loc;
+    bool self_collide = false;
+};
+
+struct object_spec {
+    std::string name, kind;
+    core::settings settings;
+    core::source_loc loc, kind_loc;
+};
+
+struct world_spec {
+    physics_spec physics;
+    std::vector<robot_spec> robots;
+    std::vector<object_spec> objects;
+};
+
+}  // namespace neuroloop::world

@@ -1,0 +1,17 @@
+#pragma once
+// Readers of the scenario file's sections, one file each.
+#include <initializer_list>
+#include <string>
+
+#include "neuroloop/core/settings.hpp"
+#include "neuroloop/world/world_spec.hpp"
+#include "yaml_value.hpp"
+
+namespace neuroloop::scenario {
+
+/// A map's scalar entries as free-form settings, except the keys the caller reads itself.
+core::settings read_settings(const yaml_value& v, std::initializer_list<const char*> reserved);
+
+world::world_spec read_world(const yaml_value& v, const std::string& file);
+
+}  // namespace neuroloop::scenario

@@ -1,0 +1,99 @@
+// The `world:` section of a scenario → world_spec. Format: scenes/README.md.
+#include <fmt/format.h>
+
+#include "sections.hpp"
+
+namespace neuroloop::scenario {
+
+namespace {
+
+std::array<double, 3> triple(const yaml_value& v, double scale = 1) {
+    const auto items = v.items();
+    if (items.size() != 3) v.fail(fmt::format("{} values", items.size()), "a list of three numbers, e.g. [0, 0, 0.2]");
+    return {items[0].as_number() * scale, items[1].as_number() * scale, items[2].as_number() * scale};
+}
+
+world::physics_spec read_physics(const yaml_value& v) {
+    world::physics_spec p;
+    const auto step = v.get("step_ms");
+    p.step_loc = step ? step->loc() : v.loc();
+    p.step = core::ticks_from_ms(step ? step->as_number(0.001, 100) : 0.5, p.step_loc, "physics step_ms");
+    if (auto g = v.get("gravity_mps2")) p.gravity = triple(*g);
+    p.solver_iterations = static_cast<int>(v.number("solver_iterations", p.solver_iterations, 1, 10000));
+    p.erp = v.number("erp", p.erp, 0, 1);
+    p.cfm = v.number("cfm", p.cfm, 0, 1);
+    p.friction = v.number("friction", p.friction, 0, 1e6);
+    p.contact_erp = v.number("contact_erp", p.contact_erp, 0, 1);
+    p.contact_cfm = v.number("contact_cfm", p.contact_cfm, 0, 1);
+    p.max_speed_mps = v.number("max_speed_mps", p.max_speed_mps, 1e-3, 1e6);
+    v.finish();
+    return p;
+}
+
+world::joint_control read_control(const yaml_value& v, world::joint_control c) {
+    if (auto type = v.get("type")) {
+        const std::string t = type->as_string();
+        if (t == "position") c.kind = world::control_kind::position;
+        else if (t == "velocity") c.kind = world::control_kind::velocity;
+        else type->fail(fmt::format("unknown control type '{}'", t), "'position' or 'velocity'");
+    }
+    c.kp = v.number("kp", c.kp, 0, 1e6);
+    c.ki = v.number("ki", c.ki, 0, 1e6);
+    c.kd = v.number("kd", c.kd, 0, 1e6);
+    v.finish();
+    return c;
+}
+
+world::robot_spec read_robot(const yaml_value& v, const std::string& file) {
+    world::robot_spec r;
+    r.loc = v.loc();
+    r.name = v.at("name").as_string();
+    const auto urdf = v.at("urdf");
+    r.urdf = resolve_path(urdf.as_string(), file);
+    r.urdf_loc = urdf.loc();
+    if (auto xyz = v.get("xyz_m")) r.xyz_m = triple(*xyz);
+    if (auto rpy = v.get("rpy_deg")) r.rpy_rad = triple(*rpy, M_PI / 180);
+    if (auto init = v.get("initial_deg")) {
+        r.initial_loc = init->loc();
+        for (const auto& [joint, value] : init->entries()) r.initial_rad.emplace_back(joint, value.as_number(-1e4, 1e4) * M_PI / 180);
+    }
+    if (auto c = v.get("control")) r.default_control = read_control(*c, r.default_control);
+    if (auto jc = v.get("joint_control")) {
+        r.controls_loc = jc->loc();
+        for (const auto& [joint, value] : jc->entries()) r.joint_controls.emplace_back(joint, read_control(value, r.default_control));
+    }
+    const auto rate = v.get("sensor_rate_hz");
+    r.sensor_rate_loc = rate ? rate->loc() : v.loc();
+    if (rate) r.sensor_rate_hz = rate->as_number(1e-3, 1e6);
+    if (auto touch = v.get("touch")) {
+        r.touch_loc = touch->loc();
+        for (const auto& l : touch->items()) r.touch_links.push_back(l.as_string());
+    }
+    if (v.has("self_collide")) r.self_collide = v.at("self_collide").as_bool();
+    v.finish();
+    return r;
+}
+
+}  // namespace
+
+world::world_spec read_world(const yaml_value& v, const std::string& file) {
+    world::world_spec w;
+    if (auto p = v.get("physics")) w.physics = read_physics(*p);
+    if (auto robots = v.get("robots"))
+        for (const auto& r : robots->items()) w.robots.push_back(read_robot(r, file));
+    if (auto objects = v.get("objects"))
+        for (const auto& o : objects->items()) {
+            world::object_spec os;
+            os.loc = o.loc();
+            os.name = o.at("name").as_string();
+            const auto kind = o.at("kind");
+            os.kind = kind.as_string();
+            os.kind_loc = kind.loc();
+            os.settings = read_settings(o, {"name", "kind"});
+            w.objects.push_back(os);
+        }
+    v.finish();
+    return w;
+}
+
+}  // namespace neuroloop::scenario

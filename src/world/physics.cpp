@@ -1,0 +1,106 @@
+#include "physics.hpp"
+
+#include <memory>
+#include <mutex>
+
+namespace neuroloop::world {
+
+namespace {
+constexpr int max_contacts_per_pair = 8;
+constexpr std::size_t max_sensed_contacts = 4096;
+
+void init_ode_once() {
+    static std::once_flag once;
+    std::call_once(once, [] { dInitODE2(0); });
+}
+}  // namespace
+
+physics::physics(const physics_spec& spec, std::uint64_t seed) : spec_(spec), dt_(core::to_s(spec.step)) {
+    init_ode_once();
+    // QuickStep reorders constraints with ODE's global generator: seed it from the scenario
+    dRandSetSeed(static_cast<unsigned long>(seed));
+    world_ = dWorldCreate();
+    dWorldSetGravity(world_, spec.gravity[0], spec.gravity[1], spec.gravity[2]);
+    dWorldSetERP(world_, spec.erp);
+    dWorldSetCFM(world_, spec.cfm);
+    dWorldSetQuickStepNumIterations(world_, spec.solver_iterations);
+    dWorldSetContactSurfaceLayer(world_, 0.0005);
+    dWorldSetContactMaxCorrectingVel(world_, 1.0);
+    dWorldSetAutoDisableFlag(world_, 0);
+    // a simple space walks geoms in insertion order: the same contacts in the same order each run
+    space_ = dSimpleSpaceCreate(nullptr);
+    contacts_ = dJointGroupCreate(0);
+    feedback_.resize(max_sensed_contacts);
+    feedback_use_.resize(max_sensed_contacts);
+}
+
+physics::~physics() {
+    dJointGroupDestroy(contacts_);
+    dSpaceDestroy(space_);
+    dWorldDestroy(world_);
+}
+
+geom_tag* physics::tag(dGeomID g, geom_tag t) {
+    tags_.push_back(std::make_unique<geom_tag>(t));
+    dGeomSetData(g, tags_.back().get());
+    return tags_.back().get();
+}
+
+int physics::add_touch_slot() {
+    touch_.push_back(0);
+    return static_cast<int>(touch_.size() - 1);
+}
+
+void physics::near_callback(void* self, dGeomID a, dGeomID b) { static_cast<physics*>(self)->collide(a, b); }
+
+void physics::collide(dGeomID a, dGeomID b) {
+    const dBodyID ba = dGeomGetBody(a), bb = dGeomGetBody(b);
+    if (!ba && !bb) return;
+    const auto* ta = static_cast<const geom_tag*>(dGeomGetData(a));
+    const auto* tb = static_cast<const geom_tag*>(dGeomGetData(b));
+    if (ta && tb && ta->robot >= 0 && ta->robot == tb->robot) {
+        if (!ta->self_collide) return;
+        if (ba && bb && dAreConnectedExcluding(ba, bb, dJointTypeContact)) return;
+    }
+    dContactGeom geoms[max_contacts_per_pair];
+    const int n = dCollide(a, b, max_contacts_per_pair, geoms, sizeof(dContactGeom));
+    const int slot_a = ta ? ta->touch_slot : -1, slot_b = tb ? tb->touch_slot : -1;
+    for (int i = 0; i < n; ++i) {
+        dContact c{};
+        c.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
+        c.surface.mu = spec_.friction;
+        c.surface.soft_erp = spec_.contact_erp;
+        c.surface.soft_cfm = spec_.contact_cfm;
+        c.geom = geoms[i];
+        const dJointID j = dJointCreateContact(world_, contacts_, &c);
+        dJointAttach(j, ba, bb);
+        if (sense_touch_ && (slot_a >= 0 || slot_b >= 0) && feedback_n_ < feedback_.size()) {
+            dJointSetFeedback(j, &feedback_[feedback_n_]);
+            feedback_use_[feedback_n_++] = {slot_a, slot_b};
+        }
+    }
+}
+
+void physics::step() {
+    sense_touch_ = true;
+    feedback_n_ = 0;
+    dSpaceCollide(space_, this, &near_callback);
+    dWorldQuickStep(world_, dt_);
+    for (auto& t : touch_) t = 0;
+    for (std::size_t i = 0; i < feedback_n_; ++i) {
+        const auto& f = feedback_[i];
+        const auto& u = feedback_use_[i];
+        if (u.slot_a >= 0) touch_[u.slot_a] += std::sqrt(f.f1[0] * f.f1[0] + f.f1[1] * f.f1[1] + f.f1[2] * f.f1[2]);
+        if (u.slot_b >= 0) touch_[u.slot_b] += std::sqrt(f.f2[0] * f.f2[0] + f.f2[1] * f.f2[1] + f.f2[2] * f.f2[2]);
+    }
+    dJointGroupEmpty(contacts_);
+}
+
+void physics::raw_step() {
+    sense_touch_ = false;
+    dSpaceCollide(space_, this, &near_callback);
+    dWorldQuickStep(world_, dt_);
+    dJointGroupEmpty(contacts_);
+}
+
+}  // namespace neuroloop::world

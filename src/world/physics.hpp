@@ -1,0 +1,64 @@
+#pragma once
+// The ODE world every body lives in: one space, a contact joint group refilled each substep,
+// QuickStep. Owners of geoms tag them so the contact callback can skip a robot's own links and
+// credit contact forces to the links that report touch.
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <ode/ode.h>
+
+#include "neuroloop/world/world_spec.hpp"
+
+namespace neuroloop::world {
+
+/// Stored as a geom's data: who owns it, and where its contact force is summed (or -1).
+struct geom_tag {
+    int robot = -1;  ///< -1 for static scenery
+    int touch_slot = -1;
+    bool self_collide = false;
+};
+
+class physics {
+public:
+    physics(const physics_spec& spec, std::uint64_t seed);
+    ~physics();
+    physics(const physics&) = delete;
+    physics& operator=(const physics&) = delete;
+
+    dWorldID world() const { return world_; }
+    dSpaceID space() const { return space_; }
+    double dt() const { return dt_; }
+
+    /// Tags live as long as the physics; the returned pointer is stable.
+    geom_tag* tag(dGeomID g, geom_tag t);
+    /// A slot in which the normal contact force on tagged geoms is summed each substep.
+    int add_touch_slot();
+    double touch(int slot) const { return touch_[slot]; }
+
+    /// One substep: collide, solve, clear contacts. Performs no allocation.
+    void step();
+    /// The same substep without touch sensing: what raw ODE costs (the benchmark's reference).
+    void raw_step();
+
+private:
+    static void near_callback(void* self, dGeomID a, dGeomID b);
+    void collide(dGeomID a, dGeomID b);
+
+    physics_spec spec_;
+    double dt_;
+    dWorldID world_;
+    dSpaceID space_;
+    dJointGroupID contacts_;
+    std::vector<std::unique_ptr<geom_tag>> tags_;
+    std::vector<double> touch_;
+    struct feedback_use {
+        int slot_a, slot_b;
+    };
+    std::vector<dJointFeedback> feedback_;
+    std::vector<feedback_use> feedback_use_;
+    std::size_t feedback_n_ = 0;
+    bool sense_touch_ = true;
+};
+
+}  // namespace neuroloop::world

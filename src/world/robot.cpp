@@ -1,0 +1,336 @@
+#include "robot.hpp"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "neuroloop/core/suggest.hpp"
+
+namespace neuroloop::world {
+
+namespace {
+
+void set_body_pose(dBodyID b, const transform& t) {
+    dBodySetPosition(b, t.translation().x(), t.translation().y(), t.translation().z());
+    dMatrix3 r;
+    const Eigen::Matrix3d& m = t.linear();
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 4; ++j) r[i * 4 + j] = j < 3 ? m(i, j) : 0;
+    dBodySetRotation(b, r);
+}
+
+transform body_pose(dBodyID b) {
+    if (!b) return transform::Identity();
+    const dReal* p = dBodyGetPosition(b);
+    const dReal* r = dBodyGetRotation(b);
+    transform t = transform::Identity();
+    t.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) t.linear()(i, j) = r[i * 4 + j];
+    return t;
+}
+
+transform from_xyz_rpy(const std::array<double, 3>& xyz, const std::array<double, 3>& rpy) {
+    transform t = transform::Identity();
+    t.translation() = Eigen::Vector3d(xyz[0], xyz[1], xyz[2]);
+    t.linear() = (Eigen::AngleAxisd(rpy[2], Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy[1], Eigen::Vector3d::UnitY()) *
+                  Eigen::AngleAxisd(rpy[0], Eigen::Vector3d::UnitX()))
+                     .toRotationMatrix();
+    return t;
+}
+
+/// The joint's motion at angle q (rotation about, or translation along, its axis).
+transform joint_motion(const joint_model& j, double q) {
+    transform t = transform::Identity();
+    if (j.kind == joint_kind::prismatic)
+        t.translation() = j.axis * q;
+    else if (j.actuated())
+        t.linear() = Eigen::AngleAxisd(q, j.axis).toRotationMatrix();
+    return t;
+}
+
+}  // namespace
+
+robot::robot(const robot_spec& spec, robot_model model, int index, physics& ph, core::signal_bus& bus)
+    : spec_(spec), model_(std::move(model)) {
+    std::vector<double> q0(model_.joints.size(), 0.0);
+    for (const auto& [name, value] : spec_.initial_rad) {
+        const int j = model_.joint_index(name);
+        if (j < 0 || !model_.joints[j].actuated())
+            throw core::input_error(spec_.initial_loc, fmt::format("robot '{}': no movable joint '{}'{}", spec_.name, name, core::did_you_mean(name, joint_names())),
+                                    "a joint of " + model_.file);
+        q0[j] = value;
+    }
+    // link frames in the world at the initial joint angles
+    std::vector<transform> link_world(model_.links.size(), transform::Identity());
+    link_world[model_.root] = from_xyz_rpy(spec_.xyz_m, spec_.rpy_rad);
+    for (std::size_t j = 0; j < model_.joints.size(); ++j) {
+        const auto& jm = model_.joints[j];
+        link_world[jm.child] = link_world[jm.parent] * jm.origin * joint_motion(jm, q0[j]);
+    }
+    build_bodies(ph, link_world, index);
+    build_joints(ph, link_world, q0, bus);
+    declare_sensors(ph, bus);
+}
+
+robot::~robot() {
+    for (dGeomID g : geoms_) dGeomDestroy(g);
+    for (dTriMeshDataID d : trimesh_data_) dGeomTriMeshDataDestroy(d);
+}
+
+std::vector<std::string> robot::joint_names() const {
+    std::vector<std::string> out;
+    for (const auto& j : model_.joints)
+        if (j.actuated()) out.push_back(j.name);
+    return out;
+}
+
+void robot::build_bodies(physics& ph, const std::vector<transform>& link_world, int index) {
+    const auto n = model_.links.size();
+    std::vector<int> group(n, -1);  // the link that carries each link's body
+    group[model_.root] = model_.root;
+    for (const auto& j : model_.joints) group[j.child] = j.actuated() ? j.child : group[j.parent];
+    body_of_link_.assign(n, -1);
+    body_to_link_.assign(n, transform::Identity());
+    for (std::size_t g = 0; g < n; ++g) {
+        if (group[g] != static_cast<int>(g)) continue;
+        // mass, centre and inertia of the links in this group, in the group link's frame
+        const transform world_from_group = link_world[g];
+        double m = 0;
+        Eigen::Vector3d c = Eigen::Vector3d::Zero();
+        for (std::size_t l = 0; l < n; ++l)
+            if (group[l] == static_cast<int>(g)) {
+                const transform in_group = world_from_group.inverse() * link_world[l] * model_.links[l].inertial;
+                m += model_.links[l].mass;
+                c += model_.links[l].mass * in_group.translation();
+            }
+        c = m > 0 ? Eigen::Vector3d(c / m) : Eigen::Vector3d::Zero();
+        Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
+        for (std::size_t l = 0; l < n; ++l)
+            if (group[l] == static_cast<int>(g)) {
+                const auto& lm = model_.links[l];
+                const transform in_group = world_from_group.inverse() * link_world[l] * lm.inertial;
+                const Eigen::Matrix3d r = in_group.linear();
+                const Eigen::Vector3d d = in_group.translation() - c;
+                inertia += r * lm.inertia * r.transpose() + lm.mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+            }
+        const bool fixed_to_world = model_.links[g].name == "world";
+        if (m <= 0 && !fixed_to_world) {
+            // a massless moving link (a sensor mount on a joint) still needs a body: a 1 g, 1 cm sphere
+            m = 1e-3;
+            inertia = Eigen::Matrix3d::Identity() * (0.4 * m * 1e-4);
+        }
+        dMass mass;
+        dMassSetZero(&mass);
+        if (!fixed_to_world) dMassSetParameters(&mass, m, 0, 0, 0, inertia(0, 0), inertia(1, 1), inertia(2, 2), inertia(0, 1), inertia(0, 2), inertia(1, 2));
+        if (!fixed_to_world && !dMassCheck(&mass))
+            throw core::input_error(spec_.urdf_loc, fmt::format("{}: link '{}': the inertia is not physical (not positive definite or violates the triangle inequality)",
+                                                                model_.file, model_.links[g].name),
+                                    "a valid <inertia> for every link with mass");
+        // a root link named "world" is the ground itself, as in ROS: what is fixed to it is static
+        const dBodyID b = fixed_to_world ? nullptr : dBodyCreate(ph.world());
+        transform world_from_body = transform::Identity();
+        if (b) {
+            dBodySetMass(b, &mass);
+            world_from_body = world_from_group;
+            world_from_body.translation() = world_from_group * c;
+            set_body_pose(b, world_from_body);
+        }
+        const int bi = static_cast<int>(bodies_.size());
+        bodies_.push_back({b, model_.links[g].name});
+        for (std::size_t l = 0; l < n; ++l) {
+            if (group[l] != static_cast<int>(g)) continue;
+            body_of_link_[l] = bi;
+            body_to_link_[l] = world_from_body.inverse() * link_world[l];
+            for (const auto& s : model_.links[l].collisions) {
+                dGeomID geom = nullptr;
+                switch (s.kind) {
+                    case shape::kind::box: geom = dCreateBox(ph.space(), s.size.x(), s.size.y(), s.size.z()); break;
+                    case shape::kind::cylinder: geom = dCreateCylinder(ph.space(), s.size.x(), s.size.y()); break;
+                    case shape::kind::sphere: geom = dCreateSphere(ph.space(), s.size.x()); break;
+                    case shape::kind::mesh: {
+                        auto& v = trimesh_vertices_.emplace_back();
+                        auto& ix = trimesh_indices_.emplace_back();
+                        for (const auto& p : s.mesh->positions) v.insert(v.end(), {p.x(), p.y(), p.z()});
+                        for (const auto& t : s.mesh->triangles) ix.insert(ix.end(), {t[0], t[1], t[2]});
+                        const dTriMeshDataID data = dGeomTriMeshDataCreate();
+                        dGeomTriMeshDataBuildSingle(data, v.data(), 3 * sizeof(float), static_cast<int>(v.size() / 3), ix.data(),
+                                                    static_cast<int>(ix.size()), 3 * sizeof(dTriIndex));
+                        trimesh_data_.push_back(data);
+                        geom = dCreateTriMesh(ph.space(), data, nullptr, nullptr, nullptr);
+                        break;
+                    }
+                }
+                const transform off = body_to_link_[l] * s.origin;
+                dMatrix3 r;
+                for (int i = 0; i < 3; ++i)
+                    for (int k = 0; k < 4; ++k) r[i * 4 + k] = k < 3 ? off.linear()(i, k) : 0;
+                if (b) {
+                    dGeomSetBody(geom, b);
+                    dGeomSetOffsetPosition(geom, off.translation().x(), off.translation().y(), off.translation().z());
+                    dGeomSetOffsetRotation(geom, r);
+                } else {
+                    dGeomSetPosition(geom, off.translation().x(), off.translation().y(), off.translation().z());
+                    dGeomSetRotation(geom, r);
+                }
+                ph.tag(geom, {index, -1, spec_.self_collide});
+                geoms_.push_back(geom);
+                geom_link_.push_back(static_cast<int>(l));
+            }
+        }
+    }
+}
+
+void robot::build_joints(physics& ph, const std::vector<transform>& link_world, const std::vector<double>& q0, core::signal_bus& bus) {
+    for (std::size_t j = 0; j < model_.joints.size(); ++j) {
+        const auto& jm = model_.joints[j];
+        if (!jm.actuated()) continue;
+        const dBodyID parent = bodies_[body_of_link_[jm.parent]].body, child = bodies_[body_of_link_[jm.child]].body;
+        const Eigen::Vector3d anchor = link_world[jm.child].translation();
+        const Eigen::Vector3d axis = link_world[jm.child].linear() * jm.axis;
+        const bool hinge = jm.kind != joint_kind::prismatic;
+        dJointID id;
+        if (hinge) {
+            id = dJointCreateHinge(ph.world(), nullptr);
+            dJointAttach(id, child, parent);  // ODE measures body 1 relative to body 2
+            dJointSetHingeAnchor(id, anchor.x(), anchor.y(), anchor.z());
+            dJointSetHingeAxis(id, axis.x(), axis.y(), axis.z());
+        } else {
+            id = dJointCreateSlider(ph.world(), nullptr);
+            dJointAttach(id, child, parent);  // ODE measures body 1 relative to body 2
+            dJointSetSliderAxis(id, axis.x(), axis.y(), axis.z());
+        }
+        if (jm.kind != joint_kind::continuous) {
+            // ODE measures from the attach pose, and hinge stops must lie within ±π of it
+            const double lo = jm.lower - q0[j], hi = jm.upper - q0[j];
+            const int lo_param = dParamLoStop, hi_param = dParamHiStop;
+            if (hinge) {
+                dJointSetHingeParam(id, lo_param, std::max(lo, -M_PI));
+                dJointSetHingeParam(id, hi_param, std::min(hi, M_PI));
+            } else {
+                dJointSetSliderParam(id, lo_param, lo);
+                dJointSetSliderParam(id, hi_param, hi);
+            }
+        }
+        joint_control ctl = spec_.default_control;
+        for (const auto& [name, c] : spec_.joint_controls)
+            if (name == jm.name) ctl = c;
+        const std::string base = fmt::format("world.{}.{}", spec_.name, jm.name);
+        // commands start at the initial angles, so a robot with no motor program holds its pose
+        actuators_.push_back({j, id, hinge, q0[j], ctl, bus.declare(fmt::format("cmd.{}.{}", spec_.name, jm.name), q0[j]),
+                              bus.declare(base + ".angle", q0[j]), bus.declare(base + ".velocity")});
+    }
+    for (const auto& [name, c] : spec_.joint_controls) {
+        const int j = model_.joint_index(name);
+        if (j < 0 || !model_.joints[j].actuated())
+            throw core::input_error(spec_.controls_loc, fmt::format("robot '{}': no movable joint '{}'{}", spec_.name, name, core::did_you_mean(name, joint_names())),
+                                    "a joint of " + model_.file);
+    }
+}
+
+void robot::declare_sensors(physics& ph, core::signal_bus& bus) {
+    sense_period_ = std::max<core::tick>(1, static_cast<core::tick>(std::llround(core::ticks_per_s / spec_.sensor_rate_hz)));
+    for (const auto& name : spec_.touch_links) {
+        const int l = model_.link_index(name);
+        if (l < 0) {
+            std::vector<std::string> links;
+            for (const auto& lm : model_.links) links.push_back(lm.name);
+            throw core::input_error(spec_.touch_loc, fmt::format("robot '{}': no link '{}'{}", spec_.name, name, core::did_you_mean(name, links)), "a link of " + model_.file);
+        }
+        const int slot = ph.add_touch_slot();
+        for (std::size_t g = 0; g < geoms_.size(); ++g)
+            if (body_of_link_[geom_link_[g]] == body_of_link_[l]) static_cast<geom_tag*>(dGeomGetData(geoms_[g]))->touch_slot = slot;
+        touch_.push_back({slot, bus.declare(fmt::format("world.{}.{}.touch", spec_.name, name))});
+    }
+    const std::string base = fmt::format("world.{}.", spec_.name);
+    pose_out_ = bus.declare(base + "pos.x");
+    bus.declare(base + "pos.y");
+    bus.declare(base + "pos.z");
+    imu_out_ = bus.declare(base + "imu.roll");
+    for (const char* q : {"imu.pitch", "imu.yaw", "imu.wx", "imu.wy", "imu.wz", "imu.ax", "imu.ay", "imu.az"}) bus.declare(base + q);
+}
+
+double robot::joint_angle(std::size_t i) const {
+    const auto& a = actuators_[i];
+    return a.offset + (a.hinge ? dJointGetHingeAngle(a.id) : dJointGetSliderPosition(a.id));
+}
+
+double robot::joint_velocity(std::size_t i) const {
+    const auto& a = actuators_[i];
+    return a.hinge ? dJointGetHingeAngleRate(a.id) : dJointGetSliderPositionRate(a.id);
+}
+
+void robot::control(const core::signal_bus& bus, double dt) {
+    for (std::size_t i = 0; i < actuators_.size(); ++i) {
+        auto& a = actuators_[i];
+        const auto& jm = model_.joints[a.joint];
+        const double target = bus.read(a.command);
+        double v;
+        if (a.control.kind == control_kind::velocity) {
+            v = target;
+        } else {
+            const double e = target - joint_angle(i);
+            a.integral += e * dt;
+            // anti-windup: the integral alone never asks for more than the velocity limit
+            if (a.control.ki > 0) a.integral = std::clamp(a.integral, -jm.velocity / a.control.ki, jm.velocity / a.control.ki);
+            v = a.control.kp * e + a.control.ki * a.integral + a.control.kd * (e - a.previous_error) / dt;
+            a.previous_error = e;
+        }
+        v = std::clamp(v, -jm.velocity, jm.velocity);
+        if (a.hinge) {
+            dJointSetHingeParam(a.id, dParamVel, v);
+            dJointSetHingeParam(a.id, dParamFMax, jm.effort);
+        } else {
+            dJointSetSliderParam(a.id, dParamVel, v);
+            dJointSetSliderParam(a.id, dParamFMax, jm.effort);
+        }
+    }
+}
+
+void robot::sense(core::tick t, const physics& ph, core::signal_bus& bus) {
+    if (t % sense_period_ != 0) return;
+    for (std::size_t i = 0; i < actuators_.size(); ++i) {
+        bus.write(actuators_[i].angle_out, joint_angle(i));
+        bus.write(actuators_[i].velocity_out, joint_velocity(i));
+    }
+    for (const auto& s : touch_) bus.write(s.out, ph.touch(s.slot));
+    const dBodyID root = bodies_[body_of_link_[model_.root]].body;
+    const transform pose = link_pose(model_.root);
+    for (int k = 0; k < 3; ++k) bus.write(pose_out_ + k, pose.translation()[k]);
+    if (!root) return;
+    // IMU at the root link: orientation as roll, pitch, yaw; rates and proper acceleration in its frame
+    const Eigen::Matrix3d r = pose.linear();
+    const double roll = std::atan2(r(2, 1), r(2, 2)), pitch = std::asin(std::clamp(-r(2, 0), -1.0, 1.0)), yaw = std::atan2(r(1, 0), r(0, 0));
+    const dReal* w = dBodyGetAngularVel(root);
+    const dReal* v = dBodyGetLinearVel(root);
+    const Eigen::Vector3d vel(v[0], v[1], v[2]);
+    const double span = core::to_s(t - last_sense_);
+    Eigen::Vector3d g;
+    dWorldGetGravity(dBodyGetWorld(root), g.data());
+    const Eigen::Vector3d accel = span > 0 ? Eigen::Vector3d((vel - last_velocity_) / span) : Eigen::Vector3d::Zero();
+    const Eigen::Vector3d w_local = r.transpose() * Eigen::Vector3d(w[0], w[1], w[2]);
+    const Eigen::Vector3d a_local = r.transpose() * (accel - g);
+    const double imu[9] = {roll, pitch, yaw, w_local.x(), w_local.y(), w_local.z(), a_local.x(), a_local.y(), a_local.z()};
+    for (int k = 0; k < 9; ++k) bus.write(imu_out_ + k, imu[k]);
+    last_velocity_ = vel;
+    last_sense_ = t;
+}
+
+std::string robot::check(double max_speed) const {
+    for (const auto& b : bodies_) {
+        if (!b.body) continue;
+        const dReal* p = dBodyGetPosition(b.body);
+        const dReal* v = dBodyGetLinearVel(b.body);
+        const dReal* w = dBodyGetAngularVel(b.body);
+        bool finite = true;
+        for (int k = 0; k < 3; ++k) finite &= std::isfinite(p[k]) && std::isfinite(v[k]) && std::isfinite(w[k]);
+        const double speed = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+        if (!finite) return fmt::format("world.{}.{}: position or velocity is not finite", spec_.name, b.name);
+        if (speed > max_speed) return fmt::format("world.{}.{}: speed {:.3g} m/s exceeds {} m/s", spec_.name, b.name, speed, max_speed);
+    }
+    return {};
+}
+
+transform robot::link_pose(int link) const { return body_pose(bodies_[body_of_link_[link]].body) * body_to_link_[link]; }
+
+}  // namespace neuroloop::world

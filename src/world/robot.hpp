@@ -1,0 +1,82 @@
+#pragma once
+// One URDF robot in the ODE world. Links joined by fixed joints become one rigid body (ODE's
+// fixed joint is soft; a merged body is exact); every other joint is an ODE hinge or slider
+// whose motor is driven by a joint controller. Bodies sit at their centres of mass, as ODE
+// requires; each link keeps its frame's offset from its body.
+#include <string>
+#include <vector>
+
+#include <ode/ode.h>
+
+#include "neuroloop/core/signal_bus.hpp"
+#include "neuroloop/world/robot_model.hpp"
+#include "neuroloop/world/world_spec.hpp"
+#include "physics.hpp"
+
+namespace neuroloop::world {
+
+class robot {
+public:
+    robot(const robot_spec& spec, robot_model model, int index, physics& ph, core::signal_bus& bus);
+    ~robot();
+    robot(const robot&) = delete;
+    robot& operator=(const robot&) = delete;
+
+    const std::string& name() const { return spec_.name; }
+    const robot_model& model() const { return model_; }
+    /// Joint names in command order (the actuated joints, parent before child).
+    std::vector<std::string> joint_names() const;
+
+    /// Reads the published commands and sets each joint motor for the next substep of dt.
+    void control(const core::signal_bus& bus, double dt);
+    /// Publishes encoders, IMU, touch and the base pose, if due at t.
+    void sense(core::tick t, const physics& ph, core::signal_bus& bus);
+    /// An empty string, or the first body that is not finite or faster than max_speed.
+    std::string check(double max_speed) const;
+
+    transform link_pose(int link) const;
+    double joint_angle(std::size_t i) const;
+    double joint_velocity(std::size_t i) const;
+
+private:
+    struct body_part {
+        dBodyID body;
+        std::string name;  ///< the link whose frame the body carries
+    };
+    struct actuator {
+        std::size_t joint;  ///< in model_.joints
+        dJointID id;
+        bool hinge;
+        double offset;  ///< the angle at which the joint was attached
+        joint_control control;
+        std::size_t command, angle_out, velocity_out;
+        double integral = 0, previous_error = 0;
+    };
+    struct touch_sensor {
+        int slot;
+        std::size_t out;
+    };
+
+    void build_bodies(physics& ph, const std::vector<transform>& link_world, int index);
+    void build_joints(physics& ph, const std::vector<transform>& link_world, const std::vector<double>& q0, core::signal_bus& bus);
+    void declare_sensors(physics& ph, core::signal_bus& bus);
+
+    robot_spec spec_;
+    robot_model model_;
+    std::vector<body_part> bodies_;
+    std::vector<int> body_of_link_;
+    std::vector<transform> body_to_link_;
+    std::vector<actuator> actuators_;
+    std::vector<touch_sensor> touch_;
+    std::vector<dGeomID> geoms_;
+    std::vector<int> geom_link_;
+    std::vector<dTriMeshDataID> trimesh_data_;  ///< outlive their geoms, so destroyed after them
+    std::vector<std::vector<float>> trimesh_vertices_;
+    std::vector<std::vector<dTriIndex>> trimesh_indices_;
+    core::tick sense_period_;
+    std::size_t pose_out_, imu_out_;
+    Eigen::Vector3d last_velocity_{0, 0, 0};
+    core::tick last_sense_ = 0;
+};
+
+}  // namespace neuroloop::world

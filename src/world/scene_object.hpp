@@ -1,0 +1,35 @@
+#pragma once
+// An object of the scene, made by kind from the registry in objects.cpp: static scenery adds
+// geoms to the physics; scripted objects publish their state for each time.
+#include <functional>
+#include <memory>
+
+#include "neuroloop/core/signal_bus.hpp"
+#include "neuroloop/world/world_spec.hpp"
+#include "physics.hpp"
+
+namespace neuroloop::world {
+
+class scene_object {
+public:
+    virtual ~scene_object() = default;
+    virtual void publish(core::tick /*t*/, core::signal_bus& /*bus*/) const {}
+};
+
+struct object_context {
+    core::signal_bus& bus;
+    physics& ph;
+};
+
+using object_factory = std::function<std::unique_ptr<scene_object>(const object_spec&, object_context&)>;
+
+std::unique_ptr<scene_object> make_oscillator(const object_spec&, object_context&);
+std::unique_ptr<scene_object> make_blinker(const object_spec&, object_context&);
+std::unique_ptr<scene_object> make_ground(const object_spec&, object_context&);
+std::unique_ptr<scene_object> make_box(const object_spec&, object_context&);
+std::unique_ptr<scene_object> make_pole(const object_spec&, object_context&);
+
+/// The factory registered as `kind`, or nullptr.
+const object_factory* find_object_kind(const std::string& kind);
+
+}  // namespace neuroloop::world

@@ -1,0 +1,103 @@
+// The world's step: for each physics substep, controllers read the published commands, then
+// ODE collides and solves; after the last substep the bodies are checked, the sensors publish
+// and the scripted objects write their state for the end of the step.
+#include "neuroloop/world/world.hpp"
+
+#include <fmt/format.h>
+
+#include "neuroloop/core/suggest.hpp"
+#include "robot.hpp"
+#include "scene_object.hpp"
+
+namespace neuroloop::world {
+
+struct world::impl {
+    physics_spec physics_settings;
+    physics ph;
+    std::vector<std::unique_ptr<robot>> robots;
+    std::vector<std::unique_ptr<scene_object>> objects;
+    core::tick now = 0;
+    std::string failure;
+
+    impl(const world_spec& spec, std::uint64_t seed) : physics_settings(spec.physics), ph(spec.physics, seed) {}
+
+    const robot* find(const std::string& name) const {
+        for (const auto& r : robots)
+            if (r->name() == name) return r.get();
+        return nullptr;
+    }
+};
+
+world::world(const world_spec& spec, core::tick loop_step, std::uint64_t seed, core::signal_bus& bus)
+    : impl_(std::make_unique<impl>(spec, seed)) {
+    if (loop_step % spec.physics.step != 0)
+        throw core::input_error(spec.physics.step_loc,
+                                fmt::format("physics step {} ms does not divide the loop step {} ms", core::to_ms(spec.physics.step), core::to_ms(loop_step)),
+                                "a physics step_ms that divides the loop's step_ms");
+    object_context ctx{bus, impl_->ph};
+    for (const auto& o : spec.objects) {
+        const object_factory* make = find_object_kind(o.kind);
+        if (!make)
+            throw core::input_error(o.kind_loc, fmt::format("unknown object kind '{}'{}", o.kind, core::did_you_mean(o.kind, object_kinds())),
+                                    core::one_of(object_kinds()));
+        impl_->objects.push_back((*make)(o, ctx));
+    }
+    for (const auto& r : spec.robots) {
+        if (impl_->find(r.name)) throw core::input_error(r.loc, fmt::format("a second robot named '{}'", r.name), "unique robot names");
+        impl_->robots.push_back(std::make_unique<robot>(r, load_urdf(r.urdf, r.urdf_loc), static_cast<int>(impl_->robots.size()), impl_->ph, bus));
+        impl_->robots.back()->sense(0, impl_->ph, bus);
+    }
+}
+
+world::~world() = default;
+
+void world::advance(core::tick t, core::signal_bus& bus) {
+    auto& w = *impl_;
+    if (!w.failure.empty()) return;
+    if (!w.robots.empty()) {
+        const core::tick sub = w.physics_settings.step;
+        for (; w.now + sub <= t; w.now += sub) {
+            for (auto& r : w.robots) r->control(bus, w.ph.dt());
+            w.ph.step();
+        }
+        for (const auto& r : w.robots)
+            if (auto f = r->check(w.physics_settings.max_speed_mps); !f.empty()) {
+                w.failure = f;
+                return;
+            }
+        for (auto& r : w.robots) r->sense(t, w.ph, bus);
+    }
+    w.now = t;
+    for (const auto& o : w.objects) o->publish(t, bus);
+}
+
+const std::string& world::failure() const { return impl_->failure; }
+bool world::empty() const { return impl_->objects.empty() && impl_->robots.empty(); }
+
+std::vector<std::string> world::robot_names() const {
+    std::vector<std::string> out;
+    for (const auto& r : impl_->robots) out.push_back(r->name());
+    return out;
+}
+
+std::vector<std::string> world::joint_names(const std::string& robot) const {
+    const auto* r = impl_->find(robot);
+    return r ? r->joint_names() : std::vector<std::string>{};
+}
+
+transform world::link_pose(const std::string& robot, const std::string& link) const {
+    const auto* r = impl_->find(robot);
+    const int l = r ? r->model().link_index(link) : -1;
+    return l >= 0 ? r->link_pose(l) : transform::Identity();
+}
+
+const robot_model* world::robot_model_of(const std::string& robot) const {
+    const auto* r = impl_->find(robot);
+    return r ? &r->model() : nullptr;
+}
+
+void world::raw_physics_steps(std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) impl_->ph.raw_step();
+}
+
+}  // namespace neuroloop::world

@@ -1,0 +1,131 @@
+// The ODE world against analytic mechanics: a physical pendulum's period, a position
+// controller's set point, and bodies merged across fixed joints keeping the URDF's mass.
+#include <cmath>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "../test_util.hpp"
+#include "neuroloop/world/world.hpp"
+
+namespace neuroloop::world {
+namespace {
+
+// A solid ball of 2 kg, radius 5 cm, on a massless rod of 0.5 m, hinged about y at 1 m above the ground.
+std::string pendulum_urdf(double effort) {
+    return fmt::format(R"(<robot name="pendulum">
+  <link name="world"/>
+  <joint name="hinge" type="continuous">
+    <parent link="world"/><child link="bob"/>
+    <origin xyz="0 0 1"/><axis xyz="0 1 0"/>
+    <limit effort="{}" velocity="50"/>
+  </joint>
+  <link name="bob">
+    <inertial><origin xyz="0 0 -0.5"/><mass value="2"/>
+      <inertia ixx="2e-3" iyy="2e-3" izz="2e-3" ixy="0" ixz="0" iyz="0"/></inertial>
+    <collision><origin xyz="0 0 -0.5"/><geometry><sphere radius="0.05"/></geometry></collision>
+  </link>
+</robot>)",
+                       effort);
+}
+
+struct rig {
+    core::signal_bus bus;
+    std::unique_ptr<world> w;
+    std::size_t angle;
+    rig(const std::string& urdf, double q0_rad, joint_control control, int iterations = 50) {
+        world_spec spec;
+        spec.physics.step = 250;
+        spec.physics.solver_iterations = iterations;
+        robot_spec r;
+        r.name = "p";
+        r.urdf = urdf;
+        r.initial_rad = {{"hinge", q0_rad}};
+        r.default_control = control;
+        spec.robots.push_back(r);
+        w = std::make_unique<world>(spec, 1000, 1, bus);
+        bus.publish();
+        angle = *bus.find("world.p.hinge.angle");
+    }
+    double step(core::tick t) {
+        w->advance(t, bus);
+        bus.publish();
+        return bus.read(angle);
+    }
+};
+
+}  // namespace
+
+TEST(Physics, pendulum_period_matches_the_physical_pendulum) {
+    test::temp_dir d;
+    const double q0 = 0.1, m = 2, L = 0.5, g = 9.81;
+    // an effort limit of ~0 leaves the joint free: the motor cannot hold it
+    rig r(d.file("p.urdf", pendulum_urdf(1e-9)), q0, {control_kind::velocity, 0, 0, 0});
+    std::vector<double> crossings;
+    double prev = q0;
+    for (core::tick t = 1000; t <= 5'000'000 && crossings.size() < 5; t += 1000) {
+        const double q = r.step(t);
+        if (prev > 0 && q <= 0) crossings.push_back(core::to_s(t) - 1e-3 * q / (q - prev));  // linear interpolation
+        prev = q;
+    }
+    ASSERT_GE(crossings.size(), 3u);
+    const double period = (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
+    const double inertia = m * L * L + 2e-3;
+    const double expected = 2 * M_PI * std::sqrt(inertia / (m * g * L)) * (1 + q0 * q0 / 16);
+    EXPECT_NEAR(period, expected, 2e-3 * expected) << "ODE period " << period << " s, analytic " << expected << " s";
+}
+
+TEST(Physics, position_control_holds_the_commanded_angle_against_gravity) {
+    test::temp_dir d;
+    rig r(d.file("p.urdf", pendulum_urdf(20)), 0, {control_kind::position, 20, 0, 0});
+    const auto cmd = *r.bus.find("cmd.p.hinge");
+    r.bus.write(cmd, 0.6);
+    r.bus.publish();
+    double q = 0;
+    for (core::tick t = 1000; t <= 1'000'000; t += 1000) q = r.step(t);
+    EXPECT_NEAR(q, 0.6, 1e-3);
+}
+
+TEST(Physics, effort_limit_caps_the_torque) {
+    // holding the bob horizontal needs m g L = 9.81 N·m; a 5 N·m motor lets it fall with the
+    // angular acceleration (5 − m g L) / I about the hinge
+    test::temp_dir d;
+    rig r(d.file("p.urdf", pendulum_urdf(5)), M_PI / 2, {control_kind::position, 20, 0, 0});
+    r.bus.write(*r.bus.find("cmd.p.hinge"), M_PI / 2);
+    r.bus.publish();
+    double q = 0;
+    for (core::tick t = 1000; t <= 50'000; t += 1000) q = r.step(t);
+    const double alpha = (5 - 2 * 9.81 * 0.5) / (2 * 0.25 + 2e-3), t = 0.05;
+    EXPECT_NEAR(q - M_PI / 2, 0.5 * alpha * t * t, 0.05 * std::abs(0.5 * alpha * t * t));
+}
+
+TEST(Physics, urdf_models_keep_their_mass_and_joints) {
+    const auto snake = load_urdf(test::source("models/neurosnake/neurosnake.urdf"), {});
+    double mass = 0;
+    for (const auto& l : snake.links) mass += l.mass;
+    EXPECT_NEAR(mass, 2.0, 0.01);
+    int lateral = 0, dorsal = 0;
+    for (int n = 1; n <= 13; ++n) {
+        const int j = snake.joint_index("joint_" + std::to_string(n));
+        ASSERT_GE(j, 0) << n;
+        const auto& axis = snake.joints[j].axis;
+        (std::abs(axis.z()) > 0.99 ? lateral : dorsal) += 1;
+        EXPECT_NEAR(std::abs(axis.z()) > 0.99 ? 1 : std::abs(axis.y()), 1, 1e-9) << n;
+    }
+    EXPECT_EQ(lateral, 7);
+    EXPECT_EQ(dorsal, 6);
+}
+
+TEST(Physics, bad_urdf_is_an_input_error_naming_the_file) {
+    test::temp_dir d;
+    const std::string f = d.file("bad.urdf", "<robot name='x'><link name='a'/><joint name='j' type='floating'><parent link='a'/><child link='b'/></joint><link name='b'/></robot>");
+    try {
+        load_urdf(f, {"scene.yaml", 3, 7});
+        FAIL() << "no error";
+    } catch (const core::input_error& e) {
+        EXPECT_NE(std::string(e.what()).find("scene.yaml:3:7"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("floating"), std::string::npos) << e.what();
+    }
+}
+
+}  // namespace neuroloop::world
