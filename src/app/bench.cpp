@@ -1,6 +1,7 @@
 // `neuroloop bench`: runs each benchmark scenario of the baseline file `repeats` times, reports
 // medians of steps/s, neuron updates/s, synaptic events/s and the real-time factor, and flags a
-// regression where steps/s fall below (1 − tolerance) × baseline.
+// regression where steps/s fall below (1 − tolerance) × baseline. For scenes with physics it also
+// reports world/ODE: the world's wall time over the time inside ODE itself, measured in the same run.
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -30,7 +31,7 @@ double median(std::vector<double> v) {
 json run_benchmark(const json& b, const fs::path& base_dir, std::size_t repeats, const std::atomic<bool>& interrupt) {
     const std::string scene = (base_dir / b.at("scene").get<std::string>()).lexically_normal().string();
     const auto spec = scenario::read_scenario(scene);
-    std::vector<double> steps, updates, events, rtf, wall;
+    std::vector<double> steps, updates, events, rtf, wall, layer;
     for (std::size_t k = 0; k < repeats && !interrupt.load(); ++k) {
         loop::run_options o;
         o.out_dir = (fs::temp_directory_path() / fmt::format("neuroloop-bench-{}-{}", ::getpid(), k)).string();
@@ -48,12 +49,15 @@ json run_benchmark(const json& b, const fs::path& base_dir, std::size_t repeats,
         events.push_back(s.at("synaptic_events").get<double>() / w);
         rtf.push_back(s.at("real_time_factor").get<double>());
         wall.push_back(w);
+        const auto& c = s.at("component_s");
+        if (c.at("world_ode").get<double>() > 0) layer.push_back(c.at("world").get<double>() / c.at("world_ode").get<double>());
         fs::remove_all(o.out_dir);
     }
     return {{"name", b.at("name")}, {"scene", b.at("scene")}, {"threads", b.value("threads", 1)},
             {"duration_s", b.value("duration_s", 1.0)}, {"repeats", steps.size()},
             {"steps_per_s", median(steps)}, {"neuron_updates_per_s", median(updates)},
-            {"synaptic_events_per_s", median(events)}, {"real_time_factor", median(rtf)}, {"run_wall_s", median(wall)}};
+            {"synaptic_events_per_s", median(events)}, {"real_time_factor", median(rtf)}, {"run_wall_s", median(wall)},
+            {"world_over_ode", median(layer)}};
 }
 
 }  // namespace
@@ -72,8 +76,8 @@ int bench_command(const bench_args& a, const std::atomic<bool>& interrupt) {
         const fs::path base_dir = fs::path(a.baseline).parent_path();
         json results = json::array();
         bool regression = false;
-        fmt::print("{:<22} {:>7} {:>12} {:>16} {:>16} {:>10} {:>12}  {}\n", "benchmark", "threads", "steps/s", "neuron upd/s",
-                   "syn events/s", "RT factor", "baseline", "verdict");
+        fmt::print("{:<22} {:>7} {:>12} {:>16} {:>16} {:>10} {:>9} {:>12}  {}\n", "benchmark", "threads", "steps/s", "neuron upd/s",
+                   "syn events/s", "RT factor", "world/ODE", "baseline", "verdict");
         for (auto& b : baseline.at("benchmarks")) {
             json r = run_benchmark(b, base_dir, a.repeats, interrupt);
             const double base = b.value("steps_per_s", 0.0);
@@ -83,9 +87,11 @@ int bench_command(const bench_args& a, const std::atomic<bool>& interrupt) {
             r["baseline_steps_per_s"] = base;
             r["ratio_to_baseline"] = ratio;
             r["regression"] = slow;
-            fmt::print("{:<22} {:>7} {:>12.0f} {:>16.3e} {:>16.3e} {:>10.2f} {:>12.0f}  {}\n", r["name"].get<std::string>(),
+            const double layer = r["world_over_ode"].get<double>();
+            fmt::print("{:<22} {:>7} {:>12.0f} {:>16.3e} {:>16.3e} {:>10.2f} {:>9} {:>12.0f}  {}\n", r["name"].get<std::string>(),
                        r["threads"].get<int>(), r["steps_per_s"].get<double>(), r["neuron_updates_per_s"].get<double>(),
-                       r["synaptic_events_per_s"].get<double>(), r["real_time_factor"].get<double>(), base,
+                       r["synaptic_events_per_s"].get<double>(), r["real_time_factor"].get<double>(),
+                       layer > 0 ? fmt::format("{:.3f}x", layer) : "-", base,
                        base <= 0 ? "no baseline" : slow ? fmt::format("REGRESSION ({:.2f}x)", ratio) : fmt::format("ok ({:.2f}x)", ratio));
             if (a.update_baseline) b["steps_per_s"] = r["steps_per_s"];
             results.push_back(r);

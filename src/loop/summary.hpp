@@ -14,7 +14,7 @@ struct run_profile {
     std::uint64_t seed = 0, steps = 0, brain_steps_per_step = 1, deadline_misses = 0;
     std::size_t threads = 1;
     double setup_s = 0, run_s = 0;                                  ///< wall time
-    double advance_s = 0, world_s = 0, record_s = 0, transfer_s = 0;  ///< per stage
+    double advance_s = 0, world_s = 0, world_ode_s = 0, record_s = 0, transfer_s = 0;  ///< per stage; world_ode_s inside ODE itself
     bool realtime = false, interrupted = false;
     std::string failure;
 };

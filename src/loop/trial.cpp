@@ -174,6 +174,7 @@ run_result trial::impl::run() {
     rec.finish(sim_ms);
 
     prof.run_s = run_s;
+    prof.world_ode_s = world.ode_seconds();
     prof.steps = done_steps;
     prof.interrupted = interrupted;
     prof.failure = failure;

@@ -1,5 +1,6 @@
 #include "physics.hpp"
 
+#include <chrono>
 #include <memory>
 #include <mutex>
 
@@ -74,7 +75,7 @@ void physics::collide(dGeomID a, dGeomID b) {
         c.geom = geoms[i];
         const dJointID j = dJointCreateContact(world_, contacts_, &c);
         dJointAttach(j, ba, bb);
-        if (sense_touch_ && (slot_a >= 0 || slot_b >= 0) && feedback_n_ < feedback_.size()) {
+        if ((slot_a >= 0 || slot_b >= 0) && feedback_n_ < feedback_.size()) {
             dJointSetFeedback(j, &feedback_[feedback_n_]);
             feedback_use_[feedback_n_++] = {slot_a, slot_b};
         }
@@ -82,10 +83,12 @@ void physics::collide(dGeomID a, dGeomID b) {
 }
 
 void physics::step() {
-    sense_touch_ = true;
     feedback_n_ = 0;
+    const auto t0 = std::chrono::steady_clock::now();
     dSpaceCollide(space_, this, &near_callback);
     dWorldQuickStep(world_, dt_);
+    dJointGroupEmpty(contacts_);  // the feedback records are ours and stay readable
+    ode_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     for (auto& t : touch_) t = 0;
     for (std::size_t i = 0; i < feedback_n_; ++i) {
         const auto& f = feedback_[i];
@@ -93,14 +96,6 @@ void physics::step() {
         if (u.slot_a >= 0) touch_[u.slot_a] += std::sqrt(f.f1[0] * f.f1[0] + f.f1[1] * f.f1[1] + f.f1[2] * f.f1[2]);
         if (u.slot_b >= 0) touch_[u.slot_b] += std::sqrt(f.f2[0] * f.f2[0] + f.f2[1] * f.f2[1] + f.f2[2] * f.f2[2]);
     }
-    dJointGroupEmpty(contacts_);
-}
-
-void physics::raw_step() {
-    sense_touch_ = false;
-    dSpaceCollide(space_, this, &near_callback);
-    dWorldQuickStep(world_, dt_);
-    dJointGroupEmpty(contacts_);
 }
 
 }  // namespace neuroloop::world

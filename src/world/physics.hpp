@@ -38,8 +38,8 @@ public:
 
     /// One substep: collide, solve, clear contacts. Performs no allocation.
     void step();
-    /// The same substep without touch sensing: what raw ODE costs (the benchmark's reference).
-    void raw_step();
+    /// Wall seconds spent inside ODE's collide and solve, so the cost of the layer around it is known.
+    double ode_seconds() const { return ode_s_; }
 
 private:
     static void near_callback(void* self, dGeomID a, dGeomID b);
@@ -58,7 +58,7 @@ private:
     std::vector<dJointFeedback> feedback_;
     std::vector<feedback_use> feedback_use_;
     std::size_t feedback_n_ = 0;
-    bool sense_touch_ = true;
+    double ode_s_ = 0;
 };
 
 }  // namespace neuroloop::world

@@ -96,8 +96,6 @@ const robot_model* world::robot_model_of(const std::string& robot) const {
     return r ? &r->model() : nullptr;
 }
 
-void world::raw_physics_steps(std::size_t n) {
-    for (std::size_t i = 0; i < n; ++i) impl_->ph.raw_step();
-}
+double world::ode_seconds() const { return impl_->ph.ode_seconds(); }
 
 }  // namespace neuroloop::world

@@ -41,8 +41,8 @@ public:
     transform link_pose(const std::string& robot, const std::string& link) const;
     const robot_model* robot_model_of(const std::string& robot) const;
 
-    /// n physics substeps with nothing of NeuroLoop's around them: the benchmark's raw-ODE reference.
-    void raw_physics_steps(std::size_t n);
+    /// Wall seconds spent in ODE's own collide and solve calls during advance().
+    double ode_seconds() const;
 
 private:
     struct impl;
