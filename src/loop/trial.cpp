@@ -4,8 +4,9 @@
 //   3. record    the step's spikes → spikes.csv, raster, counts
 //   4. publish   what the world wrote becomes readable
 //   5. transfer  due transfer functions read it and the spikes, and write brain inputs and signals
-//   6. publish   what they wrote becomes readable in step k+1; due traces are sampled
-//   7. pace      --realtime sleeps to the wall clock and counts missed deadlines
+//   6. motor     motor programs read what the transfer functions published and write joint commands
+//   7. publish   what they wrote becomes readable in step k+1; due traces are sampled
+//   8. pace      --realtime sleeps to the wall clock and counts missed deadlines
 // Each stage reads only what an earlier stage published, so the result is the same for any
 // number of threads. Each stage is timed into the profile that summary.json reports.
 #include "neuroloop/loop/trial.hpp"
@@ -19,6 +20,7 @@
 
 #include "neuroloop/brain/brain.hpp"
 #include "neuroloop/core/thread_team.hpp"
+#include "neuroloop/motor/program.hpp"
 #include "neuroloop/world/world.hpp"
 #include "progress.hpp"
 #include "recorder.hpp"
@@ -52,6 +54,7 @@ struct trial::impl {
     core::signal_bus bus;
     world::world world;
     std::vector<scheduled_tf> tfs;
+    std::vector<std::pair<std::string, std::unique_ptr<motor::program>>> programs;
     std::uint64_t brain_steps_per_step;
 
     impl(const scenario::scenario_spec& s, const run_options& o)
@@ -74,6 +77,7 @@ struct trial::impl {
                                         fmt::format("a rate of 1000/(n · {}) Hz", core::to_ms(s.step)));
             tfs.push_back({t.name, period, make_transfer_function({t, brain, bus, period})});
         }
+        for (const auto& m : s.motor) programs.emplace_back("motor." + m.name, motor::make_program(m, world.joint_names(m.robot), bus));
     }
 
     run_result run();
@@ -119,6 +123,11 @@ run_result trial::impl::run() {
         prof.world_s += seconds_since(t0);
     };
     const std::function<void()> no_world;
+    std::vector<motor::event_sink> motor_logs;
+    for (const auto& [source, p] : programs)
+        motor_logs.push_back([&, source = source](std::string_view what, std::string_view detail) {
+            rec.event(core::to_ms(static_cast<core::tick>(done_steps + 1) * step), source, std::string(what), std::string(detail));
+        });
     const double setup_s = prof.setup_s = seconds_since(t_setup);
     const auto t_run = clock_type::now();
     std::string failure;
@@ -148,6 +157,10 @@ run_result trial::impl::run() {
         tf_context ctx{brain, state, bus, t_end, rec.counts()};
         for (auto& tf : tfs)
             if (t_end % tf.period == 0) tf.fn->run(ctx);
+        if (!programs.empty()) {
+            bus.publish();
+            for (std::size_t i = 0; i < programs.size(); ++i) programs[i].second->run(core::to_s(t_end), bus, motor_logs[i]);
+        }
         bus.publish();
         auto t3 = clock_type::now();
         prof.transfer_s += std::chrono::duration<double>(t3 - t2).count();

@@ -58,6 +58,8 @@ scenario_spec read_scenario(const std::string& file) {
     if (auto world = root.get("world")) s.world = read_world(*world, file);
     if (auto tfs = root.get("transfer_functions"))
         for (const auto& t : tfs->items()) s.transfer_functions.push_back(read_transfer_function(t));
+    if (auto motor = root.get("motor"))
+        for (const auto& m : motor->items()) s.motor.push_back(read_motor_program(m, file));
     root.finish();
     if (!brain_file.empty()) s.brain = read_brain_file(brain_file);
     return s;

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "neuroloop/core/settings.hpp"
+#include "neuroloop/motor/program.hpp"
 #include "neuroloop/world/world_spec.hpp"
 #include "yaml_value.hpp"
 
@@ -13,5 +14,7 @@ namespace neuroloop::scenario {
 core::settings read_settings(const yaml_value& v, std::initializer_list<const char*> reserved);
 
 world::world_spec read_world(const yaml_value& v, const std::string& file);
+
+motor::program_spec read_motor_program(const yaml_value& v, const std::string& file);
 
 }  // namespace neuroloop::scenario

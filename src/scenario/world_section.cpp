@@ -69,6 +69,7 @@ world::robot_spec read_robot(const yaml_value& v, const std::string& file) {
         r.touch_loc = touch->loc();
         for (const auto& l : touch->items()) r.touch_links.push_back(l.as_string());
     }
+    r.axial_friction = v.number("axial_friction", -1, 0, 1e6);
     if (v.has("self_collide")) r.self_collide = v.at("self_collide").as_bool();
     v.finish();
     return r;

@@ -73,6 +73,20 @@ void physics::collide(dGeomID a, dGeomID b) {
         c.surface.soft_erp = spec_.contact_erp;
         c.surface.soft_cfm = spec_.contact_cfm;
         c.geom = geoms[i];
+        // scales (or passive wheels) make a snake slide easily along its body and grip across it
+        const geom_tag* aniso = ta && ta->axial_friction >= 0 ? ta : tb && tb->axial_friction >= 0 ? tb : nullptr;
+        if (aniso) {
+            const dReal* r = dBodyGetRotation(aniso == ta ? ba : bb);
+            const dReal* normal = geoms[i].normal;
+            const dVector3 x = {r[0], r[4], r[8]};
+            const dReal along = x[0] * normal[0] + x[1] * normal[1] + x[2] * normal[2];
+            for (int k = 0; k < 3; ++k) c.fdir1[k] = x[k] - along * normal[k];
+            if (dSafeNormalize3(c.fdir1)) {
+                c.surface.mode |= dContactFDir1 | dContactMu2;
+                c.surface.mu = aniso->axial_friction;
+                c.surface.mu2 = spec_.friction;
+            }
+        }
         const dJointID j = dJointCreateContact(world_, contacts_, &c);
         dJointAttach(j, ba, bb);
         if ((slot_a >= 0 || slot_b >= 0) && feedback_n_ < feedback_.size()) {

@@ -17,6 +17,7 @@ struct geom_tag {
     int robot = -1;  ///< -1 for static scenery
     int touch_slot = -1;
     bool self_collide = false;
+    double axial_friction = -1;  ///< μ along the body's x axis, when it differs from across it
 };
 
 class physics {

@@ -173,7 +173,7 @@ void robot::build_bodies(physics& ph, const std::vector<transform>& link_world, 
                     dGeomSetPosition(geom, off.translation().x(), off.translation().y(), off.translation().z());
                     dGeomSetRotation(geom, r);
                 }
-                ph.tag(geom, {index, -1, spec_.self_collide});
+                ph.tag(geom, {index, -1, spec_.self_collide, b ? spec_.axial_friction : -1});
                 geoms_.push_back(geom);
                 geom_link_.push_back(static_cast<int>(l));
             }

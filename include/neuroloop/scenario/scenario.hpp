@@ -8,6 +8,7 @@
 #include "neuroloop/brain/brain_spec.hpp"
 #include "neuroloop/core/ticks.hpp"
 #include "neuroloop/loop/transfer_function.hpp"
+#include "neuroloop/motor/program.hpp"
 #include "neuroloop/world/world_spec.hpp"
 
 namespace neuroloop::scenario {
@@ -18,6 +19,7 @@ struct scenario_spec {
     brain::brain_spec brain;
     world::world_spec world;
     std::vector<loop::transfer_function_spec> transfer_functions;
+    std::vector<motor::program_spec> motor;
     double duration_s = 1;
     std::uint64_t seed = 1;
     core::tick step = 1000;  ///< loop step Δ

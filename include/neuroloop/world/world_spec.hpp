@@ -45,6 +45,7 @@ struct robot_spec {
     std::vector<std::string> touch_links;
     core::source_loc touch_loc;
     bool self_collide = false;
+    double axial_friction = -1;  ///< μ along each link's x axis (the body axis of a snake); < 0: isotropic
 };
 
 struct object_spec {

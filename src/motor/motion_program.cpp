@@ -1,0 +1,65 @@
+// A motion program: the robot plays one key-framed sequence at a time. The sequence changes
+// when the published input `motor.<name>.sequence` changes (a behaviour chosen by a transfer
+// function) or when the script says `play`.
+#include <cmath>
+
+#include "program_support.hpp"
+
+namespace neuroloop::motor {
+
+namespace {
+
+class motion_program final : public program {
+public:
+    motion_program(const program_spec& s, const std::vector<std::string>& joints, core::signal_bus& bus)
+        : name_(s.name), player_(s.motions, joints), commands_(command_channels(s, joints, bus)), targets_(joints.size()),
+          names_(player_.sequence_names()) {
+        const int initial = s.initial.empty() ? -1 : index_of(s.initial, s.loc);
+        for (const auto& e : s.script)
+            if (!e.play.empty()) index_of(e.play, e.loc);
+        input_ = bus.declare(fmt::format("motor.{}.sequence", s.name), initial);
+        script_ = std::make_unique<script_player>(s, bus, std::vector<std::string>{"sequence"});
+        for (std::size_t j = 0; j < commands_.size(); ++j) targets_[j] = bus.read(commands_[j]);
+    }
+
+    void run(double t_s, core::signal_bus& bus, const event_sink& log) override {
+        int wanted = static_cast<int>(std::lround(bus.read(input_)));
+        if (const std::string* play = script_->run(t_s, bus)) {
+            wanted = index_of(*play, {});
+            bus.write(input_, wanted);
+        }
+        if (wanted != playing_ && wanted >= 0 && wanted < static_cast<int>(names_.size())) {
+            player_.start(names_[wanted], t_s, targets_);
+            log("sequence", names_[wanted]);
+        }
+        playing_ = wanted;
+        if (playing_ < 0) return;
+        player_.sample(t_s, targets_);
+        for (const auto& sound : player_.sounds_since_last_sample()) log("sound", sound);
+        for (std::size_t j = 0; j < commands_.size(); ++j) bus.write(commands_[j], targets_[j]);
+    }
+
+private:
+    int index_of(const std::string& sequence, const core::source_loc& loc) const {
+        for (std::size_t i = 0; i < names_.size(); ++i)
+            if (names_[i] == sequence) return static_cast<int>(i);
+        throw core::input_error(loc, fmt::format("{}: no sequence '{}'{}", name_, sequence, core::did_you_mean(sequence, names_)), core::one_of(names_));
+    }
+
+    std::string name_;
+    motion_player player_;
+    std::vector<std::size_t> commands_;
+    std::vector<double> targets_;
+    std::vector<std::string> names_;
+    std::size_t input_;
+    std::unique_ptr<script_player> script_;
+    int playing_ = -1;
+};
+
+}  // namespace
+
+std::unique_ptr<program> make_motion_program(const program_spec& s, const std::vector<std::string>& joints, core::signal_bus& bus) {
+    return std::make_unique<motion_program>(s, joints, bus);
+}
+
+}  // namespace neuroloop::motor

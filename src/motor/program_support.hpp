@@ -1,0 +1,47 @@
+#pragma once
+// What motion and cpg programs share: the command channels of a robot's joints, and a script
+// that writes the program's inputs at given times.
+#include <fmt/format.h>
+
+#include "neuroloop/core/suggest.hpp"
+#include "neuroloop/motor/program.hpp"
+
+namespace neuroloop::motor {
+
+/// The command channel of each named joint of the robot.
+inline std::vector<std::size_t> command_channels(const program_spec& s, const std::vector<std::string>& joints, core::signal_bus& bus) {
+    std::vector<std::size_t> out;
+    for (const auto& j : joints) out.push_back(bus.declare(fmt::format("cmd.{}.{}", s.robot, j)));
+    return out;
+}
+
+/// Plays a program's script: each entry once, when the step's time passes it.
+class script_player {
+public:
+    script_player(const program_spec& s, core::signal_bus& bus, const std::vector<std::string>& inputs) : entries_(s.script) {
+        for (const auto& e : entries_)
+            for (const auto& [input, value] : e.set) {
+                bool known = false;
+                for (const auto& i : inputs) known |= i == input;
+                if (!known)
+                    throw core::input_error(e.loc, fmt::format("{}: no input '{}'{}", s.name, input, core::did_you_mean(input, inputs)), core::one_of(inputs));
+                channels_.push_back(*bus.find(fmt::format("motor.{}.{}", s.name, input)));
+            }
+    }
+    /// Writes the inputs of entries due by t_s; returns the sequence to play, or nullptr.
+    const std::string* run(double t_s, core::signal_bus& bus) {
+        const std::string* play = nullptr;
+        for (; next_ < entries_.size() && entries_[next_].at_s <= t_s + 1e-9; ++next_) {
+            for (const auto& [input, value] : entries_[next_].set) bus.write(channels_[written_++], value);
+            if (!entries_[next_].play.empty()) play = &entries_[next_].play;
+        }
+        return play;
+    }
+
+private:
+    std::vector<script_entry> entries_;
+    std::vector<std::size_t> channels_;
+    std::size_t next_ = 0, written_ = 0;
+};
+
+}  // namespace neuroloop::motor

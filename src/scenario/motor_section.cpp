@@ -1,0 +1,82 @@
+// The `motor:` section of a scenario → motor program specs. Format: scenes/README.md.
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "neuroloop/scenario/motion_file.hpp"
+#include "sections.hpp"
+
+namespace neuroloop::scenario {
+
+namespace {
+
+std::vector<motor::script_entry> read_script(const yaml_value& v) {
+    std::vector<motor::script_entry> out;
+    double last = -1;
+    for (const auto& e : v.items()) {
+        motor::script_entry s;
+        s.loc = e.loc();
+        const auto at = e.at("at_s");
+        s.at_s = at.as_number(0, 1e7);
+        if (s.at_s < last) at.fail(fmt::format("at_s {} comes before the previous entry's {}", s.at_s, last), "entries in time order");
+        last = s.at_s;
+        s.play = e.string("play", "");
+        if (auto set = e.get("set"))
+            for (const auto& [input, value] : set->entries()) s.set.emplace_back(input, value.as_number());
+        if (s.play.empty() && s.set.empty()) e.fail("an entry that does nothing", "play: <sequence> or set: {input: value}");
+        e.finish();
+        out.push_back(s);
+    }
+    return out;
+}
+
+}  // namespace
+
+motor::program_spec read_motor_program(const yaml_value& v, const std::string& file) {
+    motor::program_spec p;
+    p.loc = v.loc();
+    p.name = v.at("name").as_string();
+    const auto kind = v.at("kind");
+    p.kind = kind.as_string();
+    p.kind_loc = kind.loc();
+    const auto robot = v.at("robot");
+    p.robot = robot.as_string();
+    p.robot_loc = robot.loc();
+    if (auto script = v.get("script")) p.script = read_script(*script);
+    if (p.kind == "motion") {
+        const auto f = v.at("file");
+        const std::string path = resolve_path(f.as_string(), file);
+        if (!std::filesystem::exists(path)) f.fail(fmt::format("motor file '{}' not found", path), "a path, relative to this file, of a motor file");
+        p.motions = read_motion_file(path);
+        p.initial = v.string("initial", "");
+    } else if (p.kind == "cpg") {
+        if (auto g = v.get("gait")) {
+            p.gait = g->as_string();
+            p.gait_loc = g->loc();
+        }
+        if (auto g = v.get("gait_settings")) {
+            p.gait_settings_loc = g->loc();
+            for (const auto& [key, value] : g->entries()) p.gait_settings.emplace_back(key, value.as_number());
+        }
+        if (auto d = v.get("direction")) {
+            const std::string dir = d->as_string();
+            if (dir != "head_first" && dir != "tail_first") d->fail(fmt::format("unknown direction '{}'", dir), "'head_first' or 'tail_first'");
+            p.head_first = dir == "head_first";
+        }
+        p.joint_prefix = v.string("joint_prefix", p.joint_prefix);
+        p.a_per_s = v.number("convergence_per_s", p.a_per_s, 1e-3, 1e4);
+        p.mu_per_s = v.number("coupling_per_s", p.mu_per_s, 0, 1e4);
+        if (auto h = v.get("head_scan")) {
+            motor::head_scan_params hs;
+            hs.amplitude_rad = h->number("amplitude_deg", hs.amplitude_rad * 180 / M_PI, 0, 180) * M_PI / 180;
+            hs.frequency_hz = h->number("frequency_hz", hs.frequency_hz, 0, 100);
+            hs.phase_rad = h->number("phase_deg", 0, -360, 360) * M_PI / 180;
+            h->finish();
+            p.head_scan = hs;
+        }
+    }
+    v.finish();
+    return p;
+}
+
+}  // namespace neuroloop::scenario
