@@ -1,0 +1,17 @@
+# The NeuroSnake slithers on flat ground with the gait of seed 001 (eq. 7, Table II), generated
+# by the chain CPG (eqs. 2-5). Its skin slides along the body more easily than across it.
+name: snake_slithering
+duration_s: 25.2                   # four cycles of the lateral wave (ω = 1 rad/s)
+world:
+  physics: {step_ms: 0.5, friction: 0.6}
+  robots:
+    - name: snake
+      urdf: ../models/neurosnake/neurosnake.urdf
+      xyz_m: [0, 0, 0.031]
+      sensor_rate_hz: 100
+      control: {type: position, kp: 30}
+      axial_friction: 0.1
+  objects:
+    - {name: floor, kind: ground}
+motor:
+  - {name: gait, kind: cpg, robot: snake, gait: slithering}

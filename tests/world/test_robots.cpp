@@ -1,0 +1,136 @@
+// The two robots end to end through the CLI: the dog stands and reaches the key poses of its
+// motor sequences; the snake's gaits slither it forward, roll it sideways and turn it.
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "../test_util.hpp"
+#include "neuroloop/scenario/motion_file.hpp"
+
+namespace neuroloop::test {
+
+namespace {
+
+/// traces.csv as probe → (t_ms → value), for the probes that contain `filter`.
+std::map<std::string, std::map<long, double>> traces(const std::string& dir, const std::string& filter) {
+    std::map<std::string, std::map<long, double>> out;
+    std::istringstream in(read_file(dir + "/traces.csv"));
+    std::string line;
+    std::getline(in, line);
+    while (std::getline(in, line)) {
+        const auto a = line.find(','), b = line.find(',', a + 1);
+        const std::string probe = line.substr(a + 1, b - a - 1);
+        if (probe.find(filter) == std::string::npos) continue;
+        out[probe][std::lround(std::stod(line.substr(0, a)))] = std::stod(line.substr(b + 1));
+    }
+    return out;
+}
+
+/// The scene's text with its relative model paths made absolute, so a variant can live anywhere.
+std::string scene_text(const std::string& name) {
+    std::string s = read_file(source("scenes/" + name));
+    for (std::size_t p; (p = s.find("../models/")) != std::string::npos;) s.replace(p, 10, source("models/"));
+    return s;
+}
+
+std::string replaced(std::string s, const std::string& from, const std::string& to) {
+    const auto p = s.find(from);
+    EXPECT_NE(p, std::string::npos) << from;
+    return p == std::string::npos ? s : s.replace(p, from.size(), to);
+}
+
+}  // namespace
+
+TEST(Robots, dog_holds_its_standing_pose_for_a_minute) {
+    temp_dir d;
+    ASSERT_EQ(run_neuroloop("run " + source("scenes/dog_stand.yaml") + " --out " + d / "r").status, 0);
+    auto t = traces(d / "r", "world.dog.");
+    const auto& z = t["world.dog.pos.z"];
+    const double reference = z.at(3000);  // stood up by 1.5 s, settled by 3 s
+    double lo = reference, hi = reference;
+    for (const auto& [ms, v] : z)
+        if (ms >= 3000) lo = std::min(lo, v), hi = std::max(hi, v);
+    EXPECT_EQ(z.rbegin()->first, 60000);
+    EXPECT_LT(hi - lo, 0.01) << "body height varied from " << lo << " to " << hi << " m";
+    EXPECT_GT(lo, 0.12) << "it sank";
+    for (const char* a : {"world.dog.imu.roll", "world.dog.imu.pitch"}) EXPECT_LT(std::abs(t[a].at(60000)), 0.05) << a;
+}
+
+TEST(Robots, dog_reaches_the_key_poses_of_every_sequence) {
+    temp_dir d;
+    ASSERT_EQ(run_neuroloop("run " + source("scenes/dog_motions.yaml") + " --out " + d / "r").status, 0);
+    const auto motions = scenario::read_motion_file(source("models/aibo/motions.yaml"));
+    auto angles = traces(d / "r", ".angle");
+    // each sequence start in events.csv, then each of its keyframes at start + at_s
+    std::istringstream events(read_file(d / "r" + "/events.csv"));
+    std::string line;
+    int checked_sequences = 0, sounds = 0;
+    while (std::getline(events, line)) {
+        if (line.find(",sound,") != std::string::npos) ++sounds;
+        const auto at = line.find(",motor.behaviour,sequence,");
+        if (at == std::string::npos) continue;
+        const double start_ms = std::stod(line.substr(0, at));
+        const std::string name = line.substr(at + 26);
+        const motor::motion_sequence* seq = nullptr;
+        for (const auto& s : motions.sequences)
+            if (s.name == name) seq = &s;
+        ASSERT_TRUE(seq) << name;
+        ++checked_sequences;
+        for (const auto& k : seq->keyframes) {
+            const long ms = std::lround(start_ms + 1000 * k.at_s);
+            if (ms > 35000) continue;
+            for (const auto& [joint, value] : k.joints_rad) {
+                const auto& trace = angles["world.dog." + joint + ".angle"];
+                ASSERT_TRUE(trace.count(ms)) << joint << " at " << ms;
+                EXPECT_LT(std::abs(trace.at(ms) - value), 0.05) << name << " at " << k.at_s << " s: " << joint;
+            }
+        }
+    }
+    EXPECT_EQ(checked_sequences, 7);
+    EXPECT_GE(sounds, 4);  // barks and growls
+}
+
+namespace {
+struct travel {
+    double forward_bl_per_cycle, sideways_m, turn_deg_per_s;
+};
+
+// From the head's pose at whole cycles of the lateral wave, so the head's own swing cancels.
+travel measure(const std::string& dir, double cycle_s, int cycles) {
+    auto t = traces(dir, "world.snake.");
+    const long a = std::lround(1000 * cycle_s), b = std::lround(1000 * cycle_s * (cycles + 1));
+    const auto& x = t["world.snake.pos.x"];
+    const auto& y = t["world.snake.pos.y"];
+    double turned = 0, last = t["world.snake.imu.yaw"].at(a);
+    for (const auto& [ms, yaw] : t["world.snake.imu.yaw"])
+        if (ms > a && ms <= b) turned += std::remainder(yaw - last, 2 * M_PI), last = yaw;
+    return {(x.at(b) - x.at(a)) / 0.70 / cycles, y.at(b) - y.at(a), turned * 180 / M_PI / (cycle_s * cycles)};
+}
+}  // namespace
+
+TEST(Robots, snake_slithers_forward_and_a_lateral_bias_turns_it) {
+    temp_dir d;
+    const double cycle = 2 * M_PI;  // ω_odd = 1 rad/s
+    ASSERT_EQ(run_neuroloop("run " + source("scenes/snake_slithering.yaml") + " --out " + d / "straight").status, 0);
+    const auto biased = d.file("biased.yaml", replaced(scene_text("snake_slithering.yaml"), "gait: slithering}",
+                                                        "gait: slithering, script: [{at_s: 0, set: {bias_deg: 20}}]}"));
+    ASSERT_EQ(run_neuroloop("run " + biased + " --out " + d / "biased").status, 0);
+    const travel s = measure(d / "straight", cycle, 3), b = measure(d / "biased", cycle, 3);
+    std::printf("slithering: %.3f body lengths/cycle, %.1f deg/s; with 20 deg bias %.1f deg/s\n", s.forward_bl_per_cycle, s.turn_deg_per_s, b.turn_deg_per_s);
+    EXPECT_GT(s.forward_bl_per_cycle, 0.05);
+    EXPECT_LT(std::abs(s.turn_deg_per_s), 1.0);
+    EXPECT_LT(b.turn_deg_per_s, -2.0);  // positive lateral angles bend toward −y: a right turn
+}
+
+TEST(Robots, snake_rolls_sideways) {
+    temp_dir d;
+    ASSERT_EQ(run_neuroloop("run " + source("scenes/snake_rolling.yaml") + " --out " + d / "r").status, 0);
+    const travel r = measure(d / "r", 2.0, 4);  // ω = π rad/s: a 2 s period
+    const double per_roll = r.sideways_m / 4, ideal = M_PI * 0.060;
+    std::printf("rolling: %.3f m sideways per cycle (a Ø60 mm cylinder rolls %.3f m)\n", per_roll, ideal);
+    EXPECT_GT(std::abs(per_roll), 0.5 * ideal);
+}
+
+}  // namespace neuroloop::test
