@@ -3,6 +3,7 @@
 # stands again. No brain: the motor program's script chooses the behaviours.
 name: dog_motions
 duration_s: 35
+trace_interval_ms: 10             # joint angles, IMU and poses into traces.csv
 world:
   physics: {step_ms: 0.5}
   robots:

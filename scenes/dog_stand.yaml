@@ -1,6 +1,7 @@
 # The dog stands up, then holds its standing pose with no further command for a minute.
 name: dog_stand
 duration_s: 60
+trace_interval_ms: 10             # joint angles, IMU and poses into traces.csv
 world:
   physics: {step_ms: 0.5}
   robots:

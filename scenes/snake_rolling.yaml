@@ -3,6 +3,7 @@
 # bend it into a shallow arc that rolls.
 name: snake_rolling
 duration_s: 10
+trace_interval_ms: 10             # joint angles, IMU and poses into traces.csv
 world:
   physics: {step_ms: 0.5, friction: 0.6}
   robots:

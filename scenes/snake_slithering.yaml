@@ -2,6 +2,7 @@
 # by the chain CPG (eqs. 2-5). Its skin slides along the body more easily than across it.
 name: snake_slithering
 duration_s: 25.2                   # four cycles of the lateral wave (ω = 1 rad/s)
+trace_interval_ms: 10             # joint angles, IMU and poses into traces.csv
 world:
   physics: {step_ms: 0.5, friction: 0.6}
   robots:

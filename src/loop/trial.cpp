@@ -107,7 +107,8 @@ run_result trial::impl::run() {
     brain::brain_state state(brain, team.size(), brain_steps_per_step);
     recorder rec(result.out_dir, brain, bus, duration_ms);
     progress_line progress(opt.progress);
-    const core::tick trace_period = std::max(step, (brain.trace_interval + step - 1) / step * step);
+    const core::tick trace_interval = spec.trace_interval.value_or(brain.trace_interval);
+    const core::tick trace_period = std::max(step, (trace_interval + step - 1) / step * step);
 
     rec.event(0, "loop", "start", fmt::format("seed={} threads={} steps={}", seed, team.size(), n_steps));
     rec.traces(0, state, bus);

@@ -55,6 +55,10 @@ scenario_spec read_scenario(const std::string& file) {
     s.step_loc = step ? step->loc() : root.loc();
     s.step = core::ticks_from_ms(step ? step->as_number(0.001, 1000) : 1.0, s.step_loc, "step_ms");
     s.video = root.has("video") ? root.at("video").as_bool() : true;
+    if (const auto interval = root.get("trace_interval_ms")) {
+        s.trace_interval_loc = interval->loc();
+        s.trace_interval = core::ticks_from_ms(interval->as_number(0.001, 1e6), s.trace_interval_loc, "trace_interval_ms");
+    }
     if (auto world = root.get("world")) s.world = read_world(*world, file);
     if (auto tfs = root.get("transfer_functions"))
         for (const auto& t : tfs->items()) s.transfer_functions.push_back(read_transfer_function(t));

@@ -28,6 +28,15 @@ std::map<std::string, std::map<long, double>> traces(const std::string& dir, con
     return out;
 }
 
+/// The sample nearest to t_ms.
+double sample_near(const std::map<long, double>& trace, double t_ms) {
+    auto hi = trace.lower_bound(std::lround(t_ms));
+    if (hi == trace.end()) return std::prev(hi)->second;
+    if (hi == trace.begin()) return hi->second;
+    const auto lo = std::prev(hi);
+    return t_ms - static_cast<double>(lo->first) < static_cast<double>(hi->first) - t_ms ? lo->second : hi->second;
+}
+
 /// The scene's text with its relative model paths made absolute, so a variant can live anywhere.
 std::string scene_text(const std::string& name) {
     std::string s = read_file(source("scenes/" + name));
@@ -48,14 +57,14 @@ TEST(Robots, dog_holds_its_standing_pose_for_a_minute) {
     ASSERT_EQ(run_neuroloop("run " + source("scenes/dog_stand.yaml") + " --out " + d / "r").status, 0);
     auto t = traces(d / "r", "world.dog.");
     const auto& z = t["world.dog.pos.z"];
-    const double reference = z.at(3000);  // stood up by 1.5 s, settled by 3 s
+    const double reference = sample_near(z, 3000);  // stood up by 1.5 s, settled by 3 s
     double lo = reference, hi = reference;
     for (const auto& [ms, v] : z)
         if (ms >= 3000) lo = std::min(lo, v), hi = std::max(hi, v);
     EXPECT_EQ(z.rbegin()->first, 60000);
     EXPECT_LT(hi - lo, 0.01) << "body height varied from " << lo << " to " << hi << " m";
     EXPECT_GT(lo, 0.12) << "it sank";
-    for (const char* a : {"world.dog.imu.roll", "world.dog.imu.pitch"}) EXPECT_LT(std::abs(t[a].at(60000)), 0.05) << a;
+    for (const char* a : {"world.dog.imu.roll", "world.dog.imu.pitch"}) EXPECT_LT(std::abs(sample_near(t[a], 60000)), 0.05) << a;
 }
 
 TEST(Robots, dog_reaches_the_key_poses_of_every_sequence) {
@@ -79,12 +88,12 @@ TEST(Robots, dog_reaches_the_key_poses_of_every_sequence) {
         ASSERT_TRUE(seq) << name;
         ++checked_sequences;
         for (const auto& k : seq->keyframes) {
-            const long ms = std::lround(start_ms + 1000 * k.at_s);
+            const double ms = start_ms + 1000 * k.at_s;
             if (ms > 35000) continue;
             for (const auto& [joint, value] : k.joints_rad) {
                 const auto& trace = angles["world.dog." + joint + ".angle"];
-                ASSERT_TRUE(trace.count(ms)) << joint << " at " << ms;
-                EXPECT_LT(std::abs(trace.at(ms) - value), 0.05) << name << " at " << k.at_s << " s: " << joint;
+                ASSERT_FALSE(trace.empty()) << joint;
+                EXPECT_LT(std::abs(sample_near(trace, ms) - value), 0.05) << name << " at " << k.at_s << " s: " << joint;
             }
         }
     }
@@ -100,13 +109,13 @@ struct travel {
 // From the head's pose at whole cycles of the lateral wave, so the head's own swing cancels.
 travel measure(const std::string& dir, double cycle_s, int cycles) {
     auto t = traces(dir, "world.snake.");
-    const long a = std::lround(1000 * cycle_s), b = std::lround(1000 * cycle_s * (cycles + 1));
+    const double a = 1000 * cycle_s, b = 1000 * cycle_s * (cycles + 1);
     const auto& x = t["world.snake.pos.x"];
     const auto& y = t["world.snake.pos.y"];
-    double turned = 0, last = t["world.snake.imu.yaw"].at(a);
+    double turned = 0, last = sample_near(t["world.snake.imu.yaw"], a);
     for (const auto& [ms, yaw] : t["world.snake.imu.yaw"])
-        if (ms > a && ms <= b) turned += std::remainder(yaw - last, 2 * M_PI), last = yaw;
-    return {(x.at(b) - x.at(a)) / 0.70 / cycles, y.at(b) - y.at(a), turned * 180 / M_PI / (cycle_s * cycles)};
+        if (static_cast<double>(ms) > a && static_cast<double>(ms) <= b) turned += std::remainder(yaw - last, 2 * M_PI), last = yaw;
+    return {(sample_near(x, b) - sample_near(x, a)) / 0.70 / cycles, sample_near(y, b) - sample_near(y, a), turned * 180 / M_PI / (cycle_s * cycles)};
 }
 }  // namespace
 

@@ -2,6 +2,7 @@
 // Scenario and brain files (YAML) → the spec types of the modules. No module below this one sees
 // YAML. Formats: scenes/README.md and brains/README.md.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,8 @@ struct scenario_spec {
     core::tick step = 1000;  ///< loop step Δ
     core::source_loc step_loc;
     bool video = true;
+    std::optional<core::tick> trace_interval;  ///< overrides the brain file's trace_interval_ms
+    core::source_loc trace_interval_loc;
 };
 
 /// Reads a scenario and the brain file it names; throws core::input_error with file:line:col.
