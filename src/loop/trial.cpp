@@ -1,7 +1,7 @@
 // The lockstep engine. One loop step k of length Δ:
 //   1. advance   brain by Δ/dt steps ‖ world to t+Δ   (one job on the thread team)
 //   2. check     a non-finite brain state or body ends the trial with exit 3, naming the neuron or body
-//   3. record    the step's spikes → spikes.csv, raster, counts
+//   3. record    the step's spikes → spikes.csv, raster, counts; what world objects did → events.csv
 //   4. publish   what the world wrote becomes readable
 //   5. transfer  due transfer functions read it and the spikes, and write brain inputs and signals
 //   6. motor     motor programs read what the transfer functions published and write joint commands
@@ -152,6 +152,8 @@ run_result trial::impl::run() {
             break;
         }
         rec.spikes(state, first, brain_steps_per_step);
+        for (const auto& e : world.events()) rec.event(e.t_ms, e.source, e.event, e.detail);
+        world.events().clear();
         auto t2 = clock_type::now();
         prof.record_s += std::chrono::duration<double>(t2 - t1).count();
         bus.publish();

@@ -90,7 +90,24 @@ world::world_spec read_world(const yaml_value& v, const std::string& file) {
             const auto kind = o.at("kind");
             os.kind = kind.as_string();
             os.kind_loc = kind.loc();
-            os.settings = read_settings(o, {"name", "kind"});
+            os.settings = read_settings(o, {"name", "kind", "script"});
+            // a setting that names a file is resolved like every other path, against this file
+            for (auto& [key, value] : os.settings)
+                if (key == "file" || key.ends_with("_file")) value.text = resolve_path(value.text, file);
+            if (auto script = o.get("script")) {
+                double last = 0;
+                for (const auto& e : script->items()) {
+                    world::timed_action a;
+                    a.loc = e.loc();
+                    const auto at = e.at("at_s");
+                    a.at_s = at.as_number(0, 1e7);
+                    if (a.at_s < last) at.fail(fmt::format("at_s {} comes before the previous entry's {}", a.at_s, last), "entries in time order");
+                    last = a.at_s;
+                    a.action = e.at("do").as_string();
+                    a.settings = read_settings(e, {"at_s", "do"});
+                    os.script.push_back(a);
+                }
+            }
             w.objects.push_back(os);
         }
     v.finish();

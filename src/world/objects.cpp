@@ -8,8 +8,8 @@ namespace neuroloop::world {
 namespace {
 const core::registry<object_factory>& kinds() {
     static const core::registry<object_factory> list{
-        {"ground", make_ground}, {"box", make_box},         {"pole", make_pole},
-        {"oscillator", make_oscillator}, {"blinker", make_blinker},
+        {"ground", make_ground},         {"box", make_box},         {"pole", make_pole},   {"image", make_image},
+        {"oscillator", make_oscillator}, {"blinker", make_blinker}, {"actor", make_actor},
     };
     return list;
 }

@@ -145,10 +145,10 @@ void robot::build_bodies(physics& ph, const std::vector<transform>& link_world, 
             for (const auto& s : model_.links[l].collisions) {
                 dGeomID geom = nullptr;
                 switch (s.kind) {
-                    case shape::kind::box: geom = dCreateBox(ph.space(), s.size.x(), s.size.y(), s.size.z()); break;
-                    case shape::kind::cylinder: geom = dCreateCylinder(ph.space(), s.size.x(), s.size.y()); break;
-                    case shape::kind::sphere: geom = dCreateSphere(ph.space(), s.size.x()); break;
-                    case shape::kind::mesh: {
+                    case shape_kind::box: geom = dCreateBox(ph.space(), s.size.x(), s.size.y(), s.size.z()); break;
+                    case shape_kind::cylinder: geom = dCreateCylinder(ph.space(), s.size.x(), s.size.y()); break;
+                    case shape_kind::sphere: geom = dCreateSphere(ph.space(), s.size.x()); break;
+                    case shape_kind::mesh: {
                         auto& v = trimesh_vertices_.emplace_back();
                         auto& ix = trimesh_indices_.emplace_back();
                         for (const auto& p : s.mesh->positions) v.insert(v.end(), {p.x(), p.y(), p.z()});

@@ -5,6 +5,8 @@
 #include <memory>
 
 #include "neuroloop/core/signal_bus.hpp"
+#include "neuroloop/world/visual.hpp"
+#include "neuroloop/world/world.hpp"
 #include "neuroloop/world/world_spec.hpp"
 #include "physics.hpp"
 
@@ -13,7 +15,10 @@ namespace neuroloop::world {
 class scene_object {
 public:
     virtual ~scene_object() = default;
-    virtual void publish(core::tick /*t*/, core::signal_bus& /*bus*/) const {}
+    /// Writes the object's channels for time t and reports what it started doing.
+    virtual void publish(core::tick /*t*/, core::signal_bus& /*bus*/, std::vector<world_event>& /*events*/) {}
+    /// Appends how the object looks at time t.
+    virtual void visuals(core::tick /*t*/, std::vector<visual>& /*out*/) const {}
 };
 
 struct object_context {
@@ -28,6 +33,8 @@ std::unique_ptr<scene_object> make_blinker(const object_spec&, object_context&);
 std::unique_ptr<scene_object> make_ground(const object_spec&, object_context&);
 std::unique_ptr<scene_object> make_box(const object_spec&, object_context&);
 std::unique_ptr<scene_object> make_pole(const object_spec&, object_context&);
+std::unique_ptr<scene_object> make_image(const object_spec&, object_context&);
+std::unique_ptr<scene_object> make_actor(const object_spec&, object_context&);
 
 /// The factory registered as `kind`, or nullptr.
 const object_factory* find_object_kind(const std::string& kind);

@@ -1,15 +1,28 @@
-// Scripted objects: state as a function of time, published on the bus.
-//   oscillator  world.<name>.pos.<axis> = offset_m + amplitude_m · sin(2π frequency_hz t + phase_deg)
-//   blinker     world.<name>.on = 1 during the first duty fraction of each period of 1/frequency_hz
+// Scripted objects: state as a function of time, published on the bus and, when given a size,
+// drawn.
+//   oscillator  world.<name>.pos.<axis> = offset_m + amplitude_m · sin(2π frequency_hz t + phase_deg);
+//               with radius_m, a ball centred at xyz_m whose <axis> coordinate moves so (a target)
+//   blinker     world.<name>.on = 1 during the first duty fraction of each period of 1/frequency_hz;
+//               with radius_m, an LED at xyz_m that glows while on
 #include <cmath>
 
 #include <fmt/format.h>
 
+#include "object_settings.hpp"
 #include "scene_object.hpp"
 
 namespace neuroloop::world {
 
 namespace {
+
+/// A ball of radius_m and colour, if the object has a radius.
+shape ball(core::settings_reader& r, const char* colour, std::array<float, 4>& rgba) {
+    shape s;
+    s.kind = shape_kind::sphere;
+    s.size.x() = r.number("radius_m", 0, 0, 100);
+    rgba = colour_setting(r, "colour", colour);
+    return s;
+}
 
 class oscillator final : public scene_object {
 public:
@@ -22,15 +35,28 @@ public:
         const std::string axis = r.text("axis", "x");
         if (axis != "x" && axis != "y" && axis != "z")
             throw core::input_error(r.loc("axis"), fmt::format("{}.axis: got '{}'", s.name, axis), "'x', 'y' or 'z'");
+        axis_ = axis[0] - 'x';
+        centre_ = vector3_setting(r, "xyz_m", "0 0 0");
+        shape_ = ball(r, "0.1 0.8 0.1", rgba_);
         r.finish();
-        channel_ = bus.declare(fmt::format("world.{}.pos.{}", s.name, axis), offset_ + amplitude_ * std::sin(phase_));
+        channel_ = bus.declare(fmt::format("world.{}.pos.{}", s.name, axis), position(0));
     }
-    void publish(core::tick t, core::signal_bus& bus) const override {
-        bus.write(channel_, offset_ + amplitude_ * std::sin(2 * M_PI * frequency_ * core::to_s(t) + phase_));
+    void publish(core::tick t, core::signal_bus& bus, std::vector<world_event>&) override { bus.write(channel_, position(t)); }
+    void visuals(core::tick t, std::vector<visual>& out) const override {
+        if (shape_.size.x() <= 0) return;
+        transform pose = transform::Identity();
+        pose.translation() = centre_;
+        pose.translation()[axis_] = position(t);
+        out.push_back({&shape_, pose, rgba_, false, nullptr});
     }
 
 private:
+    double position(core::tick t) const { return offset_ + amplitude_ * std::sin(2 * M_PI * frequency_ * core::to_s(t) + phase_); }
     double amplitude_, frequency_, phase_, offset_;
+    int axis_;
+    Eigen::Vector3d centre_;
+    shape shape_;
+    std::array<float, 4> rgba_;
     std::size_t channel_;
 };
 
@@ -40,15 +66,29 @@ public:
         core::settings_reader r(s.settings, s.name);
         const double f = r.number("frequency_hz", 1e-6, 1e6);
         const double duty = r.number("duty", 0.5, 0, 1);
+        at_ = vector3_setting(r, "xyz_m", "0 0 0");
+        shape_ = ball(r, "1 0.2 0.1", rgba_);
         r.finish();
         period_ = std::max<core::tick>(1, static_cast<core::tick>(std::llround(core::ticks_per_s / f)));
         on_ = static_cast<core::tick>(std::llround(static_cast<double>(period_) * duty));
         channel_ = bus.declare(fmt::format("world.{}.on", s.name), on_ > 0 ? 1 : 0);
     }
-    void publish(core::tick t, core::signal_bus& bus) const override { bus.write(channel_, t % period_ < on_ ? 1.0 : 0.0); }
+    void publish(core::tick t, core::signal_bus& bus, std::vector<world_event>&) override { bus.write(channel_, lit(t) ? 1.0 : 0.0); }
+    void visuals(core::tick t, std::vector<visual>& out) const override {
+        if (shape_.size.x() <= 0) return;
+        transform pose = transform::Identity();
+        pose.translation() = at_;
+        const bool on = lit(t);
+        const float dim = 0.15f;
+        out.push_back({&shape_, pose, on ? rgba_ : std::array<float, 4>{rgba_[0] * dim, rgba_[1] * dim, rgba_[2] * dim, 1}, on, nullptr});
+    }
 
 private:
+    bool lit(core::tick t) const { return t % period_ < on_; }
     core::tick period_, on_;
+    Eigen::Vector3d at_;
+    shape shape_;
+    std::array<float, 4> rgba_;
     std::size_t channel_;
 };
 

@@ -44,18 +44,18 @@ struct loader {
         switch (g->type) {
             case urdf::Geometry::BOX: {
                 const auto& d = static_cast<const urdf::Box&>(*g).dim;
-                s.kind = shape::kind::box;
+                s.kind = shape_kind::box;
                 s.size = {d.x, d.y, d.z};
                 break;
             }
             case urdf::Geometry::CYLINDER: {
                 const auto& c = static_cast<const urdf::Cylinder&>(*g);
-                s.kind = shape::kind::cylinder;
+                s.kind = shape_kind::cylinder;
                 s.size = {c.radius, c.length, 0};
                 break;
             }
             case urdf::Geometry::SPHERE:
-                s.kind = shape::kind::sphere;
+                s.kind = shape_kind::sphere;
                 s.size = {static_cast<const urdf::Sphere&>(*g).radius, 0, 0};
                 break;
             case urdf::Geometry::MESH: {
@@ -65,7 +65,7 @@ struct loader {
                 const std::string key = fmt::format("{}|{}|{}|{}", path, scale.x(), scale.y(), scale.z());
                 auto& cached = meshes[key];
                 if (!cached) cached = load_mesh(path, scale, core::source_loc{file});
-                s.kind = shape::kind::mesh;
+                s.kind = shape_kind::mesh;
                 s.mesh = cached;
                 const Eigen::Vector3f lo = cached->positions.empty() ? Eigen::Vector3f::Zero() : cached->positions.front();
                 Eigen::Vector3f mn = lo, mx = lo;

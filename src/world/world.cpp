@@ -18,6 +18,7 @@ struct world::impl {
     std::vector<std::unique_ptr<scene_object>> objects;
     core::tick now = 0;
     std::string failure;
+    std::vector<world_event> events;
 
     impl(const world_spec& spec, std::uint64_t seed) : physics_settings(spec.physics), ph(spec.physics, seed) {}
 
@@ -68,7 +69,7 @@ void world::advance(core::tick t, core::signal_bus& bus) {
         for (auto& r : w.robots) r->sense(t, w.ph, bus);
     }
     w.now = t;
-    for (const auto& o : w.objects) o->publish(t, bus);
+    for (const auto& o : w.objects) o->publish(t, bus, w.events);
 }
 
 const std::string& world::failure() const { return impl_->failure; }
@@ -97,5 +98,19 @@ const robot_model* world::robot_model_of(const std::string& robot) const {
 }
 
 double world::ode_seconds() const { return impl_->ph.ode_seconds(); }
+
+std::vector<world_event>& world::events() { return impl_->events; }
+
+void world::visuals(std::vector<visual>& out) const {
+    out.clear();
+    for (const auto& r : impl_->robots) {
+        const auto& m = r->model();
+        for (std::size_t l = 0; l < m.links.size(); ++l) {
+            const transform link = r->link_pose(static_cast<int>(l));
+            for (const auto& v : m.links[l].visuals) out.push_back({&v, link * v.origin, v.rgba, false, nullptr});
+        }
+    }
+    for (const auto& o : impl_->objects) o->visuals(impl_->now, out);
+}
 
 }  // namespace neuroloop::world

@@ -20,8 +20,10 @@ struct triangle_mesh {
     std::vector<std::array<std::uint32_t, 3>> triangles;
 };
 
+enum class shape_kind { box, cylinder, sphere, mesh };
+
 struct shape {
-    enum class kind { box, cylinder, sphere, mesh } kind = kind::box;
+    shape_kind kind = shape_kind::box;
     Eigen::Vector3d size{0, 0, 0};  ///< box: full extents; cylinder: radius, length (along z); sphere: radius
     std::shared_ptr<const triangle_mesh> mesh;
     transform origin = transform::Identity();  ///< in the link frame

@@ -15,9 +15,16 @@
 #include "neuroloop/core/signal_bus.hpp"
 #include "neuroloop/core/ticks.hpp"
 #include "neuroloop/world/robot_model.hpp"
+#include "neuroloop/world/visual.hpp"
 #include "neuroloop/world/world_spec.hpp"
 
 namespace neuroloop::world {
+
+/// Something an object did (an actor raised a bat), for events.csv.
+struct world_event {
+    double t_ms;
+    std::string source, event, detail;
+};
 
 class world {
 public:
@@ -43,6 +50,11 @@ public:
 
     /// Wall seconds spent in ODE's own collide and solve calls during advance().
     double ode_seconds() const;
+
+    /// Replaces `out` with how the scene looks now: every robot link's visuals and every object's.
+    void visuals(std::vector<visual>& out) const;
+    /// What objects did during the advances since the last call; the caller clears it.
+    std::vector<world_event>& events();
 
 private:
     struct impl;

@@ -48,9 +48,18 @@ struct robot_spec {
     double axial_friction = -1;  ///< μ along each link's x axis (the body axis of a snake); < 0: isotropic
 };
 
+/// One entry of an object's timeline (the actor's script): from at_s, do `action`.
+struct timed_action {
+    double at_s = 0;
+    std::string action;
+    core::settings settings;
+    core::source_loc loc;
+};
+
 struct object_spec {
     std::string name, kind;
     core::settings settings;
+    std::vector<timed_action> script;
     core::source_loc loc, kind_loc;
 };
 

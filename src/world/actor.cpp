@@ -1,0 +1,200 @@
+// The scripted actor: a human figure of boxes, cylinders and balls that walks, raises and swings
+// a bat, squats and offers a bone, following its script. Each action starts at its at_s from the
+// pose the figure has then and eases into its end pose over its duration, so a script can
+// interrupt one action with the next. It always faces look_at_m (the robot). It is drawn and
+// publishes its state; it does not collide.
+//   world.<name>.pos.x / .y   where it stands (m)
+//   world.<name>.bat          arm raise with the bat held, 0 (down) … 1 (bat overhead)
+//   world.<name>.bone         0 … 1 as the bone is offered
+//   world.<name>.squat        0 (standing) … 1 (squatting)
+#include <cmath>
+#include <functional>
+
+#include <fmt/format.h>
+
+#include "neuroloop/core/suggest.hpp"
+#include "object_settings.hpp"
+#include "scene_object.hpp"
+
+namespace neuroloop::world {
+
+namespace {
+
+struct pose_state {
+    double x = 0, y = 0, squat = 0, arm = 0, offer = 0;
+    bool bat = false, bone = false;
+};
+
+struct segment {
+    double at_s = 0, duration_s = 0, swing_hz = 0;  // swing_hz > 0: the arm swings about its raised pose
+    std::string action, detail;
+    pose_state from, to;
+};
+
+double ease(double u) { return u <= 0 ? 0 : u >= 1 ? 1 : u * u * (3 - 2 * u); }
+
+shape make_shape(shape_kind k, Eigen::Vector3d size) {
+    shape s;
+    s.kind = k;
+    s.size = size;
+    return s;
+}
+
+transform at(const Eigen::Vector3d& p, double pitch = 0, const Eigen::Vector3d& axis = Eigen::Vector3d::UnitY()) {
+    transform t = transform::Identity();
+    t.translation() = p;
+    t.linear() = Eigen::AngleAxisd(pitch, axis).toRotationMatrix();
+    return t;
+}
+
+class actor final : public scene_object {
+public:
+    actor(const object_spec& s, core::signal_bus& bus) : name_(s.name) {
+        core::settings_reader r(s.settings, s.name);
+        const Eigen::Vector3d start = vector3_setting(r, "xyz_m", "3 0 0");
+        const Eigen::Vector3d look = vector3_setting(r, "look_at_m", "0 0 0");
+        r.finish();
+        look_ = look.head<2>();
+        pose_state p;
+        p.x = start.x(), p.y = start.y();
+        segments_.push_back({0, 0, 0, "", "", p, p});
+        for (const auto& a : s.script) add(a);
+        const std::string base = fmt::format("world.{}.", s.name);
+        const std::pair<const char*, double> initial[] = {{"pos.x", p.x}, {"pos.y", p.y}, {"bat", 0}, {"bone", 0}, {"squat", 0}};
+        for (const auto& [q, v] : initial) channels_.push_back(bus.declare(base + q, v));
+    }
+
+    void publish(core::tick t, core::signal_bus& bus, std::vector<world_event>& events) override {
+        const double ts = core::to_s(t);
+        for (; next_ < segments_.size() && segments_[next_].at_s <= ts + 1e-9; ++next_)
+            if (!segments_[next_].action.empty())
+                events.push_back({1000 * segments_[next_].at_s, "actor." + name_, segments_[next_].action, segments_[next_].detail});
+        const pose_state p = state(ts);
+        const double values[] = {p.x, p.y, p.bat ? p.arm : 0, p.bone ? p.offer : 0, p.squat};
+        for (std::size_t i = 0; i < channels_.size(); ++i) bus.write(channels_[i], values[i]);
+    }
+
+    void visuals(core::tick t, std::vector<visual>& out) const override {
+        const pose_state p = state(core::to_s(t));
+        transform body = at({p.x, p.y, 0}, std::atan2(look_.y() - p.y, look_.x() - p.x), Eigen::Vector3d::UnitZ());
+        const double knee = p.squat * 65 * M_PI / 180, hip = 2 * leg_ * std::cos(knee);
+        for (double side : {-1.0, 1.0}) {  // legs: thighs forward, shins back, feet on the ground
+            const double y = side * 0.1;
+            const Eigen::Vector3d hip_at(0, y, hip), knee_at(leg_ * std::sin(knee), y, leg_ * std::cos(knee));
+            out.push_back({&limb_, body * at((hip_at + knee_at) / 2, -knee), trousers_});
+            out.push_back({&limb_, body * at(knee_at / 2 + Eigen::Vector3d(0, y / 2, 0), knee), trousers_});
+        }
+        const double lean = p.squat * 0.35;
+        const transform torso = body * at({0, 0, hip}, lean) * at({0, 0, 0.3});
+        out.push_back({&torso_, torso, shirt_});
+        out.push_back({&head_, torso * at({0, 0, 0.42}), skin_});
+        // arms hang from the shoulders and rotate forward and up about y: 0 down, π up
+        const double swing = swing_angle(core::to_s(t));
+        const double right = p.arm * M_PI + swing, left = p.offer * M_PI / 2;
+        for (const auto& [y, angle] : {std::pair{-0.25, right}, std::pair{0.25, left}}) {
+            const transform shoulder = torso * at({0, y, 0.27}, -angle);
+            out.push_back({&arm_, shoulder * at({0, 0, -0.32}), shirt_});
+            const transform hand = shoulder * at({0, 0, -0.66});
+            out.push_back({&hand_, hand, skin_});
+            if (y < 0 && p.bat) out.push_back({&bat_, hand * at({0, 0, -0.35}), bat_colour_});
+            if (y > 0 && p.bone) {
+                const transform bone = hand * at({0, 0, -0.04}, M_PI / 2, Eigen::Vector3d::UnitX());
+                out.push_back({&bone_, bone, bone_colour_});
+                for (double e : {-0.17, 0.17}) out.push_back({&knob_, bone * at({0, 0, e}), bone_colour_});
+            }
+        }
+    }
+
+private:
+    void add(const timed_action& a) {
+        const std::vector<std::string> actions{"walk_to", "step_back", "raise_bat", "swing_bat", "lower_bat", "drop_bat",
+                                               "squat",   "stand_up",  "offer_bone", "withdraw_bone", "pet", "say", "wait"};
+        core::settings_reader r(a.settings, fmt::format("{}.script", name_));
+        segment s;
+        s.at_s = a.at_s;
+        s.action = a.action;
+        s.from = state(a.at_s);
+        s.to = s.from;
+        s.duration_s = r.number("duration_s", 0.6, 0, 1e6);
+        if (a.action == "walk_to" || a.action == "step_back") {
+            const double speed = r.number("speed_mps", a.action == "walk_to" ? 1.0 : 0.7, 1e-3, 100);
+            if (a.action == "walk_to") {
+                s.to.x = r.number("x_m", -1e4, 1e4), s.to.y = r.number("y_m", -1e4, 1e4);
+            } else {
+                const Eigen::Vector2d away = (Eigen::Vector2d(s.from.x, s.from.y) - look_).normalized();
+                const double d = r.number("distance_m", 0.5, 0, 1e4);
+                s.to.x += away.x() * d, s.to.y += away.y() * d;
+            }
+            s.duration_s = std::hypot(s.to.x - s.from.x, s.to.y - s.from.y) / speed;
+            s.detail = fmt::format("to {:.2f} {:.2f}", s.to.x, s.to.y);
+        } else if (a.action == "raise_bat") {
+            s.to.bat = true, s.to.arm = 1;
+        } else if (a.action == "swing_bat") {
+            s.to.bat = true, s.to.arm = 1;
+            s.duration_s = r.number("duration_s", 2, 0, 1e6);
+            s.swing_hz = r.number("frequency_hz", 1.5, 0.01, 20);
+        } else if (a.action == "lower_bat") {
+            s.to.arm = 0;
+        } else if (a.action == "drop_bat") {
+            s.to.bat = false, s.to.arm = 0, s.duration_s = 0;
+        } else if (a.action == "squat" || a.action == "stand_up") {
+            s.to.squat = a.action == "squat" ? 1 : 0;
+            s.duration_s = r.number("duration_s", 0.8, 0, 1e6);
+        } else if (a.action == "offer_bone") {
+            s.to.bone = true, s.to.offer = 1;
+        } else if (a.action == "withdraw_bone") {
+            s.to.offer = 0;
+        } else if (a.action == "pet" || a.action == "say" || a.action == "wait") {
+            s.detail = r.text(a.action == "say" ? "text" : "what", a.action == "say" ? "good dog" : "");
+            s.duration_s = 0;
+        } else {
+            throw core::input_error(a.loc, fmt::format("{}: unknown action '{}'{}", name_, a.action, core::did_you_mean(a.action, actions)), core::one_of(actions));
+        }
+        r.finish();
+        segments_.push_back(s);
+    }
+
+    const segment& current(double t) const {
+        std::size_t i = 0;
+        while (i + 1 < segments_.size() && segments_[i + 1].at_s <= t + 1e-9) ++i;
+        return segments_[i];
+    }
+
+    pose_state state(double t) const {
+        const segment& s = current(t);
+        const double u = s.duration_s > 0 ? ease((t - s.at_s) / s.duration_s) : 1;
+        pose_state p = s.to;
+        const auto mix = [u](double a, double b) { return a + (b - a) * u; };
+        p.x = mix(s.from.x, s.to.x), p.y = mix(s.from.y, s.to.y), p.squat = mix(s.from.squat, s.to.squat);
+        p.arm = mix(s.from.arm, s.to.arm), p.offer = mix(s.from.offer, s.to.offer);
+        p.bat = s.to.bat || (s.from.bat && u < 1), p.bone = s.to.bone || (s.from.bone && u < 1);
+        if (s.to.bat && !s.from.bat) p.bat = true;
+        if (s.action == "withdraw_bone") p.bone = u < 1;
+        return p;
+    }
+
+    double swing_angle(double t) const {
+        const segment& s = current(t);
+        if (s.swing_hz <= 0 || t > s.at_s + s.duration_s) return 0;
+        return 0.6 * std::sin(2 * M_PI * s.swing_hz * (t - s.at_s));  // a downward chop and back
+    }
+
+    std::string name_;
+    Eigen::Vector2d look_;
+    std::vector<segment> segments_;
+    std::size_t next_ = 1;
+    std::vector<std::size_t> channels_;
+    const double leg_ = 0.45;
+    const shape limb_ = make_shape(shape_kind::box, {0.12, 0.12, 0.45}), torso_ = make_shape(shape_kind::box, {0.24, 0.4, 0.6}),
+                head_ = make_shape(shape_kind::sphere, {0.11, 0, 0}), arm_ = make_shape(shape_kind::box, {0.09, 0.09, 0.62}),
+                hand_ = make_shape(shape_kind::sphere, {0.05, 0, 0}), bat_ = make_shape(shape_kind::cylinder, {0.03, 0.8, 0}),
+                bone_ = make_shape(shape_kind::cylinder, {0.025, 0.34, 0}), knob_ = make_shape(shape_kind::sphere, {0.045, 0, 0});
+    const std::array<float, 4> skin_{0.9f, 0.75f, 0.62f, 1}, shirt_{0.2f, 0.3f, 0.7f, 1}, trousers_{0.2f, 0.2f, 0.25f, 1},
+        bat_colour_{0.55f, 0.35f, 0.15f, 1}, bone_colour_{0.95f, 0.93f, 0.85f, 1};
+};
+
+}  // namespace
+
+std::unique_ptr<scene_object> make_actor(const object_spec& s, object_context& c) { return std::make_unique<actor>(s, c.bus); }
+
+}  // namespace neuroloop::world
