@@ -9,6 +9,7 @@
 #include "neuroloop/core/error.hpp"
 #include "neuroloop/loop/trial.hpp"
 #include "neuroloop/scenario/scenario.hpp"
+#include "neuroloop/motor/program.hpp"
 #include "neuroloop/world/world.hpp"
 
 namespace neuroloop::app {
@@ -68,6 +69,7 @@ int info_command() {
     fmt::print("neuron models:       {}\n", list(brain::neuron_model_names()));
     fmt::print("transfer functions:  {}\n", list(loop::transfer_function_types()));
     fmt::print("world objects:       {}\n", list(world::object_kinds()));
+    fmt::print("motor programs:      {} (gaits: {})\n", list(motor::program_kinds()), list(motor::gait_presets()));
     fmt::print("hardware threads:    {}\n", std::thread::hardware_concurrency());
     return 0;
 }

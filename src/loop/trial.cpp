@@ -89,9 +89,13 @@ run_result trial::run() { return impl_->run(); }
 
 std::string trial::describe() const {
     const auto& b = impl_->brain;
-    return fmt::format("{}: {} populations, {} neurons, {} synapses, dt {} ms, step {} ms, {} signals, {} transfer functions",
+    std::string robots;
+    for (const auto& r : impl_->world.robot_names())
+        robots += fmt::format("{}{} ({} joints)", robots.empty() ? "" : ", ", r, impl_->world.joint_names(r).size());
+    return fmt::format("{}: {} populations, {} neurons, {} synapses, dt {} ms, step {} ms, {} signals, {} transfer functions, "
+                       "robots: {}, {} motor programs",
                        impl_->spec.name, b.populations.size(), b.n_neurons, b.synapses.size(), b.dt_ms, core::to_ms(impl_->spec.step),
-                       impl_->bus.names().size(), impl_->tfs.size());
+                       impl_->bus.names().size(), impl_->tfs.size(), robots.empty() ? "none" : robots, impl_->programs.size());
 }
 
 run_result trial::impl::run() {

@@ -1,4 +1,6 @@
 // End to end through the real executable and the run directory.
+#include <filesystem>
+
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -79,8 +81,13 @@ TEST(cli, bad_scenarios_exit_2_with_a_position) {
     }
 }
 
-TEST(cli, check_accepts_the_shipped_scenes) {
-    const auto r = run_neuroloop("check " + source("scenes/coba.yaml") + " " + source("scenes/closed_loop_demo.yaml"));
+TEST(cli, check_accepts_every_shipped_scene) {
+    std::string scenes;
+    int n = 0;
+    for (const auto& f : std::filesystem::directory_iterator(source("scenes")))
+        if (f.path().extension() == ".yaml") scenes += " " + f.path().string(), ++n;
+    ASSERT_GE(n, 7);
+    const auto r = run_neuroloop("check" + scenes);
     EXPECT_EQ(r.status, 0) << r.output;
     EXPECT_NE(r.output.find("ok"), std::string::npos);
 }
