@@ -129,3 +129,32 @@ TEST(Physics, bad_urdf_is_an_input_error_naming_the_file) {
 }
 
 }  // namespace neuroloop::world
+
+namespace neuroloop::world {
+
+TEST(Physics, a_resting_block_feels_its_weight_and_one_g_up) {
+    // a 2 kg block on the ground: touch = m g, the IMU's proper acceleration = +g along z; its
+    // collision shape is a mesh (an ODE trimesh), so this also checks mesh collisions
+    test::temp_dir d;
+    d.file("cube.obj", "v -0.1 -0.1 -0.1\nv 0.1 -0.1 -0.1\nv 0.1 0.1 -0.1\nv -0.1 0.1 -0.1\nv -0.1 -0.1 0.1\nv 0.1 -0.1 0.1\nv 0.1 0.1 0.1\nv -0.1 0.1 0.1\n"
+                       "f 1 3 2\nf 1 4 3\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\nf 2 3 7\nf 2 7 6\nf 3 4 8\nf 3 8 7\nf 4 1 5\nf 4 5 8\n");
+    const auto urdf = d.file("block.urdf", R"(<robot name="block"><link name="block">
+  <inertial><mass value="2"/><inertia ixx="0.0133" iyy="0.0133" izz="0.0133" ixy="0" ixz="0" iyz="0"/></inertial>
+  <collision><geometry><mesh filename="cube.obj"/></geometry></collision></link></robot>)");
+    world_spec spec;
+    object_spec ground;
+    ground.name = "floor", ground.kind = "ground";
+    spec.objects.push_back(ground);
+    robot_spec r;
+    r.name = "b", r.urdf = urdf, r.xyz_m = {0, 0, 0.12}, r.touch_links = {"block"};
+    spec.robots.push_back(r);
+    core::signal_bus bus;
+    world w(spec, 1000, 1, bus);
+    for (core::tick t = 1000; t <= 1'000'000; t += 1000) w.advance(t, bus), bus.publish();
+    EXPECT_NEAR(bus.read(*bus.find("world.b.block.touch")), 2 * 9.81, 0.05 * 2 * 9.81);
+    EXPECT_NEAR(bus.read(*bus.find("world.b.imu.az")), 9.81, 0.05);
+    EXPECT_NEAR(bus.read(*bus.find("world.b.pos.z")), 0.1, 2e-3);  // resting on its faces
+    EXPECT_NEAR(bus.read(*bus.find("world.b.imu.roll")), 0, 1e-3);
+}
+
+}  // namespace neuroloop::world
