@@ -20,7 +20,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 find_package(Threads REQUIRED)
 find_package(muparser REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -28,6 +28,7 @@ find_package(assimp REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 
 add_library(neuroloop_warnings INTERFACE)
 target_compile_options(neuroloop_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
@@ -49,9 +50,9 @@ add_library(neuroloop_engine STATIC ${engine_sources})
 target_include_directories(neuroloop_engine PUBLIC include PRIVATE src)
 target_compile_definitions(neuroloop_engine PUBLIC NEUROLOOP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(neuroloop_engine
-  PUBLIC fmt::fmt Threads::Threads Eigen3::Eigen PkgConfig::ODE
-  PRIVATE neuroloop_warnings yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11 muparser::muparser PkgConfig::URDFDOM assimp::assimp ${OpenCV_LIBS})
-target_include_directories(neuroloop_engine SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+  PUBLIC fmt::fmt Threads::Threads Eigen3::Eigen PkgConfig::ODE ${OpenCV_LIBS}
+  PRIVATE neuroloop_warnings yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11 muparser::muparser PkgConfig::URDFDOM PkgConfig::OSMESA assimp::assimp)
+target_include_directories(neuroloop_engine SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 
 add_executable(neuroloop src/app/main.cpp)
 target_link_libraries(neuroloop PRIVATE neuroloop_engine neuroloop_warnings)

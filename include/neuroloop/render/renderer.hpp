@@ -1,0 +1,41 @@
+#pragma once
+// Off-screen OpenGL rendering through OSMesa (Mesa's software rasteriser: no display, no GPU).
+// The context lives on the renderer's own thread, as an OpenGL context must stay on one thread;
+// render() hands the job over and waits. Meshes and textures are uploaded once and reused.
+#include <memory>
+#include <vector>
+
+#include <opencv2/core/mat.hpp>
+
+#include "neuroloop/world/visual.hpp"
+
+namespace neuroloop::render {
+
+/// A pinhole camera. The pose's +x is the viewing direction and +z is up (the URDF camera-mount
+/// convention); the horizontal field of view spans the image width.
+struct camera_view {
+    world::transform pose = world::transform::Identity();
+    int width = 160, height = 160;
+    double hfov_rad = 1.0;
+    bool floor = true;  ///< draw the checkered ground plane z = 0
+};
+
+/// The pixel (column, row from the top) where a world point projects, for checking renders.
+Eigen::Vector2d project(const camera_view& view, const Eigen::Vector3d& point);
+
+class renderer {
+public:
+    renderer();
+    ~renderer();
+    renderer(const renderer&) = delete;
+    renderer& operator=(const renderer&) = delete;
+
+    /// Draws `scene` as `view` sees it into `out` (BGR, 8 bits a channel, resized as needed).
+    void render(const std::vector<world::visual>& scene, const camera_view& view, cv::Mat& out);
+
+private:
+    struct gl_thread;
+    std::unique_ptr<gl_thread> thread_;
+};
+
+}  // namespace neuroloop::render

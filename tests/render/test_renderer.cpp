@@ -1,0 +1,96 @@
+// Rendering that can fail: a box lands on the pixel its projection predicts, nearer objects
+// hide farther ones, and a lit LED is brighter than an unlit one.
+#include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+
+#include "neuroloop/render/renderer.hpp"
+
+namespace neuroloop::render {
+namespace {
+
+world::transform at(double x, double y, double z) {
+    world::transform t = world::transform::Identity();
+    t.translation() = Eigen::Vector3d(x, y, z);
+    return t;
+}
+
+world::shape box(double size) {
+    world::shape s;
+    s.size = Eigen::Vector3d::Constant(size);
+    return s;
+}
+
+/// Centroid (column, row) of the pixels close to `bgr`.
+cv::Point2d centroid(const cv::Mat& img, cv::Vec3b bgr, int* count = nullptr) {
+    double sx = 0, sy = 0;
+    int n = 0;
+    for (int r = 0; r < img.rows; ++r)
+        for (int c = 0; c < img.cols; ++c) {
+            const auto p = img.at<cv::Vec3b>(r, c);
+            if (std::abs(p[0] - bgr[0]) + std::abs(p[1] - bgr[1]) + std::abs(p[2] - bgr[2]) < 60) sx += c, sy += r, ++n;
+        }
+    if (count) *count = n;
+    return n ? cv::Point2d(sx / n + 0.5, sy / n + 0.5) : cv::Point2d(-1, -1);
+}
+
+}  // namespace
+
+TEST(Renderer, a_box_appears_where_its_projection_says) {
+    renderer r;
+    camera_view view;
+    view.width = 320, view.height = 240, view.hfov_rad = 60 * M_PI / 180, view.floor = false;
+    view.pose = at(0, 0, 1);
+    const world::shape cube = box(0.1);
+    for (const Eigen::Vector3d p : {Eigen::Vector3d(2, 0, 1), Eigen::Vector3d(2, 0.4, 1.2), Eigen::Vector3d(3, -0.7, 0.6)}) {
+        const std::vector<world::visual> scene{{&cube, at(p.x(), p.y(), p.z()), {1, 0, 0, 1}, true, nullptr}};
+        cv::Mat img;
+        r.render(scene, view, img);
+        ASSERT_EQ(img.cols, 320);
+        ASSERT_EQ(img.rows, 240);
+        int n = 0;
+        const cv::Point2d c = centroid(img, {0, 0, 255}, &n);
+        const Eigen::Vector2d expected = project(view, p);
+        EXPECT_GT(n, 20);
+        EXPECT_NEAR(c.x, expected.x(), 2.0) << p.transpose();
+        EXPECT_NEAR(c.y, expected.y(), 2.0) << p.transpose();
+    }
+}
+
+TEST(Renderer, nearer_objects_hide_farther_ones) {
+    renderer r;
+    camera_view view;
+    view.width = 160, view.height = 160, view.floor = false;
+    const world::shape big = box(0.5), small = box(0.2);
+    // the red box is behind the green one but drawn last: only depth testing can hide it
+    const std::vector<world::visual> scene{{&small, at(1.5, 0, 0), {0, 1, 0, 1}, true, nullptr}, {&big, at(3, 0, 0), {1, 0, 0, 1}, true, nullptr}};
+    cv::Mat img;
+    r.render(scene, view, img);
+    const auto centre = img.at<cv::Vec3b>(80, 80);
+    EXPECT_GT(centre[1], 200);  // green
+    EXPECT_LT(centre[2], 50);
+    int red = 0;
+    centroid(img, {0, 0, 255}, &red);
+    EXPECT_GT(red, 100);  // the far box still shows around the near one
+}
+
+TEST(Renderer, lighting_shades_faces_and_leds_glow) {
+    renderer r;
+    camera_view view;
+    view.width = 128, view.height = 128, view.floor = true;
+    view.pose = at(-1, 0, 0.5);
+    const world::shape ball = [] {
+        world::shape s;
+        s.kind = world::shape_kind::sphere;
+        s.size.x() = 0.1;
+        return s;
+    }();
+    cv::Mat lit, unlit;
+    r.render({{&ball, at(0.5, 0, 0.5), {1, 0.2f, 0.1f, 1}, true, nullptr}}, view, lit);
+    r.render({{&ball, at(0.5, 0, 0.5), {0.15f, 0.03f, 0.015f, 1}, false, nullptr}}, view, unlit);
+    EXPECT_GT(lit.at<cv::Vec3b>(64, 64)[2], 240);
+    EXPECT_LT(unlit.at<cv::Vec3b>(64, 64)[2], 80);
+    // the floor is drawn below the horizon and the sky above it
+    EXPECT_NE(lit.at<cv::Vec3b>(120, 64), lit.at<cv::Vec3b>(5, 64));
+}
+
+}  // namespace neuroloop::render
