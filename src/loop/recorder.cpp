@@ -45,6 +45,7 @@ void recorder::spikes(const brain::brain_state& s, std::uint64_t first_step, std
             ++isi_n_[sp.neuron];
         }
         last_spike_ms_[sp.neuron] = t;
+        if (strip_) strip_->add(t, sp.neuron);
         if (!pop.recorded) return;
         // t_ms from integer ticks: exact, and no float formatting on the hottest output
         spikes_.put_uint(static_cast<std::uint64_t>(t_us / core::ticks_per_ms));

@@ -9,6 +9,7 @@
 #include "neuroloop/core/signal_bus.hpp"
 #include "neuroloop/io/output_file.hpp"
 #include "neuroloop/io/raster.hpp"
+#include "neuroloop/io/video_frame.hpp"
 
 namespace neuroloop::loop {
 
@@ -21,6 +22,8 @@ public:
     /// One row per probe and signal at time t.
     void traces(double t_ms, const brain::brain_state& s, const core::signal_bus& bus);
     void event(double t_ms, const std::string& source, const std::string& what, const std::string& detail = {});
+    /// Also feeds every spike to the video's raster strip.
+    void feed(io::raster_strip* strip) { strip_ = strip; }
 
     const std::vector<std::uint64_t>& counts() const { return counts_; }
     /// Mean over neurons with at least two intervals of CV = sd(ISI)/mean(ISI), for populations
@@ -38,6 +41,7 @@ private:
     std::vector<double> last_spike_ms_, isi_sum_, isi_sq_;
     std::vector<std::uint32_t> isi_n_;
     std::vector<std::string> signal_names_;
+    io::raster_strip* strip_ = nullptr;
 };
 
 }  // namespace neuroloop::loop

@@ -1,3 +1,4 @@
+#include <filesystem>
 #include "summary.hpp"
 
 #include <nlohmann/json.hpp>
@@ -42,7 +43,11 @@ void write_summary(const std::string& path, const scenario::scenario_spec& spec,
         {"neuron_updates", static_cast<std::uint64_t>(brain.n_neurons) * p.steps * p.brain_steps_per_step},
         {"synapses", brain.synapses.size()},
         {"synaptic_events", events},
-        {"component_s", {{"brain_and_world", p.advance_s}, {"world", p.world_s}, {"world_ode", p.world_ode_s}, {"record", p.record_s}, {"transfer", p.transfer_s}}},
+        {"component_s", {{"brain_and_world", p.advance_s}, {"world", p.world_s}, {"world_ode", p.world_ode_s}, {"render", p.render_s}, {"record", p.record_s}, {"transfer", p.transfer_s}}},
+        {"frames_rendered", p.render_frames},
+        {"video", p.video.path.empty() ? nlohmann::json(nullptr)
+                                       : nlohmann::json{{"file", std::filesystem::path(p.video.path).filename().string()}, {"codec", p.video.codec},
+                                                        {"frames", p.video.frames}, {"dropped_frames", p.video.dropped}}},
         {"deadline_misses", p.deadline_misses},
         {"realtime", p.realtime},
         {"spikes", spikes},

@@ -15,6 +15,12 @@ struct run_profile {
     std::size_t threads = 1;
     double setup_s = 0, run_s = 0;                                  ///< wall time
     double advance_s = 0, world_s = 0, world_ode_s = 0, record_s = 0, transfer_s = 0;  ///< per stage; world_ode_s inside ODE itself
+    double render_s = 0;
+    std::size_t render_frames = 0;
+    struct video_info {
+        std::string path, codec;
+        std::size_t frames = 0, dropped = 0;
+    } video;
     bool realtime = false, interrupted = false;
     std::string failure;
 };

@@ -2,10 +2,11 @@
 //   1. advance   brain by Δ/dt steps ‖ world to t+Δ   (one job on the thread team)
 //   2. check     a non-finite brain state or body ends the trial with exit 3, naming the neuron or body
 //   3. record    the step's spikes → spikes.csv, raster, counts; what world objects did → events.csv
-//   4. publish   what the world wrote becomes readable
+//   4. publish   what the world wrote becomes readable; cameras due render the world as it is now
 //   5. transfer  due transfer functions read it and the spikes, and write brain inputs and signals
 //   6. motor     motor programs read what the transfer functions published and write joint commands
-//   7. publish   what they wrote becomes readable in step k+1; due traces are sampled
+//   7. publish   what they wrote becomes readable in step k+1; due traces are sampled; the
+//                observer's frame goes to the video encoder
 //   8. pace      --realtime sleeps to the wall clock and counts missed deadlines
 // Each stage reads only what an earlier stage published, so the result is the same for any
 // number of threads. Each stage is timed into the profile that summary.json reports.
@@ -22,9 +23,11 @@
 #include "neuroloop/core/thread_team.hpp"
 #include "neuroloop/motor/program.hpp"
 #include "neuroloop/world/world.hpp"
+#include "camera_rig.hpp"
 #include "progress.hpp"
 #include "recorder.hpp"
 #include "summary.hpp"
+#include "trial_video.hpp"
 
 namespace neuroloop::loop {
 
@@ -55,6 +58,8 @@ struct trial::impl {
     world::world world;
     std::vector<scheduled_tf> tfs;
     std::vector<std::pair<std::string, std::unique_ptr<motor::program>>> programs;
+    std::unique_ptr<camera_rig> rig;
+    std::optional<std::size_t> observer, inset;
     std::uint64_t brain_steps_per_step;
 
     impl(const scenario::scenario_spec& s, const run_options& o)
@@ -78,9 +83,30 @@ struct trial::impl {
             tfs.push_back({t.name, period, make_transfer_function({t, brain, bus, period})});
         }
         for (const auto& m : s.motor) programs.emplace_back("motor." + m.name, motor::make_program(m, world.joint_names(m.robot), bus));
+        set_up_cameras();
     }
 
     run_result run();
+
+    void set_up_cameras() {
+        auto cameras = spec.cameras;
+        const std::string filmed = spec.video_camera.empty() ? "observer" : spec.video_camera;
+        bool found = false;
+        for (const auto& c : cameras) found |= c.name == filmed;
+        if (!found && !spec.video_camera.empty())
+            throw core::input_error(spec.video_loc, fmt::format("video.camera: no camera '{}'", filmed), "the name of a camera in cameras");
+        const bool want_video = opt.video && spec.video;
+        if (!found && want_video && !world.robot_names().empty()) cameras.push_back(default_observer(world)), found = true;
+        rig = std::make_unique<camera_rig>(cameras, world, spec.step);
+        if (want_video && found) observer = rig->find(filmed);
+        if (!spec.video_inset.empty()) {
+            inset = rig->find(spec.video_inset);
+            if (!inset) throw core::input_error(spec.video_loc, fmt::format("video.inset: no camera '{}'", spec.video_inset), "the name of a camera in cameras");
+        } else {
+            for (std::size_t i = 0; i < rig->size() && !inset; ++i)
+                if (!rig->spec(i).robot.empty()) inset = i;
+        }
+    }
 };
 
 trial::trial(const scenario::scenario_spec& spec, const run_options& options) : impl_(std::make_unique<impl>(spec, options)) {}
@@ -121,6 +147,15 @@ run_result trial::impl::run() {
     prof.threads = team.size();
     prof.brain_steps_per_step = brain_steps_per_step;
     prof.realtime = opt.realtime;
+    std::optional<trial_video> video;
+    if (observer) {
+        video.emplace(result.out_dir, *rig, *observer, inset, brain, opt.realtime);
+        rec.feed(&video->strip());
+    }
+    const auto log = [&](double t_ms, const std::string& source, const std::string& what, const std::string& detail) {
+        rec.event(t_ms, source, what, detail);
+        if (video) video->note(source, what, detail);
+    };
     std::uint64_t done_steps = 0;
     const std::function<void()> world_step = [&] {
         const auto t0 = clock_type::now();
@@ -131,7 +166,7 @@ run_result trial::impl::run() {
     std::vector<motor::event_sink> motor_logs;
     for (const auto& [source, p] : programs)
         motor_logs.push_back([&, source = source](std::string_view what, std::string_view detail) {
-            rec.event(core::to_ms(static_cast<core::tick>(done_steps + 1) * step), source, std::string(what), std::string(detail));
+            log(core::to_ms(static_cast<core::tick>(done_steps + 1) * step), source, std::string(what), std::string(detail));
         });
     const double setup_s = prof.setup_s = seconds_since(t_setup);
     const auto t_run = clock_type::now();
@@ -156,11 +191,17 @@ run_result trial::impl::run() {
             break;
         }
         rec.spikes(state, first, brain_steps_per_step);
-        for (const auto& e : world.events()) rec.event(e.t_ms, e.source, e.event, e.detail);
+        for (const auto& e : world.events()) log(e.t_ms, e.source, e.event, e.detail);
         world.events().clear();
         auto t2 = clock_type::now();
         prof.record_s += std::chrono::duration<double>(t2 - t1).count();
         bus.publish();
+        if (rig->size()) {
+            rig->capture(t_end, world);
+            const auto t_rendered = clock_type::now();
+            prof.render_s += std::chrono::duration<double>(t_rendered - t2).count();
+            t2 = t_rendered;
+        }
         tf_context ctx{brain, state, bus, t_end, rec.counts()};
         for (auto& tf : tfs)
             if (t_end % tf.period == 0) tf.fn->run(ctx);
@@ -172,6 +213,7 @@ run_result trial::impl::run() {
         auto t3 = clock_type::now();
         prof.transfer_s += std::chrono::duration<double>(t3 - t2).count();
         if (t_end % trace_period == 0) rec.traces(core::to_ms(t_end), state, bus);
+        if (video) video->frame(t_end, *rig);
         prof.record_s += seconds_since(t3);
         if (opt.realtime) {
             const auto deadline = t_run + std::chrono::microseconds(t_end);
@@ -192,6 +234,11 @@ run_result trial::impl::run() {
     if (prof.deadline_misses > 10) rec.event(sim_ms, "loop", "deadline_misses", fmt::format("{} in all", prof.deadline_misses));
     rec.event(sim_ms, "loop", "end", fmt::format("{} steps", done_steps));
     rec.finish(sim_ms);
+    if (video) {
+        video->close();
+        prof.video = {video->writer().path(), video->writer().codec(), video->writer().frames(), video->writer().dropped()};
+    }
+    prof.render_frames = rig->frames_rendered();
 
     prof.run_s = run_s;
     prof.world_ode_s = world.ode_seconds();

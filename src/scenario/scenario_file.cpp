@@ -54,7 +54,9 @@ scenario_spec read_scenario(const std::string& file) {
     const auto step = root.get("step_ms");
     s.step_loc = step ? step->loc() : root.loc();
     s.step = core::ticks_from_ms(step ? step->as_number(0.001, 1000) : 1.0, s.step_loc, "step_ms");
-    s.video = root.has("video") ? root.at("video").as_bool() : true;
+    if (auto video = root.get("video")) read_video(*video, s);
+    if (auto cameras = root.get("cameras"))
+        for (const auto& c : cameras->items()) s.cameras.push_back(read_camera(c));
     if (const auto interval = root.get("trace_interval_ms")) {
         s.trace_interval_loc = interval->loc();
         s.trace_interval = core::ticks_from_ms(interval->as_number(0.001, 1e6), s.trace_interval_loc, "trace_interval_ms");

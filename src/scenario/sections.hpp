@@ -5,6 +5,8 @@
 
 #include "neuroloop/core/settings.hpp"
 #include "neuroloop/motor/program.hpp"
+#include "neuroloop/render/camera.hpp"
+#include "neuroloop/scenario/scenario.hpp"
 #include "neuroloop/world/world_spec.hpp"
 #include "yaml_value.hpp"
 
@@ -16,5 +18,9 @@ core::settings read_settings(const yaml_value& v, std::initializer_list<const ch
 world::world_spec read_world(const yaml_value& v, const std::string& file);
 
 motor::program_spec read_motor_program(const yaml_value& v, const std::string& file);
+
+render::camera_spec read_camera(const yaml_value& v);
+/// `video: false`, or `video: {camera, inset, enabled}`.
+void read_video(const yaml_value& v, scenario_spec& s);
 
 }  // namespace neuroloop::scenario

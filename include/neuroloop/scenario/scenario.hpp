@@ -10,6 +10,7 @@
 #include "neuroloop/core/ticks.hpp"
 #include "neuroloop/loop/transfer_function.hpp"
 #include "neuroloop/motor/program.hpp"
+#include "neuroloop/render/camera.hpp"
 #include "neuroloop/world/world_spec.hpp"
 
 namespace neuroloop::scenario {
@@ -25,7 +26,10 @@ struct scenario_spec {
     std::uint64_t seed = 1;
     core::tick step = 1000;  ///< loop step Δ
     core::source_loc step_loc;
+    std::vector<render::camera_spec> cameras;
     bool video = true;
+    std::string video_camera, video_inset;  ///< the observer filmed, the robot eye inset ("" : defaults)
+    core::source_loc video_loc;
     std::optional<core::tick> trace_interval;  ///< overrides the brain file's trace_interval_ms
     core::source_loc trace_interval_loc;
 };

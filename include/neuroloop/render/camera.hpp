@@ -1,0 +1,24 @@
+#pragma once
+// A camera of the scene: on a robot link (the robot's eyes) or placed in the world looking at a
+// point (the observer that films the trial). Each renders at its own rate; a camera may instead
+// read a video file or a camera device (live input).
+#include <array>
+#include <string>
+
+#include "neuroloop/core/error.hpp"
+
+namespace neuroloop::render {
+
+struct camera_spec {
+    std::string name;
+    std::string robot, link;             ///< attached to this link, or empty for a placed camera
+    std::array<double, 3> xyz_m{2, -2, 1}, look_at_m{0, 0, 0.2};  ///< a placed camera
+    int width = 160, height = 160;
+    double hfov_deg = 60;
+    double rate_hz = 10;
+    bool floor = true;
+    std::string source;                  ///< a video file or device number instead of rendering
+    core::source_loc loc, robot_loc, rate_loc, source_loc;
+};
+
+}  // namespace neuroloop::render

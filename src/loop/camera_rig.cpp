@@ -1,0 +1,82 @@
+#include "camera_rig.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include <fmt/format.h>
+
+namespace neuroloop::loop {
+
+namespace {
+world::transform looking(const std::array<double, 3>& from, const std::array<double, 3>& to) {
+    const Eigen::Vector3d eye(from[0], from[1], from[2]), target(to[0], to[1], to[2]);
+    const Eigen::Vector3d x = (target - eye).normalized();
+    Eigen::Vector3d y = Eigen::Vector3d::UnitZ().cross(x);
+    if (y.norm() < 1e-9) y = Eigen::Vector3d::UnitY();  // looking straight up or down
+    y.normalize();
+    world::transform t = world::transform::Identity();
+    t.linear().col(0) = x, t.linear().col(1) = y, t.linear().col(2) = x.cross(y);
+    t.translation() = eye;
+    return t;
+}
+}  // namespace
+
+camera_rig::camera_rig(std::vector<render::camera_spec> cameras, const world::world& w, core::tick step) {
+    for (auto& c : cameras) {
+        const auto period = static_cast<core::tick>(std::llround(core::ticks_per_s / c.rate_hz));
+        if (period < step || period % step != 0)
+            throw core::input_error(c.rate_loc, fmt::format("camera '{}': rate {} Hz is not a whole number of loop steps of {} ms", c.name, c.rate_hz, core::to_ms(step)),
+                                    fmt::format("a rate of 1000/(n · {}) Hz", core::to_ms(step)));
+        if (!c.robot.empty()) {
+            const auto* m = w.robot_model_of(c.robot);
+            if (!m) throw core::input_error(c.robot_loc, fmt::format("camera '{}': no robot '{}'", c.name, c.robot), "the name of a robot in world.robots");
+            if (m->link_index(c.link) < 0)
+                throw core::input_error(c.loc, fmt::format("camera '{}': robot '{}' has no link '{}'", c.name, c.robot, c.link), "a link of " + m->file);
+        }
+        camera cam{c, period, {}, cv::Mat(c.height, c.width, CV_8UC3, cv::Scalar(0, 0, 0))};
+        cam.view.width = c.width, cam.view.height = c.height, cam.view.hfov_rad = c.hfov_deg * M_PI / 180, cam.view.floor = c.floor;
+        if (c.robot.empty()) cam.view.pose = looking(c.xyz_m, c.look_at_m);
+        cams_.push_back(std::move(cam));
+    }
+    if (!cams_.empty()) renderer_ = std::make_unique<render::renderer>();
+}
+
+camera_rig::~camera_rig() = default;
+
+std::optional<std::size_t> camera_rig::find(const std::string& name) const {
+    for (std::size_t i = 0; i < cams_.size(); ++i)
+        if (cams_[i].spec.name == name) return i;
+    return std::nullopt;
+}
+
+void camera_rig::capture(core::tick t, const world::world& w) {
+    bool visuals_taken = false;
+    for (auto& c : cams_) {
+        c.fresh = t % c.period == 0;
+        if (!c.fresh) continue;
+        if (!visuals_taken) w.visuals(visuals_), visuals_taken = true;
+        if (!c.spec.robot.empty()) c.view.pose = w.link_pose(c.spec.robot, c.spec.link);
+        const auto t0 = std::chrono::steady_clock::now();
+        renderer_->render(visuals_, c.view, c.image);
+        render_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        ++rendered_;
+    }
+}
+
+render::camera_spec default_observer(const world::world& w) {
+    render::camera_spec c;
+    c.name = "observer";
+    const auto robots = w.robot_names();
+    Eigen::Vector3d at(0, 0, 0.2);
+    if (!robots.empty()) {
+        const auto* m = w.robot_model_of(robots.front());
+        at = w.link_pose(robots.front(), m->links[m->root].name).translation();
+    }
+    // from the robot's right side and a little ahead, so whoever stands before it is in view too
+    c.xyz_m = {at.x() + 0.5, at.y() - 3.4, at.z() + 0.9};
+    c.look_at_m = {at.x() + 0.5, at.y(), at.z() + 0.55};
+    c.width = 640, c.height = 480, c.hfov_deg = 60, c.rate_hz = 25;
+    return c;
+}
+
+}  // namespace neuroloop::loop

@@ -1,0 +1,36 @@
+#include "trial_video.hpp"
+
+namespace neuroloop::loop {
+
+namespace {
+std::vector<io::raster_group> groups_of(const brain::brain_model& m) {
+    std::vector<io::raster_group> g;
+    for (const auto& p : m.populations) g.push_back({p.name, p.first, p.size});
+    return g;
+}
+}  // namespace
+
+trial_video::trial_video(const std::string& dir, const camera_rig& rig, std::size_t observer, std::optional<std::size_t> inset,
+                         const brain::brain_model& brain, bool realtime)
+    : brain_(brain),
+      observer_(observer),
+      inset_(inset),
+      realtime_(realtime),
+      writer_(dir + "/video", rig.spec(observer).width, rig.spec(observer).height + (brain.n_neurons ? io::strip_height_px : 0),
+              rig.spec(observer).rate_hz),
+      strip_(groups_of(brain), 2000) {}
+
+void trial_video::note(const std::string& source, const std::string& event, const std::string& detail) {
+    if (source.rfind("actor.", 0) == 0) labels_.action = event;
+    if (event == "sequence") labels_.behaviour = detail;
+}
+
+void trial_video::frame(core::tick t, const camera_rig& rig) {
+    if (!rig.fresh(observer_)) return;
+    labels_.t_s = core::to_s(t);
+    const cv::Mat* inset = inset_ ? &rig.image(*inset_) : nullptr;
+    io::compose_frame(rig.image(observer_), inset, labels_, brain_.n_neurons ? &strip_ : nullptr, frame_);
+    writer_.push(frame_, realtime_ ? realtime_budget_ms : -1);
+}
+
+}  // namespace neuroloop::loop

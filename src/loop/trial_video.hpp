@@ -1,0 +1,41 @@
+#pragma once
+// video.mp4 of a trial: the observer camera's frames with the robot-eye inset, labels for the
+// robot's behaviour and the actor's action, and the spike-raster strip, handed to the encoder
+// thread. Without --realtime the loop waits for a free slot so every frame is kept; with it, a
+// frame that finds the queue full for longer than the budget is dropped and counted.
+#include <optional>
+#include <string>
+
+#include "camera_rig.hpp"
+#include "neuroloop/brain/brain.hpp"
+#include "neuroloop/io/video_frame.hpp"
+#include "neuroloop/io/video_writer.hpp"
+
+namespace neuroloop::loop {
+
+class trial_video {
+public:
+    static constexpr double realtime_budget_ms = 5;
+
+    trial_video(const std::string& dir, const camera_rig& rig, std::size_t observer, std::optional<std::size_t> inset,
+                const brain::brain_model& brain, bool realtime);
+    io::raster_strip& strip() { return strip_; }
+    /// Keeps the latest behaviour (a motor program's sequence) and actor action for the labels.
+    void note(const std::string& source, const std::string& event, const std::string& detail);
+    /// Composes and queues a frame if the observer rendered at t.
+    void frame(core::tick t, const camera_rig& rig);
+    void close() { writer_.close(); }
+    const io::video_writer& writer() const { return writer_; }
+
+private:
+    const brain::brain_model& brain_;
+    std::size_t observer_;
+    std::optional<std::size_t> inset_;
+    bool realtime_;
+    io::video_writer writer_;
+    io::raster_strip strip_;
+    io::frame_labels labels_;
+    cv::Mat frame_;
+};
+
+}  // namespace neuroloop::loop
