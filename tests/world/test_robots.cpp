@@ -54,7 +54,7 @@ std::string replaced(std::string s, const std::string& from, const std::string& 
 
 TEST(Robots, dog_holds_its_standing_pose_for_a_minute) {
     temp_dir d;
-    ASSERT_EQ(run_neuroloop("run " + source("scenes/dog_stand.yaml") + " --out " + d / "r").status, 0);
+    ASSERT_EQ(run_neuroloop("run " + source("scenes/dog_stand.yaml") + " --no-video --out " + d / "r").status, 0);
     auto t = traces(d / "r", "world.dog.");
     const auto& z = t["world.dog.pos.z"];
     const double reference = sample_near(z, 3000);  // stood up by 1.5 s, settled by 3 s
@@ -69,7 +69,7 @@ TEST(Robots, dog_holds_its_standing_pose_for_a_minute) {
 
 TEST(Robots, dog_reaches_the_key_poses_of_every_sequence) {
     temp_dir d;
-    ASSERT_EQ(run_neuroloop("run " + source("scenes/dog_motions.yaml") + " --out " + d / "r").status, 0);
+    ASSERT_EQ(run_neuroloop("run " + source("scenes/dog_motions.yaml") + " --no-video --out " + d / "r").status, 0);
     const auto motions = scenario::read_motion_file(source("models/aibo/motions.yaml"));
     auto angles = traces(d / "r", ".angle");
     // each sequence start in events.csv, then each of its keyframes at start + at_s
@@ -122,10 +122,10 @@ travel measure(const std::string& dir, double cycle_s, int cycles) {
 TEST(Robots, snake_slithers_forward_and_a_lateral_bias_turns_it) {
     temp_dir d;
     const double cycle = 2 * M_PI;  // ω_odd = 1 rad/s
-    ASSERT_EQ(run_neuroloop("run " + source("scenes/snake_slithering.yaml") + " --out " + d / "straight").status, 0);
+    ASSERT_EQ(run_neuroloop("run " + source("scenes/snake_slithering.yaml") + " --no-video --out " + d / "straight").status, 0);
     const auto biased = d.file("biased.yaml", replaced(scene_text("snake_slithering.yaml"), "gait: slithering}",
                                                         "gait: slithering, script: [{at_s: 0, set: {bias_deg: 20}}]}"));
-    ASSERT_EQ(run_neuroloop("run " + biased + " --out " + d / "biased").status, 0);
+    ASSERT_EQ(run_neuroloop("run " + biased + " --no-video --out " + d / "biased").status, 0);
     const travel s = measure(d / "straight", cycle, 3), b = measure(d / "biased", cycle, 3);
     std::printf("slithering: %.3f body lengths/cycle, %.1f deg/s; with 20 deg bias %.1f deg/s\n", s.forward_bl_per_cycle, s.turn_deg_per_s, b.turn_deg_per_s);
     EXPECT_GT(s.forward_bl_per_cycle, 0.05);
@@ -135,7 +135,7 @@ TEST(Robots, snake_slithers_forward_and_a_lateral_bias_turns_it) {
 
 TEST(Robots, snake_rolls_sideways) {
     temp_dir d;
-    ASSERT_EQ(run_neuroloop("run " + source("scenes/snake_rolling.yaml") + " --out " + d / "r").status, 0);
+    ASSERT_EQ(run_neuroloop("run " + source("scenes/snake_rolling.yaml") + " --no-video --out " + d / "r").status, 0);
     const travel r = measure(d / "r", 2.0, 4);  // ω = π rad/s: a 2 s period
     const double per_roll = r.sideways_m / 4, ideal = M_PI * 0.060;
     std::printf("rolling: %.3f m sideways per cycle (a Ø60 mm cylinder rolls %.3f m)\n", per_roll, ideal);

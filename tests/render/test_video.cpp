@@ -1,0 +1,87 @@
+// video.mp4 through the CLI: it opens with the expected frame count and size, carries the raster
+// strip when there is a brain, and an interrupted run still leaves a playable file.
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <thread>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "../test_util.hpp"
+
+namespace neuroloop::test {
+
+namespace {
+struct video_stats {
+    int frames = 0, width = 0, height = 0;
+};
+
+// counts frames by decoding them: the container's own count can be missing or estimated
+video_stats decode(const std::string& file) {
+    cv::VideoCapture in(file);
+    video_stats s;
+    if (!in.isOpened()) return s;
+    cv::Mat f;
+    while (in.read(f)) {
+        ++s.frames;
+        s.width = f.cols, s.height = f.rows;
+    }
+    return s;
+}
+
+nlohmann::json summary(const std::string& dir) { return nlohmann::json::parse(read_file(dir + "/summary.json")); }
+}  // namespace
+
+TEST(Video, a_robot_scene_films_every_frame_at_the_observer_rate) {
+    temp_dir d;
+    ASSERT_EQ(run_neuroloop("run " + source("scenes/dog_stand.yaml") + " --duration-s 2 --out " + d / "r").status, 0);
+    const auto s = summary(d / "r");
+    ASSERT_FALSE(s["video"].is_null());
+    const std::string file = d / "r" + "/" + s["video"]["file"].get<std::string>();
+    const video_stats v = decode(file);
+    EXPECT_EQ(v.frames, 50);  // 2 s at 25 frames/s
+    EXPECT_EQ(v.width, 640);
+    EXPECT_EQ(v.height, 480);  // no brain: no raster strip
+    EXPECT_EQ(s["video"]["frames"].get<int>(), 50);
+    EXPECT_EQ(s["video"]["dropped_frames"].get<int>(), 0);
+    EXPECT_FALSE(std::filesystem::exists(d / "r" + "/video.part.mp4"));
+}
+
+TEST(Video, no_video_means_no_file) {
+    temp_dir d;
+    ASSERT_EQ(run_neuroloop("run " + source("scenes/dog_stand.yaml") + " --duration-s 0.2 --no-video --out " + d / "r").status, 0);
+    EXPECT_TRUE(summary(d / "r")["video"].is_null());
+    EXPECT_FALSE(std::filesystem::exists(d / "r" + "/video.mp4"));
+}
+
+TEST(Video, an_interrupted_run_leaves_a_playable_video) {
+    temp_dir d;
+    const std::string scene = source("scenes/dog_motions.yaml"), out = d / "r";
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+        std::freopen("/dev/null", "w", stdout);
+        std::freopen("/dev/null", "w", stderr);
+        ::execl(NEUROLOOP_BINARY, "neuroloop", "run", scene.c_str(), "--out", out.c_str(), nullptr);
+        std::_Exit(127);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(2500));
+    ASSERT_EQ(::kill(pid, SIGINT), 0);
+    int status = 0;
+    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 130);
+    const auto s = summary(out);
+    ASSERT_TRUE(s["interrupted"].get<bool>());
+    const video_stats v = decode(out + "/" + s["video"]["file"].get<std::string>());
+    EXPECT_GT(v.frames, 5);
+    EXPECT_EQ(v.frames, s["video"]["frames"].get<int>());
+    // one frame per 40 ms of simulated time, up to where it stopped
+    EXPECT_NEAR(v.frames, s["simulated_s"].get<double>() * 25, 1.0);
+}
+
+}  // namespace neuroloop::test
