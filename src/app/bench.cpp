@@ -14,6 +14,7 @@
 #include "commands.hpp"
 #include "neuroloop/core/error.hpp"
 #include "neuroloop/io/output_file.hpp"
+#include "neuroloop/loop/sensing_bench.hpp"
 #include "neuroloop/loop/trial.hpp"
 
 namespace neuroloop::app {
@@ -79,6 +80,7 @@ int bench_command(const bench_args& a, const std::atomic<bool>& interrupt) {
         fmt::print("{:<22} {:>7} {:>12} {:>16} {:>16} {:>10} {:>9} {:>12}  {}\n", "benchmark", "threads", "steps/s", "neuron upd/s",
                    "syn events/s", "RT factor", "world/ODE", "baseline", "verdict");
         for (auto& b : baseline.at("benchmarks")) {
+            if (!a.scenes) break;
             json r = run_benchmark(b, base_dir, a.repeats, interrupt);
             const double base = b.value("steps_per_s", 0.0);
             const double ratio = base > 0 ? r["steps_per_s"].get<double>() / base : 0.0;
@@ -96,7 +98,18 @@ int bench_command(const bench_args& a, const std::atomic<bool>& interrupt) {
             if (a.update_baseline) b["steps_per_s"] = r["steps_per_s"];
             results.push_back(r);
         }
-        const json out = {{"tolerance", tolerance}, {"results", results}, {"regression", regression}};
+        json sensing = json::array();
+        if (a.sensing && !interrupt.load()) {
+            fmt::print("\n{:<22} {:>14} {:>14} {:>9}  {}\n", "sensing", "NeuroLoop", "reference", "ratio", "reference is");
+            for (const auto& f : loop::measure_sensing(0.5, static_cast<int>(a.repeats))) {
+                const double ratio = f.reference > 0 ? f.reference / f.value : 0;
+                fmt::print("{:<22} {:>14.0f} {:>14.0f} {:>9}  {} ({})\n", f.name, f.value, f.reference, ratio > 0 ? fmt::format("{:.2f}x", ratio) : "-",
+                           f.reference_name, f.unit);
+                sensing.push_back({{"name", f.name}, {"unit", f.unit}, {"value", f.value}, {"reference", f.reference},
+                                   {"reference_is", f.reference_name}, {"cost_ratio", ratio}});
+            }
+        }
+        const json out = {{"tolerance", tolerance}, {"results", results}, {"sensing", sensing}, {"regression", regression}};
         fmt::print("{}\n", out.dump(2));
         if (!a.json_out.empty()) io::write_file(a.json_out, out.dump(2) + "\n");
         if (a.update_baseline) io::write_file(a.baseline, baseline.dump(2) + "\n");

@@ -38,6 +38,8 @@ int main(int argc, char** argv) {
     bench->add_option("--json", b.json_out, "also write the results as JSON to this file");
     bench->add_option("--repeats", b.repeats, "runs per benchmark; the median is reported")->check(CLI::Range(1, 50));
     bench->add_flag("--update-baseline", b.update_baseline, "store this run's medians as the new baseline");
+    bench->add_flag("!--no-sensing", b.sensing, "skip the camera, Gabor and DVS measurements");
+    bench->add_flag("!--no-scenes", b.scenes, "skip the scenario benchmarks");
 
     cli.add_subcommand("info", "version, neuron models, transfer functions, world objects");
 

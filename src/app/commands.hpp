@@ -20,6 +20,7 @@ struct bench_args {
     std::string json_out;
     bool update_baseline = false;
     std::size_t repeats = 3;
+    bool scenes = true, sensing = true;  ///< which parts to run
 };
 
 int run_command(const run_args& a, const std::atomic<bool>& interrupt);

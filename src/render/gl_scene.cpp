@@ -3,6 +3,7 @@
 #include "gl_scene.hpp"
 
 #include <cmath>
+#include <cstdlib>
 #include <stdexcept>
 
 #include <GL/gl.h>
@@ -87,23 +88,36 @@ void multiply(const world::transform& t) {
 }  // namespace
 
 gl_scene::gl_scene() {
+    // llvmpipe rasterises on its own threads by default; frames this small render faster on the
+    // renderer's one thread (measured: 4500 vs 1700-2600 frames/s at 128x128), and the brain's
+    // workers keep the cores. A value set by the user wins.
+    ::setenv("LP_NUM_THREADS", "0", 0);
     ctx_ = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
     if (!ctx_) throw std::runtime_error("OSMesa could not create an OpenGL context");
     bind(16, 16);
     box_ = compile([] { unit_box(); });
     cylinder_ = compile([] { unit_cylinder(); });
     sphere_ = compile([] { unit_sphere(); });
+    // the floor: one 40 m quad with a repeating 2×2 checker texture of 0.5 m tiles, so scale
+    // and motion are visible on camera at the cost of a single quad
+    const unsigned char checker[] = {184, 184, 175, 158, 158, 150, 158, 158, 150, 184, 184, 175};
+    glGenTextures(1, &floor_texture_);
+    glBindTexture(GL_TEXTURE_2D, floor_texture_);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 2, 2, 0, GL_RGB, GL_UNSIGNED_BYTE, checker);
     floor_ = compile([] {
-        // a 40 m × 40 m checkerboard of 0.5 m tiles: scale and motion are visible on camera
         glBegin(GL_QUADS);
         glNormal3f(0, 0, 1);
-        for (int i = -40; i < 40; ++i)
-            for (int j = -40; j < 40; ++j) {
-                const float g = (i + j) % 2 ? 0.62f : 0.72f;
-                glColor3f(g, g, g * 0.95f);
-                const float x = 0.5f * static_cast<float>(i), y = 0.5f * static_cast<float>(j);
-                glVertex3f(x, y, 0), glVertex3f(x + 0.5f, y, 0), glVertex3f(x + 0.5f, y + 0.5f, 0), glVertex3f(x, y + 0.5f, 0);
-            }
+        glColor3f(1, 1, 1);
+        const float half = 20, repeats = 40;  // texture repeats: one 2×2 checker per metre
+        glTexCoord2f(0, 0), glVertex3f(-half, -half, 0);
+        glTexCoord2f(repeats, 0), glVertex3f(half, -half, 0);
+        glTexCoord2f(repeats, repeats), glVertex3f(half, half, 0);
+        glTexCoord2f(0, repeats), glVertex3f(-half, half, 0);
         glEnd();
     });
 }
@@ -218,14 +232,23 @@ void gl_scene::draw_visual(const world::visual& v) {
     glPopMatrix();
 }
 
-void gl_scene::draw(const std::vector<world::visual>& scene, const camera_view& view, cv::Mat& out) {
+void gl_scene::draw_gl(const std::vector<world::visual>& scene, const camera_view& view) {
     bind(view.width, view.height);
     glClearColor(0.78f, 0.85f, 0.95f, 1);  // a pale sky
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     set_camera(view);
-    if (view.floor) glCallList(floor_);
+    if (view.floor) {
+        glEnable(GL_TEXTURE_2D);
+        glBindTexture(GL_TEXTURE_2D, floor_texture_);
+        glCallList(floor_);
+        glDisable(GL_TEXTURE_2D);
+    }
     for (const auto& v : scene) draw_visual(v);
     glFinish();
+}
+
+void gl_scene::draw(const std::vector<world::visual>& scene, const camera_view& view, cv::Mat& out) {
+    draw_gl(scene, view);
     const cv::Mat rgba(view.height, view.width, CV_8UC4, rgba_.data());
     cv::cvtColor(rgba, out, cv::COLOR_RGBA2BGR);
     cv::flip(out, out, 0);

@@ -16,6 +16,8 @@ public:
     gl_scene();
     ~gl_scene();
     void draw(const std::vector<world::visual>& scene, const camera_view& view, cv::Mat& out);
+    /// The OpenGL part of draw(), finished but not read back.
+    void draw_gl(const std::vector<world::visual>& scene, const camera_view& view);
 
 private:
     void bind(int width, int height);
@@ -28,7 +30,7 @@ private:
     OSMesaContext ctx_ = nullptr;
     std::vector<unsigned char> rgba_;
     int width_ = 0, height_ = 0;
-    unsigned box_ = 0, cylinder_ = 0, sphere_ = 0, floor_ = 0;
+    unsigned box_ = 0, cylinder_ = 0, sphere_ = 0, floor_ = 0, floor_texture_ = 0;
     std::map<const world::triangle_mesh*, unsigned> meshes_;
     std::map<std::string, unsigned> textures_;
 };

@@ -2,6 +2,7 @@
 // through a single slot, so a frame costs no allocation and no thread start.
 #include "neuroloop/render/renderer.hpp"
 
+#include <chrono>
 #include <condition_variable>
 #include <exception>
 #include <functional>
@@ -75,6 +76,18 @@ renderer::~renderer() = default;
 void renderer::render(const std::vector<world::visual>& scene, const camera_view& view, cv::Mat& out) {
     const std::function<void(gl_scene&)> job = [&](gl_scene& s) { s.draw(scene, view, out); };
     thread_->run(job);
+}
+
+double renderer::bare_fps(const std::vector<world::visual>& scene, const camera_view& view, int frames) {
+    double seconds = 0;
+    const std::function<void(gl_scene&)> job = [&](gl_scene& s) {
+        s.draw_gl(scene, view);  // warm: lists compiled, buffer bound
+        const auto t0 = std::chrono::steady_clock::now();
+        for (int i = 0; i < frames; ++i) s.draw_gl(scene, view);
+        seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    };
+    thread_->run(job);
+    return frames / seconds;
 }
 
 }  // namespace neuroloop::render

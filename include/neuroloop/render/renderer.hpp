@@ -33,6 +33,11 @@ public:
     /// Draws `scene` as `view` sees it into `out` (BGR, 8 bits a channel, resized as needed).
     void render(const std::vector<world::visual>& scene, const camera_view& view, cv::Mat& out);
 
+    /// Frames per second of the bare OpenGL work of render() — the same calls, `frames` times in
+    /// a row on the context's thread, without the hand-over or the conversion to BGR: the
+    /// reference against which render()'s own cost is measured.
+    double bare_fps(const std::vector<world::visual>& scene, const camera_view& view, int frames);
+
 private:
     struct gl_thread;
     std::unique_ptr<gl_thread> thread_;
