@@ -92,7 +92,7 @@ gl_scene::gl_scene() {
     // renderer's one thread (measured: 4500 vs 1700-2600 frames/s at 128x128), and the brain's
     // workers keep the cores. A value set by the user wins.
     ::setenv("LP_NUM_THREADS", "0", 0);
-    ctx_ = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
+    ctx_ = OSMesaCreateContextExt(OSMESA_BGRA, 24, 0, 0, nullptr);  // OpenCV's channel order
     if (!ctx_) throw std::runtime_error("OSMesa could not create an OpenGL context");
     bind(16, 16);
     box_ = compile([] { unit_box(); });
@@ -128,6 +128,7 @@ void gl_scene::bind(int width, int height) {
     if (width == width_ && height == height_) return;
     rgba_.assign(static_cast<std::size_t>(width) * height * 4, 0);
     if (!OSMesaMakeCurrent(ctx_, rgba_.data(), GL_UNSIGNED_BYTE, width, height)) throw std::runtime_error("OSMesa could not bind the frame buffer");
+    OSMesaPixelStore(OSMESA_Y_UP, 0);  // first row at the top, as images are stored
     width_ = width, height_ = height;
     glViewport(0, 0, width, height);
     glEnable(GL_DEPTH_TEST);
@@ -249,9 +250,8 @@ void gl_scene::draw_gl(const std::vector<world::visual>& scene, const camera_vie
 
 void gl_scene::draw(const std::vector<world::visual>& scene, const camera_view& view, cv::Mat& out) {
     draw_gl(scene, view);
-    const cv::Mat rgba(view.height, view.width, CV_8UC4, rgba_.data());
-    cv::cvtColor(rgba, out, cv::COLOR_RGBA2BGR);
-    cv::flip(out, out, 0);
+    const cv::Mat bgra(view.height, view.width, CV_8UC4, rgba_.data());
+    cv::cvtColor(bgra, out, cv::COLOR_BGRA2BGR);
 }
 
 }  // namespace neuroloop::render

@@ -1,0 +1,42 @@
+#pragma once
+// Frames from outside the simulation — a video file or a camera — in place of a rendered camera,
+// as seed 000's BRAINSTEM read captured images. Frames come out BGR at the requested size.
+#include <memory>
+
+#include <opencv2/core.hpp>
+
+#include "neuroloop/sense/sense_spec.hpp"
+
+namespace neuroloop::sense {
+
+class video_input {
+public:
+    /// Opens spec.source: all digits name a camera device ("0"), anything else a file. Throws
+    /// core::input_error at spec.loc (or at the source itself when loc is empty), naming the
+    /// source, if it cannot be opened.
+    explicit video_input(const video_spec& spec);
+    ~video_input();
+    video_input(video_input&&) noexcept;
+    video_input& operator=(video_input&&) noexcept;
+
+    /// The next frame, resized to the requested size, into `frame` (reused when it has the right
+    /// size and type). False at the end of a file that does not loop, or when a camera stops.
+    bool read(cv::Mat& frame);
+
+    /// Size of the frames read() returns.
+    cv::Size frame_size() const;
+    /// Frames per second the source declares (0 when it does not say).
+    double fps() const;
+    /// Frames in a file as its container declares them (0 for a camera or when unknown).
+    int frame_count() const;
+    /// Frames returned so far, across loops.
+    long frames_read() const;
+    bool is_camera() const;
+    const video_spec& spec() const;
+
+private:
+    struct impl;
+    std::unique_ptr<impl> impl_;
+};
+
+}  // namespace neuroloop::sense
