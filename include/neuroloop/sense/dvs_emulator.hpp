@@ -22,9 +22,9 @@
 //   reset of the pixel), and it obeys the refractory period.
 // - Shot noise: each pixel emits ON or OFF events, equally likely, as a Poisson process at
 //   shot_noise_rate_hz; they come from the readout and leave L_ref alone.
-// Both noise processes are drawn from their own streams (seed, name + ".leak" / ".shot") as one
-// sensor-wide Poisson process whose events land on uniformly drawn pixels, which is the same
-// thing as one process per pixel and costs nothing per pixel per frame.
+// Both noise processes are drawn from their own streams (seed, name + ".leak" / ".shot"): per
+// frame interval a Poisson count for the whole sensor, each event at a uniform time and pixel,
+// which is the same thing as one process per pixel and costs nothing per pixel per frame.
 //
 // Frames are brought to 8-bit gray at the sensor size, so L comes from a 256-entry table. Events
 // of a frame are sorted by time (ties in the order pixels are scanned, row by row). Timestamps
