@@ -9,6 +9,7 @@
 #include "neuroloop/core/error.hpp"
 #include "neuroloop/loop/trial.hpp"
 #include "neuroloop/scenario/scenario.hpp"
+#include "neuroloop/loop/sensor.hpp"
 #include "neuroloop/motor/program.hpp"
 #include "neuroloop/world/world.hpp"
 
@@ -70,6 +71,7 @@ int info_command() {
     fmt::print("transfer functions:  {}\n", list(loop::transfer_function_types()));
     fmt::print("world objects:       {}\n", list(world::object_kinds()));
     fmt::print("motor programs:      {} (gaits: {})\n", list(motor::program_kinds()), list(motor::gait_presets()));
+    fmt::print("sensors:             {}\n", list(loop::sensor_kinds()));
     fmt::print("hardware threads:    {}\n", std::thread::hardware_concurrency());
     return 0;
 }

@@ -2,7 +2,8 @@
 //   1. advance   brain by Δ/dt steps ‖ world to t+Δ   (one job on the thread team)
 //   2. check     a non-finite brain state or body ends the trial with exit 3, naming the neuron or body
 //   3. record    the step's spikes → spikes.csv, raster, counts; what world objects did → events.csv
-//   4. publish   what the world wrote becomes readable; cameras due render the world as it is now
+//   4. publish   what the world wrote becomes readable; cameras due render the world as it is
+//                now and their sensors publish what they see
 //   5. transfer  due transfer functions read it and the spikes, and write brain inputs and signals
 //   6. motor     motor programs read what the transfer functions published and write joint commands
 //   7. publish   what they wrote becomes readable in step k+1; due traces are sampled; the
@@ -21,6 +22,7 @@
 
 #include "neuroloop/brain/brain.hpp"
 #include "neuroloop/core/thread_team.hpp"
+#include "neuroloop/loop/sensor.hpp"
 #include "neuroloop/motor/program.hpp"
 #include "neuroloop/world/world.hpp"
 #include "camera_rig.hpp"
@@ -60,6 +62,7 @@ struct trial::impl {
     std::vector<std::pair<std::string, std::unique_ptr<motor::program>>> programs;
     std::unique_ptr<camera_rig> rig;
     std::optional<std::size_t> observer, inset;
+    std::vector<std::pair<std::size_t, std::unique_ptr<sensor>>> sensors;  ///< with the camera each reads
     std::uint64_t brain_steps_per_step;
 
     impl(const scenario::scenario_spec& s, const run_options& o)
@@ -84,6 +87,11 @@ struct trial::impl {
         }
         for (const auto& m : s.motor) programs.emplace_back("motor." + m.name, motor::make_program(m, world.joint_names(m.robot), bus));
         set_up_cameras();
+        for (const auto& x : s.sensors) {
+            const auto cam = rig->find(x.camera);
+            if (!cam) throw core::input_error(x.camera_loc, fmt::format("sensor '{}': no camera '{}'", x.name, x.camera), "the name of a camera in cameras");
+            sensors.emplace_back(*cam, make_sensor({x, rig->spec(*cam), bus, seed}));
+        }
     }
 
     run_result run();
@@ -147,6 +155,7 @@ run_result trial::impl::run() {
     prof.threads = team.size();
     prof.brain_steps_per_step = brain_steps_per_step;
     prof.realtime = opt.realtime;
+    for (auto& [camera, sensor] : sensors) sensor->start(result.out_dir);
     std::optional<trial_video> video;
     if (observer) {
         video.emplace(result.out_dir, *rig, *observer, inset, brain, opt.realtime);
@@ -198,6 +207,9 @@ run_result trial::impl::run() {
         bus.publish();
         if (rig->size()) {
             rig->capture(t_end, world);
+            for (auto& [camera, sensor] : sensors)
+                if (rig->fresh(camera)) sensor->process(t_end, rig->image(camera), bus);
+            if (!sensors.empty()) bus.publish();
             const auto t_rendered = clock_type::now();
             prof.render_s += std::chrono::duration<double>(t_rendered - t2).count();
             t2 = t_rendered;
@@ -234,6 +246,7 @@ run_result trial::impl::run() {
     if (prof.deadline_misses > 10) rec.event(sim_ms, "loop", "deadline_misses", fmt::format("{} in all", prof.deadline_misses));
     rec.event(sim_ms, "loop", "end", fmt::format("{} steps", done_steps));
     rec.finish(sim_ms);
+    for (auto& [camera, sensor] : sensors) sensor->finish();
     if (video) {
         video->close();
         prof.video = {video->writer().path(), video->writer().codec(), video->writer().frames(), video->writer().dropped()};

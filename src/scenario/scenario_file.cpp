@@ -57,6 +57,17 @@ scenario_spec read_scenario(const std::string& file) {
     if (auto video = root.get("video")) read_video(*video, s);
     if (auto cameras = root.get("cameras"))
         for (const auto& c : cameras->items()) s.cameras.push_back(read_camera(c));
+    if (auto sensors = root.get("sensors"))
+        for (const auto& v : sensors->items()) {
+            loop::sensor_spec x;
+            x.loc = v.loc();
+            x.name = v.at("name").as_string();
+            const auto kind = v.at("kind"), camera = v.at("camera");
+            x.kind = kind.as_string(), x.kind_loc = kind.loc();
+            x.camera = camera.as_string(), x.camera_loc = camera.loc();
+            x.settings = read_settings(v, {"name", "kind", "camera"});
+            s.sensors.push_back(x);
+        }
     if (const auto interval = root.get("trace_interval_ms")) {
         s.trace_interval_loc = interval->loc();
         s.trace_interval = core::ticks_from_ms(interval->as_number(0.001, 1e6), s.trace_interval_loc, "trace_interval_ms");

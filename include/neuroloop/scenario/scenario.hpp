@@ -8,6 +8,7 @@
 
 #include "neuroloop/brain/brain_spec.hpp"
 #include "neuroloop/core/ticks.hpp"
+#include "neuroloop/loop/sensor.hpp"
 #include "neuroloop/loop/transfer_function.hpp"
 #include "neuroloop/motor/program.hpp"
 #include "neuroloop/render/camera.hpp"
@@ -27,6 +28,7 @@ struct scenario_spec {
     core::tick step = 1000;  ///< loop step Δ
     core::source_loc step_loc;
     std::vector<render::camera_spec> cameras;
+    std::vector<loop::sensor_spec> sensors;
     bool video = true;
     std::string video_camera, video_inset;  ///< the observer filmed, the robot eye inset ("" : defaults)
     core::source_loc video_loc;

@@ -1,0 +1,50 @@
+#pragma once
+// Sensors turn a camera's frames into signals (and, for a DVS, events): they run when their
+// camera renders, before the transfer functions of that step. A new kind is one file in
+// src/loop/sensors/ plus a line in its registry.cpp.
+//   gabor        sense.<name>.p<i>  spike probability per orientation and grid position (i =
+//                orientation · rows · cols + row · cols + col; orientations vertical,
+//                horizontal, diagonal_45, diagonal_135), sense.<name>.energy.<orientation>
+//   dvs          sense.<name>.events, .alpha_left, .alpha_right; dvs_events.csv with record: true
+//   colour_blob  sense.<name>.found (0/1), .angle_x_deg (left +), .angle_y_deg (up +), .pixels
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <opencv2/core/mat.hpp>
+
+#include "neuroloop/core/settings.hpp"
+#include "neuroloop/core/signal_bus.hpp"
+#include "neuroloop/core/ticks.hpp"
+#include "neuroloop/render/camera.hpp"
+
+namespace neuroloop::loop {
+
+struct sensor_spec {
+    std::string name, kind, camera;
+    core::settings settings;
+    core::source_loc loc, kind_loc, camera_loc;
+};
+
+class sensor {
+public:
+    virtual ~sensor() = default;
+    /// The camera's frame taken at t; writes the sensor's signals.
+    virtual void process(core::tick t, const cv::Mat& frame, core::signal_bus& bus) = 0;
+    /// Opens what the sensor writes into the run directory.
+    virtual void start(const std::string& /*out_dir*/) {}
+    /// Flushes and closes it (called once, also after an interruption).
+    virtual void finish() {}
+};
+
+struct sensor_args {
+    const sensor_spec& spec;
+    const render::camera_spec& camera;
+    core::signal_bus& bus;
+    std::uint64_t seed;
+};
+
+std::vector<std::string> sensor_kinds();
+std::unique_ptr<sensor> make_sensor(const sensor_args& args);
+
+}  // namespace neuroloop::loop
