@@ -10,6 +10,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "loop/sensing_reference.hpp"
 #include "neuroloop/sense/colour_blob.hpp"
 #include "neuroloop/sense/dvs_emulator.hpp"
 #include "neuroloop/sense/gabor_bank.hpp"
@@ -54,44 +55,6 @@ void gabor_bank_160(benchmark::State& st) {
 }
 BENCHMARK(gabor_bank_160)->Arg(0)->Arg(1)->Arg(2)->ArgName("path")->Unit(benchmark::kMicrosecond)->UseRealTime();
 
-// 128×128 gray: a bright bar 30 px wide (200 on 20) sweeping 1 px a frame, or a still scene
-std::vector<cv::Mat> dvs_frames(bool moving) {
-    std::vector<cv::Mat> frames;
-    for (int k = 0; k < 128; ++k) {
-        const int x = moving ? 10 + (k < 64 ? k : 127 - k) : 40;
-        cv::Mat f(128, 128, CV_8UC1, cv::Scalar(20));
-        cv::rectangle(f, cv::Point(x, 30), cv::Point(x + 29, 99), cv::Scalar(200), cv::FILLED);
-        frames.push_back(f);
-    }
-    return frames;
-}
-
-// The reference: the plainest per-pixel DVS, one threshold for all pixels, at most one event a
-// pixel a frame stamped with the frame time, the reference reset to the new log intensity; no
-// interpolation, mismatch, refractory period or noise.
-struct bare_dvs {
-    std::array<float, 256> lut{};
-    std::vector<float> ref;
-    float c = 0.2f;
-    explicit bare_dvs(const cv::Mat& first) : ref(first.total()) {
-        for (int v = 0; v < 256; ++v) lut[static_cast<std::size_t>(v)] = static_cast<float>(std::log(v / 255.0 + 0.01));
-        for (std::size_t i = 0; i < ref.size(); ++i) ref[i] = lut[first.data[i]];
-    }
-    void process(const cv::Mat& f, std::int64_t t, std::vector<sense::dvs_event>& out) {
-        for (int y = 0; y < f.rows; ++y) {
-            const std::uint8_t* g = f.ptr<std::uint8_t>(y);
-            float* r = ref.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(f.cols);
-            for (int x = 0; x < f.cols; ++x) {
-                const float l = lut[g[x]], d = l - r[x];
-                if (d >= c || d <= -c) {
-                    out.push_back({static_cast<std::uint16_t>(x), static_cast<std::uint16_t>(y), t, static_cast<std::int8_t>(d > 0 ? 1 : -1)});
-                    r[x] = l;
-                }
-            }
-        }
-    }
-};
-
 void report(benchmark::State& st, std::size_t events) {
     st.counters["frames/s"] = benchmark::Counter(static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
     st.counters["events/s"] = benchmark::Counter(static_cast<double>(events), benchmark::Counter::kIsRate);
@@ -101,8 +64,8 @@ void report(benchmark::State& st, std::size_t events) {
 // args: moving (0 still, 1 sweeping bar)
 void dvs_bare_loop_128(benchmark::State& st) {
     const opencv_single_threaded one_thread;
-    const auto frames = dvs_frames(st.range(0) != 0);
-    bare_dvs dvs(frames[0]);
+    const auto frames = sensing_reference::dvs_frames(st.range(0) != 0);
+    sensing_reference::bare_dvs dvs(frames[0]);
     std::vector<sense::dvs_event> out;
     out.reserve(1 << 16);
     std::size_t k = 0, events = 0;
@@ -121,7 +84,7 @@ BENCHMARK(dvs_bare_loop_128)->Arg(0)->Arg(1)->ArgName("moving")->UseRealTime();
 // 1: mismatch and interpolation only, so the same crossings as the bare loop are reported)
 void dvs_emulator_128(benchmark::State& st) {
     const opencv_single_threaded one_thread;
-    const auto frames = dvs_frames(st.range(0) != 0);
+    const auto frames = sensing_reference::dvs_frames(st.range(0) != 0);
     sense::dvs_spec spec;
     if (st.range(1) == 1) {
         spec.refractory_us = 0;

@@ -102,7 +102,8 @@ int bench_command(const bench_args& a, const std::atomic<bool>& interrupt) {
         if (a.sensing && !interrupt.load()) {
             fmt::print("\n{:<22} {:>14} {:>14} {:>9}  {}\n", "sensing", "NeuroLoop", "reference", "ratio", "reference is");
             for (const auto& f : loop::measure_sensing(0.5, static_cast<int>(a.repeats))) {
-                const double ratio = f.reference > 0 ? f.reference / f.value : 0;
+                // time per frame, NeuroLoop's over the reference's: the cost of its layer
+                const double ratio = f.reference > 0 && f.unit == "frames/s" ? f.reference / f.value : 0;
                 fmt::print("{:<22} {:>14.0f} {:>14.0f} {:>9}  {} ({})\n", f.name, f.value, f.reference, ratio > 0 ? fmt::format("{:.2f}x", ratio) : "-",
                            f.reference_name, f.unit);
                 sensing.push_back({{"name", f.name}, {"unit", f.unit}, {"value", f.value}, {"reference", f.reference},
