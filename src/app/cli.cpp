@@ -27,6 +27,8 @@ int main(int argc, char** argv) {
     run->add_option("--threads", r.threads, "worker threads")->check(CLI::Range(1, 256));
     run->add_flag("--realtime", r.realtime, "pace steps to the wall clock and count deadline misses");
     run->add_flag("--no-video", r.no_video, "do not render video.mp4");
+    run->add_option("--camera", r.camera,
+                    "feed a video file or camera device (a number) to the robot's camera instead of rendering it; NAME=SOURCE picks the camera");
 
     std::vector<std::string> scenes;
     auto* check = cli.add_subcommand("check", "validate scenarios without running them");

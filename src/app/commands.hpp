@@ -13,6 +13,7 @@ struct run_args {
     std::optional<unsigned long long> seed;
     std::size_t threads = 1;
     bool realtime = false, no_video = false;
+    std::string camera;  ///< "SOURCE" or "CAMERA=SOURCE": live input in place of a rendered camera
 };
 
 struct bench_args {

@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "neuroloop/brain/neuron_model.hpp"
 #include "neuroloop/core/error.hpp"
+#include "neuroloop/core/suggest.hpp"
 #include "neuroloop/loop/trial.hpp"
 #include "neuroloop/scenario/scenario.hpp"
 #include "neuroloop/loop/sensor.hpp"
@@ -15,9 +16,29 @@
 
 namespace neuroloop::app {
 
+namespace {
+/// --camera [NAME=]SOURCE: the named camera, or the first on a robot, reads SOURCE instead.
+void use_live_camera(const std::string& arg, scenario::scenario_spec& spec) {
+    const auto eq = arg.find('=');
+    const std::string name = eq == std::string::npos ? "" : arg.substr(0, eq), source = eq == std::string::npos ? arg : arg.substr(eq + 1);
+    std::vector<std::string> names;
+    for (auto& c : spec.cameras) {
+        names.push_back(c.name);
+        if (name.empty() ? !c.robot.empty() : c.name == name) {
+            c.source = source;
+            c.source_loc = {"--camera"};
+            return;
+        }
+    }
+    throw core::input_error({"--camera"}, name.empty() ? "the scene has no camera on a robot" : fmt::format("no camera '{}' in {}", name, spec.file),
+                            name.empty() || names.empty() ? "a scene whose cameras: list has one with robot: and link:" : core::one_of(names));
+}
+}  // namespace
+
 int run_command(const run_args& a, const std::atomic<bool>& interrupt) {
     try {
-        const auto spec = scenario::read_scenario(a.scene);
+        auto spec = scenario::read_scenario(a.scene);
+        if (!a.camera.empty()) use_live_camera(a.camera, spec);
         loop::run_options o;
         o.out_dir = a.out;
         o.duration_s = a.duration_s;

@@ -33,12 +33,14 @@ camera_rig::camera_rig(std::vector<render::camera_spec> cameras, const world::wo
             if (m->link_index(c.link) < 0)
                 throw core::input_error(c.loc, fmt::format("camera '{}': robot '{}' has no link '{}'", c.name, c.robot, c.link), "a link of " + m->file);
         }
-        camera cam{c, period, {}, cv::Mat(c.height, c.width, CV_8UC3, cv::Scalar(0, 0, 0))};
+        camera cam{c, period, {}, cv::Mat(c.height, c.width, CV_8UC3, cv::Scalar(0, 0, 0)), false, nullptr};
         cam.view.width = c.width, cam.view.height = c.height, cam.view.hfov_rad = c.hfov_deg * M_PI / 180, cam.view.floor = c.floor;
         if (c.robot.empty()) cam.view.pose = looking(c.xyz_m, c.look_at_m);
+        if (!c.source.empty()) cam.live = std::make_unique<sense::video_input>(sense::video_spec{c.source, c.width, c.height, false, c.source_loc});
         cams_.push_back(std::move(cam));
     }
-    if (!cams_.empty()) renderer_ = std::make_unique<render::renderer>();
+    for (const auto& c : cams_)
+        if (!c.live) renderer_ = std::make_unique<render::renderer>();
 }
 
 camera_rig::~camera_rig() = default;
@@ -54,6 +56,10 @@ void camera_rig::capture(core::tick t, const world::world& w) {
     for (auto& c : cams_) {
         c.fresh = t % c.period == 0;
         if (!c.fresh) continue;
+        if (c.live) {
+            c.live->read(c.image);  // at the end of a file the last frame stays
+            continue;
+        }
         if (!visuals_taken) w.visuals(visuals_), visuals_taken = true;
         if (!c.spec.robot.empty()) c.view.pose = w.link_pose(c.spec.robot, c.spec.link);
         const auto t0 = std::chrono::steady_clock::now();

@@ -10,6 +10,7 @@
 
 #include "neuroloop/render/camera.hpp"
 #include "neuroloop/render/renderer.hpp"
+#include "neuroloop/sense/video_input.hpp"
 #include "neuroloop/world/world.hpp"
 
 namespace neuroloop::loop {
@@ -17,7 +18,7 @@ namespace neuroloop::loop {
 class camera_rig {
 public:
     /// Throws input_error for a camera on a missing robot or link, or a rate that is not a
-    /// whole number of loop steps.
+    /// whole number of loop steps, or a live source that cannot be opened.
     camera_rig(std::vector<render::camera_spec> cameras, const world::world& w, core::tick step);
     ~camera_rig();
 
@@ -38,6 +39,7 @@ private:
         render::camera_view view;
         cv::Mat image;
         bool fresh = false;
+        std::unique_ptr<sense::video_input> live;  ///< reads frames instead of rendering
     };
     std::vector<camera> cams_;
     std::unique_ptr<render::renderer> renderer_;

@@ -100,3 +100,45 @@ sensors:
 }
 
 }  // namespace neuroloop::test
+
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+namespace neuroloop::test {
+
+TEST(SensingCli, live_video_replaces_the_robots_camera) {
+    // 2 s of vertical bars moving sideways, then 2 s of horizontal bars moving up and down, at
+    // the camera's 10 frames a second: the Gabor bank must see the switch
+    temp_dir d;
+    const std::string video = d / "bars.avi";
+    {
+        cv::VideoWriter w(video, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10, {160, 160});
+        ASSERT_TRUE(w.isOpened());
+        for (int k = 0; k < 40; ++k) {
+            cv::Mat f(160, 160, CV_8UC3, cv::Scalar(40, 40, 40));
+            for (int b = 0; b < 4; ++b) {
+                const int at = 10 + 40 * b + 6 * (k % 5);
+                if (k < 20)
+                    cv::rectangle(f, {at, 0}, {at + 10, 159}, {230, 230, 230}, cv::FILLED);
+                else
+                    cv::rectangle(f, {0, at}, {159, at + 10}, {230, 230, 230}, cv::FILLED);
+            }
+            w.write(f);
+        }
+    }
+    const auto scene = d.file("live.yaml", "duration_s: 4\ntrace_interval_ms: 100\nworld:\n  robots:\n    - {name: dog, urdf: " + source("models/aibo/aibo.urdf") +
+                                               ", xyz_m: [0, 0, 0.175]}\n  objects:\n    - {name: floor, kind: ground}\n"
+                                               "cameras:\n  - {name: nose, robot: dog, link: nose_camera, width: 160, height: 160, rate_hz: 10}\n"
+                                               "sensors:\n  - {name: v1, kind: gabor, camera: nose}\n");
+    const auto r = run_neuroloop("run " + scene + " --no-video --camera " + video + " --out " + d / "r");
+    ASSERT_EQ(r.status, 0) << r.output;
+    auto t = signal_traces(d / "r");
+    double v_first = 0, h_first = 0, v_second = 0, h_second = 0;
+    for (long ms = 300; ms <= 1900; ms += 100) v_first += t["sense.v1.energy.vertical"][ms], h_first += t["sense.v1.energy.horizontal"][ms];
+    for (long ms = 2300; ms <= 3900; ms += 100) v_second += t["sense.v1.energy.vertical"][ms], h_second += t["sense.v1.energy.horizontal"][ms];
+    EXPECT_GT(v_first, 3 * h_first);
+    EXPECT_GT(h_second, 3 * v_second);
+    EXPECT_EQ(run_neuroloop("run " + scene + " --camera nowhere.avi --out " + d / "bad").status, 2);
+}
+
+}  // namespace neuroloop::test
