@@ -70,6 +70,14 @@ world::robot_spec read_robot(const yaml_value& v, const std::string& file) {
         for (const auto& l : touch->items()) r.touch_links.push_back(l.as_string());
     }
     r.axial_friction = v.number("axial_friction", -1, 0, 1e6);
+    if (auto vj = v.get("virtual_joints")) {
+        r.virtual_loc = vj->loc();
+        for (const auto& [name, coefficients] : vj->entries()) {
+            world::virtual_joint j{name, {}};
+            for (const auto& [joint, c] : coefficients.entries()) j.coefficients.emplace_back(joint, c.as_number(-1e6, 1e6));
+            r.virtual_joints.push_back(j);
+        }
+    }
     if (v.has("self_collide")) r.self_collide = v.at("self_collide").as_bool();
     v.finish();
     return r;

@@ -1,6 +1,12 @@
+// GCC 12 warns inside its own AVX-512 intrinsics when Eigen's dense solvers are built with
+// -march=native (a known false positive of -Wmaybe-uninitialized); before any include, as
+// the intrinsics arrive with the first Eigen header
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include "robot.hpp"
 
 #include <cmath>
+
+#include <Eigen/Dense>
 
 #include <fmt/format.h>
 
@@ -70,6 +76,7 @@ robot::robot(const robot_spec& spec, robot_model model, int index, physics& ph, 
     }
     build_bodies(ph, link_world, index);
     build_joints(ph, link_world, q0, bus);
+    declare_virtual_joints(bus);
     declare_sensors(ph, bus);
 }
 
@@ -218,7 +225,7 @@ void robot::build_joints(physics& ph, const std::vector<transform>& link_world, 
         const std::string base = fmt::format("world.{}.{}", spec_.name, jm.name);
         // commands start at the initial angles, so a robot with no motor program holds its pose
         actuators_.push_back({j, id, hinge, q0[j], ctl, bus.declare(fmt::format("cmd.{}.{}", spec_.name, jm.name), q0[j]),
-                              bus.declare(base + ".angle", q0[j]), bus.declare(base + ".velocity")});
+                              bus.declare(base + ".angle", q0[j]), bus.declare(base + ".velocity"), 0, 0, {}});
     }
     for (const auto& [name, c] : spec_.joint_controls) {
         const int j = model_.joint_index(name);
@@ -250,6 +257,38 @@ void robot::declare_sensors(physics& ph, core::signal_bus& bus) {
     for (const char* q : {"imu.pitch", "imu.yaw", "imu.wx", "imu.wy", "imu.wz", "imu.ax", "imu.ay", "imu.az"}) bus.declare(base + q);
 }
 
+void robot::declare_virtual_joints(core::signal_bus& bus) {
+    if (spec_.virtual_joints.empty()) return;
+    // M maps virtual commands to the real joints' targets; its pseudo-inverse reads them back
+    Eigen::MatrixXd m = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(actuators_.size()), static_cast<Eigen::Index>(spec_.virtual_joints.size()));
+    for (std::size_t v = 0; v < spec_.virtual_joints.size(); ++v)
+        for (const auto& [joint, c] : spec_.virtual_joints[v].coefficients) {
+            std::size_t a = 0;
+            while (a < actuators_.size() && model_.joints[actuators_[a].joint].name != joint) ++a;
+            if (a == actuators_.size())
+                throw core::input_error(spec_.virtual_loc, fmt::format("robot '{}': virtual joint '{}' names no movable joint '{}'{}", spec_.name,
+                                                                       spec_.virtual_joints[v].name, joint, core::did_you_mean(joint, joint_names())),
+                                        "a joint of " + model_.file);
+            m(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(v)) = c;
+        }
+    // virtual joints act on distinct combinations, so MᵀM is invertible
+    const Eigen::MatrixXd pinv = (m.transpose() * m).ldlt().solve(m.transpose());
+    Eigen::VectorXd q0(m.rows());
+    for (std::size_t a = 0; a < actuators_.size(); ++a) q0(static_cast<Eigen::Index>(a)) = actuators_[a].offset;
+    const Eigen::VectorXd v0 = pinv * q0;
+    for (std::size_t v = 0; v < spec_.virtual_joints.size(); ++v) {
+        const auto& name = spec_.virtual_joints[v].name;
+        const std::size_t cmd = bus.declare(fmt::format("cmd.{}.{}", spec_.name, name), v0(static_cast<Eigen::Index>(v)));
+        virtual_readout r{bus.declare(fmt::format("world.{}.{}.angle", spec_.name, name), v0(static_cast<Eigen::Index>(v))), {}};
+        for (std::size_t a = 0; a < actuators_.size(); ++a) {
+            const double c = m(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(v)), w = pinv(static_cast<Eigen::Index>(v), static_cast<Eigen::Index>(a));
+            if (c != 0) actuators_[a].composed.emplace_back(cmd, c);
+            if (std::abs(w) > 1e-12) r.weights.emplace_back(a, w);
+        }
+        virtual_.push_back(std::move(r));
+    }
+}
+
 double robot::joint_angle(std::size_t i) const {
     const auto& a = actuators_[i];
     return a.offset + (a.hinge ? dJointGetHingeAngle(a.id) : dJointGetSliderPosition(a.id));
@@ -264,7 +303,11 @@ void robot::control(const core::signal_bus& bus, double dt) {
     for (std::size_t i = 0; i < actuators_.size(); ++i) {
         auto& a = actuators_[i];
         const auto& jm = model_.joints[a.joint];
-        const double target = bus.read(a.command);
+        double target = bus.read(a.command);
+        if (!a.composed.empty()) {
+            target = 0;
+            for (const auto& [cmd, c] : a.composed) target += c * bus.read(cmd);
+        }
         double v;
         if (a.control.kind == control_kind::velocity) {
             v = target;
@@ -294,6 +337,11 @@ void robot::sense(core::tick t, const physics& ph, core::signal_bus& bus) {
         bus.write(actuators_[i].velocity_out, joint_velocity(i));
     }
     for (const auto& s : touch_) bus.write(s.out, ph.touch(s.slot));
+    for (const auto& v : virtual_) {
+        double angle = 0;
+        for (const auto& [a, w] : v.weights) angle += w * joint_angle(a);
+        bus.write(v.out, angle);
+    }
     const dBodyID root = bodies_[body_of_link_[model_.root]].body;
     const transform pose = link_pose(model_.root);
     for (int k = 0; k < 3; ++k) bus.write(pose_out_ + k, pose.translation()[k]);

@@ -51,6 +51,11 @@ private:
         joint_control control;
         std::size_t command, angle_out, velocity_out;
         double integral = 0, previous_error = 0;
+        std::vector<std::pair<std::size_t, double>> composed;  ///< virtual commands and coefficients, if any
+    };
+    struct virtual_readout {
+        std::size_t out;
+        std::vector<std::pair<std::size_t, double>> weights;  ///< actuator → weight (the pseudo-inverse)
     };
     struct touch_sensor {
         int slot;
@@ -60,6 +65,7 @@ private:
     void build_bodies(physics& ph, const std::vector<transform>& link_world, int index);
     void build_joints(physics& ph, const std::vector<transform>& link_world, const std::vector<double>& q0, core::signal_bus& bus);
     void declare_sensors(physics& ph, core::signal_bus& bus);
+    void declare_virtual_joints(core::signal_bus& bus);
 
     robot_spec spec_;
     robot_model model_;
@@ -68,6 +74,7 @@ private:
     std::vector<transform> body_to_link_;
     std::vector<actuator> actuators_;
     std::vector<touch_sensor> touch_;
+    std::vector<virtual_readout> virtual_;
     std::vector<dGeomID> geoms_;
     std::vector<int> geom_link_;
     std::vector<dTriMeshDataID> trimesh_data_;  ///< outlive their geoms, so destroyed after them

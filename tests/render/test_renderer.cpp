@@ -94,3 +94,37 @@ TEST(Renderer, lighting_shades_faces_and_leds_glow) {
 }
 
 }  // namespace neuroloop::render
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "../test_util.hpp"
+
+namespace neuroloop::render {
+
+TEST(Renderer, a_backdrop_shows_its_picture_the_right_way_round) {
+    // left half red, right half green, top row of the left half blue: seen from in front
+    test::temp_dir d;
+    cv::Mat pic(64, 64, CV_8UC3, cv::Scalar(0, 0, 255));
+    pic(cv::Rect(32, 0, 32, 64)).setTo(cv::Scalar(0, 255, 0));
+    pic(cv::Rect(0, 0, 32, 8)).setTo(cv::Scalar(255, 0, 0));
+    const std::string file = d / "pic.png";
+    cv::imwrite(file, pic);
+    world::shape board;
+    board.size = {0.01, 1, 1};
+    world::transform facing_camera = at(2, 0, 0);
+    facing_camera.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ()).toRotationMatrix();  // its +x toward the camera
+    renderer r;
+    camera_view view;
+    view.width = 160, view.height = 160, view.hfov_rad = 45 * M_PI / 180, view.floor = false;
+    cv::Mat img;
+    r.render({{&board, facing_camera, {1, 1, 1, 1}, false, &file}}, view, img);
+    const auto left = img.at<cv::Vec3b>(80, 60), right = img.at<cv::Vec3b>(80, 100), top_left = img.at<cv::Vec3b>(37, 60), bottom_left = img.at<cv::Vec3b>(123, 60);
+    EXPECT_GT(left[2], 200);
+    EXPECT_LT(left[1], 60);
+    EXPECT_GT(right[1], 200);
+    EXPECT_LT(right[2], 60);
+    EXPECT_GT(top_left[0], 200);
+    EXPECT_LT(bottom_left[0], 60);
+}
+
+}  // namespace neuroloop::render

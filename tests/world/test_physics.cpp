@@ -158,3 +158,28 @@ TEST(Physics, a_resting_block_feels_its_weight_and_one_g_up) {
 }
 
 }  // namespace neuroloop::world
+
+namespace neuroloop::world {
+
+TEST(Physics, virtual_version_and_vergence_drive_the_snake_eyes) {
+    world_spec spec;
+    robot_spec r;
+    r.name = "snake", r.urdf = test::source("models/neurosnake/neurosnake.urdf"), r.xyz_m = {0, 0, 0.031};
+    r.virtual_joints = {{"eye_version", {{"eye_pan_left", 1}, {"eye_pan_right", 1}}}, {"eye_vergence", {{"eye_pan_left", 0.5}, {"eye_pan_right", -0.5}}}};
+    spec.robots.push_back(r);
+    object_spec ground;
+    ground.name = "floor", ground.kind = "ground";
+    spec.objects.push_back(ground);
+    core::signal_bus bus;
+    world w(spec, 1000, 1, bus);
+    bus.write(*bus.find("cmd.snake.eye_version"), 0.3);
+    bus.write(*bus.find("cmd.snake.eye_vergence"), -0.1);
+    bus.publish();
+    for (core::tick t = 1000; t <= 1'000'000; t += 1000) w.advance(t, bus), bus.publish();
+    EXPECT_NEAR(bus.read(*bus.find("world.snake.eye_pan_left.angle")), 0.25, 2e-3);   // v + g/2
+    EXPECT_NEAR(bus.read(*bus.find("world.snake.eye_pan_right.angle")), 0.35, 2e-3);  // v − g/2
+    EXPECT_NEAR(bus.read(*bus.find("world.snake.eye_version.angle")), 0.3, 2e-3);
+    EXPECT_NEAR(bus.read(*bus.find("world.snake.eye_vergence.angle")), -0.1, 2e-3);
+}
+
+}  // namespace neuroloop::world

@@ -31,6 +31,13 @@ struct joint_control {
     double kp = 20, ki = 0, kd = 0;  ///< position gains: (rad/s) per rad, per rad·s, per rad/s
 };
 
+/// A joint the robot does not have, commanded as a linear combination of real ones (the
+/// NeuroSnake's eye version and vergence): each named joint's target is Σ coefficient · command.
+struct virtual_joint {
+    std::string name;
+    std::vector<std::pair<std::string, double>> coefficients;  ///< real joint → coefficient
+};
+
 struct robot_spec {
     std::string name, urdf;
     core::source_loc loc, urdf_loc;
@@ -44,6 +51,8 @@ struct robot_spec {
     core::source_loc sensor_rate_loc;
     std::vector<std::string> touch_links;
     core::source_loc touch_loc;
+    std::vector<virtual_joint> virtual_joints;
+    core::source_loc virtual_loc;
     bool self_collide = false;
     double axial_friction = -1;  ///< μ along each link's x axis (the body axis of a snake); < 0: isotropic
 };
