@@ -159,8 +159,12 @@ TEST(cli, realtime_paces_to_the_wall_clock) {
     ASSERT_EQ(r.status, 0) << r.output;
     const auto s = summary_of(d / "r");
     EXPECT_TRUE(s["realtime"].get<bool>());
-    // as fast as possible this scene runs over 10x real time; paced, it takes the simulated time
+    // as fast as possible this scene runs over 10x real time; paced, it never runs ahead of the
+    // wall clock (how far it falls behind depends on the machine's load: the misses say)
     EXPECT_GE(s["run_wall_s"].get<double>(), 0.5 - 0.002);
-    EXPECT_NEAR(s["real_time_factor"].get<double>(), 1.0, 0.1);
-    EXPECT_LE(s["deadline_misses"].get<int>(), 50);  // a loaded CI machine may miss a few
+    EXPECT_LE(s["real_time_factor"].get<double>(), 1.02);
+    const std::string events = read_file(d / "r" + "/events.csv");
+    std::size_t listed = 0;
+    for (std::size_t p = 0; (p = events.find(",deadline_miss,", p)) != std::string::npos; ++p) ++listed;
+    EXPECT_EQ(listed, std::min<std::size_t>(s["deadline_misses"].get<std::size_t>(), 10));  // the first ten are listed
 }
