@@ -33,9 +33,12 @@ camera_rig::camera_rig(std::vector<render::camera_spec> cameras, const world::wo
             if (m->link_index(c.link) < 0)
                 throw core::input_error(c.loc, fmt::format("camera '{}': robot '{}' has no link '{}'", c.name, c.robot, c.link), "a link of " + m->file);
         }
-        camera cam{c, period, {}, cv::Mat(c.height, c.width, CV_8UC3, cv::Scalar(0, 0, 0)), false, nullptr};
+        camera cam{c, period, {}, cv::Mat(c.height, c.width, CV_8UC3, cv::Scalar(0, 0, 0)), false, nullptr, world::transform::Identity()};
         cam.view.width = c.width, cam.view.height = c.height, cam.view.hfov_rad = c.hfov_deg * M_PI / 180, cam.view.floor = c.floor;
         if (c.robot.empty()) cam.view.pose = looking(c.xyz_m, c.look_at_m);
+        cam.mount.linear() = (Eigen::AngleAxisd(c.rpy_rad[2], Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(c.rpy_rad[1], Eigen::Vector3d::UnitY()) *
+                              Eigen::AngleAxisd(c.rpy_rad[0], Eigen::Vector3d::UnitX()))
+                                 .toRotationMatrix();
         if (!c.source.empty()) cam.live = std::make_unique<sense::video_input>(sense::video_spec{c.source, c.width, c.height, false, c.source_loc});
         cams_.push_back(std::move(cam));
     }
@@ -61,7 +64,7 @@ void camera_rig::capture(core::tick t, const world::world& w) {
             continue;
         }
         if (!visuals_taken) w.visuals(visuals_), visuals_taken = true;
-        if (!c.spec.robot.empty()) c.view.pose = w.link_pose(c.spec.robot, c.spec.link);
+        if (!c.spec.robot.empty()) c.view.pose = w.link_pose(c.spec.robot, c.spec.link) * c.mount;
         const auto t0 = std::chrono::steady_clock::now();
         renderer_->render(visuals_, c.view, c.image);
         render_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -40,6 +40,7 @@ private:
         cv::Mat image;
         bool fresh = false;
         std::unique_ptr<sense::video_input> live;  ///< reads frames instead of rendering
+        world::transform mount;                    ///< the camera in its link's frame
     };
     std::vector<camera> cams_;
     std::unique_ptr<render::renderer> renderer_;

@@ -77,6 +77,14 @@ struct trial::impl {
                                     fmt::format("loop step {} ms is not a whole number of brain steps of {} ms", core::to_ms(s.step), brain.dt_ms),
                                     "step_ms a multiple of the brain's dt_ms");
         brain_steps_per_step = static_cast<std::uint64_t>(s.step / brain.dt_ticks);
+        // motor programs and sensors first: transfer functions read and drive their channels
+        for (const auto& m : s.motor) programs.emplace_back("motor." + m.name, motor::make_program(m, world.joint_names(m.robot), bus));
+        set_up_cameras();
+        for (const auto& x : s.sensors) {
+            const auto cam = rig->find(x.camera);
+            if (!cam) throw core::input_error(x.camera_loc, fmt::format("sensor '{}': no camera '{}'", x.name, x.camera), "the name of a camera in cameras");
+            sensors.emplace_back(*cam, make_sensor({x, rig->spec(*cam), bus, seed}));
+        }
         for (const auto& t : s.transfer_functions) {
             const auto period = static_cast<core::tick>(std::llround(core::ticks_per_s / t.rate_hz));
             if (period % s.step != 0)
@@ -84,13 +92,6 @@ struct trial::impl {
                                         fmt::format("{}: rate {} Hz is not a whole number of loop steps of {} ms", t.name, t.rate_hz, core::to_ms(s.step)),
                                         fmt::format("a rate of 1000/(n · {}) Hz", core::to_ms(s.step)));
             tfs.push_back({t.name, period, make_transfer_function({t, brain, bus, period})});
-        }
-        for (const auto& m : s.motor) programs.emplace_back("motor." + m.name, motor::make_program(m, world.joint_names(m.robot), bus));
-        set_up_cameras();
-        for (const auto& x : s.sensors) {
-            const auto cam = rig->find(x.camera);
-            if (!cam) throw core::input_error(x.camera_loc, fmt::format("sensor '{}': no camera '{}'", x.name, x.camera), "the name of a camera in cameras");
-            sensors.emplace_back(*cam, make_sensor({x, rig->spec(*cam), bus, seed}));
         }
     }
 

@@ -1,6 +1,7 @@
 // A motion program: the robot plays one key-framed sequence at a time. The sequence changes
-// when the published input `motor.<name>.sequence` changes (a behaviour chosen by a transfer
-// function) or when the script says `play`.
+// when the published input `motor.<name>.sequence` changes, when a trigger
+// `motor.<name>.play.<sequence>` is set (a behaviour chosen by a transfer function), or when the
+// script says `play`.
 #include <cmath>
 
 #include "program_support.hpp"
@@ -18,12 +19,19 @@ public:
         for (const auto& e : s.script)
             if (!e.play.empty()) index_of(e.play, e.loc);
         input_ = bus.declare(fmt::format("motor.{}.sequence", s.name), initial);
+        for (const auto& n : names_) play_.push_back(bus.declare(fmt::format("motor.{}.play.{}", s.name, n)));
         script_ = std::make_unique<script_player>(s, bus, std::vector<std::string>{"sequence"});
         for (std::size_t j = 0; j < commands_.size(); ++j) targets_[j] = bus.read(commands_[j]);
     }
 
     void run(double t_s, core::signal_bus& bus, const event_sink& log) override {
         int wanted = static_cast<int>(std::lround(bus.read(input_)));
+        for (std::size_t i = 0; i < play_.size(); ++i)
+            if (bus.read(play_[i]) > 0.5) {
+                wanted = static_cast<int>(i);
+                bus.write(play_[i], 0);  // a trigger: consumed
+                bus.write(input_, wanted);
+            }
         if (const std::string* play = script_->run(t_s, bus)) {
             wanted = index_of(*play, {});
             bus.write(input_, wanted);
@@ -52,6 +60,7 @@ private:
     std::vector<double> targets_;
     std::vector<std::string> names_;
     std::size_t input_;
+    std::vector<std::size_t> play_;
     std::unique_ptr<script_player> script_;
     int playing_ = -1;
 };

@@ -21,6 +21,10 @@ render::camera_spec read_camera(const yaml_value& v) {
         c.robot = robot->as_string();
         c.robot_loc = robot->loc();
         c.link = v.at("link").as_string();
+        if (auto rpy = v.get("rpy_deg")) {
+            c.rpy_rad = triple(*rpy);
+            for (auto& a : c.rpy_rad) a *= M_PI / 180;
+        }
     } else {
         if (auto xyz = v.get("xyz_m")) c.xyz_m = triple(*xyz);
         if (auto look = v.get("look_at_m")) c.look_at_m = triple(*look);

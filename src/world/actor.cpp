@@ -26,7 +26,9 @@ struct pose_state {
 };
 
 struct segment {
-    double at_s = 0, duration_s = 0, swing_hz = 0;  // swing_hz > 0: the arm swings about its raised pose
+    double at_s = 0, duration_s = 0, swing_hz = 0;  // swing_hz > 0: an arm swings about its pose
+    double swing_rad = 0;
+    bool swing_left = false;
     std::string action, detail;
     pose_state from, to;
 };
@@ -57,7 +59,7 @@ public:
         look_ = look.head<2>();
         pose_state p;
         p.x = start.x(), p.y = start.y();
-        segments_.push_back({0, 0, 0, "", "", p, p});
+        segments_.push_back({0, 0, 0, 0, false, "", "", p, p});
         for (const auto& a : s.script) add(a);
         const std::string base = fmt::format("world.{}.", s.name);
         const std::pair<const char*, double> initial[] = {{"pos.x", p.x}, {"pos.y", p.y}, {"bat", 0}, {"bone", 0}, {"squat", 0}};
@@ -90,7 +92,8 @@ public:
         out.push_back({&head_, torso * at({0, 0, 0.42}), skin_});
         // arms hang from the shoulders and rotate forward and up about y: 0 down, π up
         const double swing = swing_angle(core::to_s(t));
-        const double right = p.arm * M_PI + swing, left = p.offer * M_PI / 2;
+        const bool left_swings = current(core::to_s(t)).swing_left;
+        const double right = p.arm * M_PI + (left_swings ? 0 : swing), left = p.offer * M_PI / 2 + (left_swings ? swing : 0);
         for (const auto& [y, angle] : {std::pair{-0.25, right}, std::pair{0.25, left}}) {
             const transform shoulder = torso * at({0, y, 0.27}, -angle);
             out.push_back({&arm_, shoulder * at({0, 0, -0.32}), shirt_});
@@ -107,8 +110,8 @@ public:
 
 private:
     void add(const timed_action& a) {
-        const std::vector<std::string> actions{"walk_to", "step_back", "raise_bat", "swing_bat", "lower_bat", "drop_bat",
-                                               "squat",   "stand_up",  "offer_bone", "withdraw_bone", "pet", "say", "wait"};
+        const std::vector<std::string> actions{"walk_to", "step_back",  "raise_bat",     "swing_bat", "lower_bat", "drop_bat", "squat",
+                                               "stand_up", "offer_bone", "wave_bone", "withdraw_bone", "pet",       "say",      "wait"};
         core::settings_reader r(a.settings, fmt::format("{}.script", name_));
         segment s;
         s.at_s = a.at_s;
@@ -133,6 +136,13 @@ private:
             s.to.bat = true, s.to.arm = 1;
             s.duration_s = r.number("duration_s", 2, 0, 1e6);
             s.swing_hz = r.number("frequency_hz", 1.5, 0.01, 20);
+            s.swing_rad = 0.6;  // a downward chop and back
+        } else if (a.action == "wave_bone") {
+            s.to.bone = true, s.to.offer = 1;
+            s.duration_s = r.number("duration_s", 2, 0, 1e6);
+            s.swing_hz = r.number("frequency_hz", 1.5, 0.01, 20);
+            s.swing_rad = 0.25;  // the bone bobs up and down, held out
+            s.swing_left = true;
         } else if (a.action == "lower_bat") {
             s.to.arm = 0;
         } else if (a.action == "drop_bat") {
@@ -176,7 +186,7 @@ private:
     double swing_angle(double t) const {
         const segment& s = current(t);
         if (s.swing_hz <= 0 || t > s.at_s + s.duration_s) return 0;
-        return 0.6 * std::sin(2 * M_PI * s.swing_hz * (t - s.at_s));  // a downward chop and back
+        return s.swing_rad * std::sin(2 * M_PI * s.swing_hz * (t - s.at_s));
     }
 
     std::string name_;

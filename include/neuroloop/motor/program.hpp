@@ -2,7 +2,8 @@
 // Motor programs: what turns a behaviour choice or a gait's parameters into joint commands,
 // each loop step. A program reads its input channels `motor.<name>.<input>` (written by transfer
 // functions or by its own script) and writes the robot's commands `cmd.<robot>.<joint>`.
-//   motion  key-framed sequences from a motor file; input `sequence` (index in the file, -1 none)
+//   motion  key-framed sequences from a motor file; input `sequence` (index in the file, -1 none),
+//           and a trigger `play.<sequence>` per sequence (set it to 1 to play that one)
 //   cpg     the chain CPG following a gait (eqs. 2–7 of seed 001); inputs `amplitude_scale` (1),
 //           `bias_deg` (0, lateral: turns the snake), `frequency_scale` (1)
 #include <functional>

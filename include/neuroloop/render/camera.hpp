@@ -12,6 +12,7 @@ namespace neuroloop::render {
 struct camera_spec {
     std::string name;
     std::string robot, link;             ///< attached to this link, or empty for a placed camera
+    std::array<double, 3> rpy_rad{0, 0, 0};  ///< the camera's turn relative to its link (a mount's tilt)
     std::array<double, 3> xyz_m{2, -2, 1}, look_at_m{0, 0, 0.2};  ///< a placed camera
     int width = 160, height = 160;
     double hfov_deg = 60;

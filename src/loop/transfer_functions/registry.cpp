@@ -20,6 +20,7 @@ const core::registry<factory>& types() {
         {"pulse_probability", make_pulse_probability},
         {"reward", make_reward},
         {"state_readout", make_state_readout},
+        {"dominance", make_dominance},
     };
     return list;
 }
