@@ -38,11 +38,9 @@ distribution read_distribution(const yaml_value& v, double lo = -1e300, double h
     return d;
 }
 
-// three numbers
 void read_triple(const yaml_value& v, double* out, double lo) {
-    const auto xs = v.items();
-    if (xs.size() != 3) v.fail(fmt::format("{} numbers given", xs.size()), "[x, y, z]");
-    for (int k = 0; k < 3; ++k) out[k] = xs[static_cast<std::size_t>(k)].as_number(lo);
+    const auto xs = v.as_triple(lo);
+    std::copy(xs.begin(), xs.end(), out);
 }
 
 channel_spec read_channel(const yaml_value& v) {

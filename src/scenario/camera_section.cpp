@@ -5,14 +5,6 @@
 
 namespace neuroloop::scenario {
 
-namespace {
-std::array<double, 3> triple(const yaml_value& v) {
-    const auto items = v.items();
-    if (items.size() != 3) v.fail(fmt::format("{} values", items.size()), "a list of three numbers, e.g. [1, -1, 0.5]");
-    return {items[0].as_number(), items[1].as_number(), items[2].as_number()};
-}
-}  // namespace
-
 render::camera_spec read_camera(const yaml_value& v) {
     render::camera_spec c;
     c.loc = v.loc();
@@ -22,12 +14,12 @@ render::camera_spec read_camera(const yaml_value& v) {
         c.robot_loc = robot->loc();
         c.link = v.at("link").as_string();
         if (auto rpy = v.get("rpy_deg")) {
-            c.rpy_rad = triple(*rpy);
+            c.rpy_rad = rpy->as_triple();
             for (auto& a : c.rpy_rad) a *= M_PI / 180;
         }
     } else {
-        if (auto xyz = v.get("xyz_m")) c.xyz_m = triple(*xyz);
-        if (auto look = v.get("look_at_m")) c.look_at_m = triple(*look);
+        if (auto xyz = v.get("xyz_m")) c.xyz_m = xyz->as_triple();
+        if (auto look = v.get("look_at_m")) c.look_at_m = look->as_triple();
     }
     c.width = static_cast<int>(v.number("width", c.width, 8, 8192));
     c.height = static_cast<int>(v.number("height", c.height, 8, 8192));

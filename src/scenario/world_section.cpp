@@ -7,18 +7,12 @@ namespace neuroloop::scenario {
 
 namespace {
 
-std::array<double, 3> triple(const yaml_value& v, double scale = 1) {
-    const auto items = v.items();
-    if (items.size() != 3) v.fail(fmt::format("{} values", items.size()), "a list of three numbers, e.g. [0, 0, 0.2]");
-    return {items[0].as_number() * scale, items[1].as_number() * scale, items[2].as_number() * scale};
-}
-
 world::physics_spec read_physics(const yaml_value& v) {
     world::physics_spec p;
     const auto step = v.get("step_ms");
     p.step_loc = step ? step->loc() : v.loc();
     p.step = core::ticks_from_ms(step ? step->as_number(0.001, 100) : 0.5, p.step_loc, "physics step_ms");
-    if (auto g = v.get("gravity_mps2")) p.gravity = triple(*g);
+    if (auto g = v.get("gravity_mps2")) p.gravity = g->as_triple();
     p.solver_iterations = static_cast<int>(v.number("solver_iterations", p.solver_iterations, 1, 10000));
     p.erp = v.number("erp", p.erp, 0, 1);
     p.cfm = v.number("cfm", p.cfm, 0, 1);
@@ -51,8 +45,11 @@ world::robot_spec read_robot(const yaml_value& v, const std::string& file) {
     const auto urdf = v.at("urdf");
     r.urdf = resolve_path(urdf.as_string(), file);
     r.urdf_loc = urdf.loc();
-    if (auto xyz = v.get("xyz_m")) r.xyz_m = triple(*xyz);
-    if (auto rpy = v.get("rpy_deg")) r.rpy_rad = triple(*rpy, M_PI / 180);
+    if (auto xyz = v.get("xyz_m")) r.xyz_m = xyz->as_triple();
+    if (auto rpy = v.get("rpy_deg")) {
+        r.rpy_rad = rpy->as_triple();
+        for (auto& a : r.rpy_rad) a *= M_PI / 180;
+    }
     if (auto init = v.get("initial_deg")) {
         r.initial_loc = init->loc();
         for (const auto& [joint, value] : init->entries()) r.initial_rad.emplace_back(joint, value.as_number(-1e4, 1e4) * M_PI / 180);

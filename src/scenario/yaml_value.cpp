@@ -148,4 +148,10 @@ std::string resolve_path(const std::string& path, const std::string& relative_to
     return (fs::path(relative_to_file).parent_path() / p).lexically_normal().string();
 }
 
+std::array<double, 3> yaml_value::as_triple(double lo, double hi) const {
+    const auto xs = items();
+    if (xs.size() != 3) fail(fmt::format("{} numbers given", xs.size()), "a list of three numbers, e.g. [0, 0, 0.5]");
+    return {xs[0].as_number(lo, hi), xs[1].as_number(lo, hi), xs[2].as_number(lo, hi)};
+}
+
 }  // namespace neuroloop::scenario

@@ -1,6 +1,7 @@
 #pragma once
 // A yaml-cpp node that knows its file and key path, reads typed values with range checks, and
 // reports unknown keys: every error is `file:line:col: path: what (expected ...)`.
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -32,6 +33,8 @@ public:
     std::size_t as_count(std::size_t lo = 0, std::size_t hi = SIZE_MAX) const;
     std::string as_string() const;
     bool as_bool() const;
+    /// A list of three numbers, such as a position [x, y, z].
+    std::array<double, 3> as_triple(double lo = -1e300, double hi = 1e300) const;
 
     // map access; every key asked for is remembered for finish()
     bool has(const std::string& key) const;

@@ -3,10 +3,9 @@
 
 #include <regex>
 
-#include "../test_util.hpp"
-#include "neuroloop/loop/trial.hpp"
-#include "neuroloop/scenario/scenario.hpp"
+#include "scenario_errors.hpp"
 
+using neuroloop::test::error_of;
 using neuroloop::test::temp_dir;
 
 namespace {
@@ -20,16 +19,6 @@ projections:
   - {from: exc, to: exc, receptor: e, rule: all_to_all, weight_nS: 1}
 )";
 
-// the message of the input_error that loading (and building, as `check` does) throws
-std::string error_of(const temp_dir& d, const std::string& scene) {
-    try {
-        const auto spec = neuroloop::scenario::read_scenario(d.file("scene.yaml", scene));
-        neuroloop::loop::trial t(spec, {});
-    } catch (const neuroloop::core::input_error& e) {
-        return e.what();
-    }
-    return "no error";
-}
 }  // namespace
 
 TEST(scenario_errors, misspelt_key_with_suggestion) {

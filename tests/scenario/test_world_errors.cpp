@@ -1,23 +1,13 @@
 // Bad world and motor sections name file:line:col, what is wrong and what was expected.
 #include <gtest/gtest.h>
 
-#include "../test_util.hpp"
-#include "neuroloop/loop/trial.hpp"
-#include "neuroloop/scenario/scenario.hpp"
+#include "scenario_errors.hpp"
 
 using neuroloop::test::source;
+using neuroloop::test::error_of;
 using neuroloop::test::temp_dir;
 
 namespace {
-std::string error_of(const temp_dir& d, const std::string& scene) {
-    try {
-        const auto spec = neuroloop::scenario::read_scenario(d.file("scene.yaml", scene));
-        neuroloop::loop::trial t(spec, {});
-    } catch (const neuroloop::core::input_error& e) {
-        return e.what();
-    }
-    return "no error";
-}
 
 std::string snake(const std::string& robot_extra, const std::string& motor = "") {
     return "world:\n  robots:\n    - name: snake\n      urdf: " + source("models/neurosnake/neurosnake.urdf") + "\n" + robot_extra + motor;
