@@ -1,0 +1,69 @@
+// Seed 000 end to end through the CLI: the dog's behaviour, read from events.csv, answers the
+// actor — sit and bark within 300 ms of each bat action, stand and wag within 300 ms of the
+// bone, lie and growl while nothing moves — and the same seed gives the same events.csv with
+// one thread or two.
+#include <map>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "../test_util.hpp"
+
+namespace neuroloop::test {
+
+namespace {
+struct trial_events {
+    std::map<double, std::string> behaviour;            ///< time → sequence started
+    std::vector<std::pair<double, std::string>> actor;  ///< actions in order
+    /// The behaviour running at t_ms.
+    std::string at(double t_ms) const {
+        auto it = behaviour.upper_bound(t_ms);
+        return it == behaviour.begin() ? "" : std::prev(it)->second;
+    }
+};
+
+trial_events parse(const std::string& csv) {
+    trial_events e;
+    std::istringstream in(csv);
+    std::string line;
+    while (std::getline(in, line)) {
+        std::vector<std::string> f;
+        std::istringstream row(line);
+        for (std::string x; std::getline(row, x, ',');) f.push_back(x);
+        if (f.size() < 3 || f[0] == "t_ms") continue;
+        const double t = std::stod(f[0]);
+        if (f[1] == "motor.behaviour" && f[2] == "sequence") e.behaviour[t] = f.size() > 3 ? f[3] : "";
+        if (f[1] == "actor.actor") e.actor.emplace_back(t, f[2]);
+    }
+    return e;
+}
+}  // namespace
+
+TEST(VnrDog, the_dog_answers_the_actor_and_repeats_itself) {
+    temp_dir d;
+    for (const auto& [run, threads] : {std::pair{"a", "1"}, std::pair{"b", "2"}})
+        ASSERT_EQ(run_neuroloop("run " + source("scenes/vnr_dog.yaml") + " --no-video --threads " + threads + " --out " + d / run).status, 0);
+    const std::string csv = read_file(d / "a" + "/events.csv");
+    // identical but for the start row, which says how many threads ran
+    const auto without_start = [](std::string s) { return s.erase(0, s.find("\n1.000,")); };
+    EXPECT_EQ(without_start(csv), without_start(read_file(d / "b" + "/events.csv")));
+    EXPECT_EQ(read_file(d / "a" + "/spikes.csv"), read_file(d / "b" + "/spikes.csv"));
+    const trial_events e = parse(csv);
+    int threats = 0, offers = 0;
+    for (const auto& [t, action] : e.actor) {
+        if (action == "raise_bat" || action == "swing_bat") {
+            EXPECT_EQ(e.at(t + 300), "sit_bark") << action << " at " << t << " ms";
+            ++threats;
+        }
+        if (action == "offer_bone") {
+            EXPECT_EQ(e.at(t + 300), "stand_wag_breathe") << action << " at " << t << " ms";
+            ++offers;
+        }
+    }
+    EXPECT_EQ(threats, 2);
+    EXPECT_EQ(offers, 1);
+    // the actor squats at 8 s and keeps still until the bone at 11 s: nothing dominates
+    EXPECT_EQ(e.at(10500), "lie_growl");
+}
+
+}  // namespace neuroloop::test
