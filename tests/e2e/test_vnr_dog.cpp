@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../render/bar_video.hpp"
 #include "../test_util.hpp"
 
 namespace neuroloop::test {
@@ -64,6 +65,19 @@ TEST(VnrDog, the_dog_answers_the_actor_and_repeats_itself) {
     EXPECT_EQ(offers, 1);
     // the actor squats at 8 s and keeps still until the bone at 11 s: nothing dominates
     EXPECT_EQ(e.at(10500), "lie_growl");
+}
+
+TEST(VnrDog, a_person_before_a_real_camera_gets_the_same_answers) {
+    // --camera puts a video in place of the dog's camera: 3 s of vertical motion, 3 s of
+    // stillness, 3 s of horizontal motion, at the camera's 10 frames a second
+    temp_dir d;
+    const std::string video = d / "actor.avi";
+    ASSERT_TRUE(write_bar_video(video, 10, {{bars::vertical, 30}, {bars::still, 30}, {bars::horizontal, 30}}));
+    ASSERT_EQ(run_neuroloop("run " + source("scenes/vnr_dog.yaml") + " --duration-s 9 --no-video --camera nose=" + video + " --out " + d / "r").status, 0);
+    const trial_events e = parse(read_file(d / "r" + "/events.csv"));
+    EXPECT_EQ(e.at(2500), "sit_bark");
+    EXPECT_EQ(e.at(5500), "lie_growl");
+    EXPECT_EQ(e.at(8500), "stand_wag_breathe");
 }
 
 }  // namespace neuroloop::test

@@ -101,8 +101,7 @@ sensors:
 
 }  // namespace neuroloop::test
 
-#include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
+#include "bar_video.hpp"
 
 namespace neuroloop::test {
 
@@ -111,21 +110,7 @@ TEST(SensingCli, live_video_replaces_the_robots_camera) {
     // the camera's 10 frames a second: the Gabor bank must see the switch
     temp_dir d;
     const std::string video = d / "bars.avi";
-    {
-        cv::VideoWriter w(video, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10, {160, 160});
-        ASSERT_TRUE(w.isOpened());
-        for (int k = 0; k < 40; ++k) {
-            cv::Mat f(160, 160, CV_8UC3, cv::Scalar(40, 40, 40));
-            for (int b = 0; b < 4; ++b) {
-                const int at = 10 + 40 * b + 6 * (k % 5);
-                if (k < 20)
-                    cv::rectangle(f, {at, 0}, {at + 10, 159}, {230, 230, 230}, cv::FILLED);
-                else
-                    cv::rectangle(f, {0, at}, {159, at + 10}, {230, 230, 230}, cv::FILLED);
-            }
-            w.write(f);
-        }
-    }
+    ASSERT_TRUE(write_bar_video(video, 10, {{bars::vertical, 20}, {bars::horizontal, 20}}));
     const auto scene = d.file("live.yaml", "duration_s: 4\ntrace_interval_ms: 100\nworld:\n  robots:\n    - {name: dog, urdf: " + source("models/aibo/aibo.urdf") +
                                                ", xyz_m: [0, 0, 0.175]}\n  objects:\n    - {name: floor, kind: ground}\n"
                                                "cameras:\n  - {name: nose, robot: dog, link: nose_camera, width: 160, height: 160, rate_hz: 10}\n"
