@@ -12,14 +12,11 @@ namespace {
 
 std::vector<motor::script_entry> read_script(const yaml_value& v) {
     std::vector<motor::script_entry> out;
-    double last = -1;
+    double last = 0;
     for (const auto& e : v.items()) {
         motor::script_entry s;
         s.loc = e.loc();
-        const auto at = e.at("at_s");
-        s.at_s = at.as_number(0, 1e7);
-        if (s.at_s < last) at.fail(fmt::format("at_s {} comes before the previous entry's {}", s.at_s, last), "entries in time order");
-        last = s.at_s;
+        s.at_s = read_script_time(e, last);
         s.play = e.string("play", "");
         if (auto set = e.get("set"))
             for (const auto& [input, value] : set->entries()) s.set.emplace_back(input, value.as_number());

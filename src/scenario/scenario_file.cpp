@@ -19,6 +19,13 @@ core::settings read_settings(const yaml_value& v, std::initializer_list<const ch
     return s;
 }
 
+double read_script_time(const yaml_value& entry, double& last) {
+    const auto at = entry.at("at_s");
+    const double t = at.as_number(0, 1e7);
+    if (t < last) at.fail(fmt::format("at_s {} comes before the previous entry's {}", t, last), "entries in time order");
+    return last = t;
+}
+
 namespace {
 
 loop::transfer_function_spec read_transfer_function(const yaml_value& v) {

@@ -15,6 +15,9 @@ namespace neuroloop::scenario {
 /// A map's scalar entries as free-form settings, except the keys the caller reads itself.
 core::settings read_settings(const yaml_value& v, std::initializer_list<const char*> reserved);
 
+/// A script entry's at_s, which must not come before the previous entry's (`last`, updated).
+double read_script_time(const yaml_value& entry, double& last);
+
 world::world_spec read_world(const yaml_value& v, const std::string& file);
 
 motor::program_spec read_motor_program(const yaml_value& v, const std::string& file);

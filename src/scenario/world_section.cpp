@@ -104,10 +104,7 @@ world::world_spec read_world(const yaml_value& v, const std::string& file) {
                 for (const auto& e : script->items()) {
                     world::timed_action a;
                     a.loc = e.loc();
-                    const auto at = e.at("at_s");
-                    a.at_s = at.as_number(0, 1e7);
-                    if (a.at_s < last) at.fail(fmt::format("at_s {} comes before the previous entry's {}", a.at_s, last), "entries in time order");
-                    last = a.at_s;
+                    a.at_s = read_script_time(e, last);
                     a.action = e.at("do").as_string();
                     a.settings = read_settings(e, {"at_s", "do"});
                     os.script.push_back(a);
