@@ -16,8 +16,10 @@
 #include <fmt/format.h>
 
 #include "neuroloop/brain/brain.hpp"
+#include "neuroloop/brain/nef.hpp"
 #include "neuroloop/core/assert.hpp"
 #include "neuroloop/core/rng.hpp"
+#include "nef_build.hpp"
 #include "short_term.hpp"
 #include "stdp.hpp"
 
@@ -37,6 +39,17 @@ void apply_stimuli(const brain_model& m, brain_state& s, const partition& part, 
             const auto& st = m.stimuli[k];
             if (st.population != p || !st.within(step)) continue;
             const std::size_t a = std::max(lo, pop.first + st.first), b = std::min(hi, pop.first + st.first + st.count);
+            if (!st.initial_value.empty()) {  // an ensemble's value input, encoded: gain_j e_j · x / radius
+                const auto& enc = pop.ensemble->scaled_encoders;
+                const auto& x = s.stimulus_value[k];
+                for (std::size_t g = a; g < b; ++g) {
+                    const auto j = static_cast<Eigen::Index>(g - pop.first);
+                    double sum = 0;
+                    for (std::size_t d = 0; d < x.size(); ++d) sum += enc(j, static_cast<Eigen::Index>(d)) * x[d];
+                    i_ext[g - pop.first] += sum;
+                }
+                continue;
+            }
             if (!st.probabilistic) {
                 if (st.active(step))
                     for (std::size_t g = a; g < b; ++g) i_ext[g - pop.first] += st.amplitude_pA;
@@ -181,6 +194,7 @@ void advance(const brain_model& m, brain_state& s, core::thread_team& team, std:
         }
         check_partition(m, s, part);
     });
+    if (!m.decoded.empty()) update_decoded(m, s, first, n_steps);
     s.step = first + n_steps;
 }
 

@@ -47,7 +47,9 @@ brain_state::brain_state(const brain_model& m, std::size_t n_partitions, std::si
     for (const auto& st : m.stimuli) {
         stimulus_probability.emplace_back(st.probabilistic ? st.count : 0, st.initial_probability);
         pulse_end.emplace_back(st.probabilistic ? st.count : 0, 0);
+        stimulus_value.push_back(st.initial_value);
     }
+    for (const auto& d : m.decoded) decoded.emplace_back(d.dimensions, 0.0);
     weights = m.synapses.weight;
     trace_pre.assign(m.stdp.rules.size() * m.n_neurons, 0.0);
     trace_post.assign(m.stdp.rules.size() * m.n_neurons, 0.0);

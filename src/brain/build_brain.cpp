@@ -4,8 +4,10 @@
 #include <fmt/format.h>
 
 #include "connect.hpp"
+#include "nef_build.hpp"
 #include "placement.hpp"
 #include "neuroloop/brain/brain_model.hpp"
+#include "neuroloop/brain/nef.hpp"
 #include "neuroloop/core/rng.hpp"
 #include "neuroloop/core/suggest.hpp"
 
@@ -22,6 +24,12 @@ bool receptor_table::all_exponential_conductances() const {
 int brain_model::find_stimulus(const std::string& name) const {
     for (std::size_t i = 0; i < stimuli.size(); ++i)
         if (stimuli[i].name == name) return static_cast<int>(i);
+    return -1;
+}
+
+int brain_model::find_decoded(const std::string& name) const {
+    for (std::size_t i = 0; i < decoded.size(); ++i)
+        if (decoded[i].name == name) return static_cast<int>(i);
     return -1;
 }
 
@@ -94,7 +102,7 @@ std::shared_ptr<const channel_table> find_channel(const brain_model& m, const ch
                       names.empty() ? "a channel declared under `channels:`" : "one of " + core::one_of(names));
 }
 
-void build_populations(const brain_spec& spec, brain_model& m) {
+void build_populations(const brain_spec& spec, brain_model& m, const std::map<std::string, std::shared_ptr<const nef::ensemble>>& ensembles) {
     for (const auto& ps : spec.populations) {
         if (m.find_population(ps.name) >= 0)
             throw input_error(ps.loc, fmt::format("population '{}' is defined twice", ps.name), "unique population names");
@@ -110,7 +118,9 @@ void build_populations(const brain_spec& spec, brain_model& m) {
         }
         m.populations.push_back(std::move(p));
         auto& built = m.populations.back();
+        if (auto e = ensembles.find(ps.name); e != ensembles.end()) built.ensemble = e->second;
         model_args args{ps, spec.dt_ms, built.receptors, core::stream_key(m.seed, "population." + ps.name)};
+        args.ensemble = built.ensemble.get();
         for (const auto& use : ps.channels) args.channels.push_back({find_channel(m, use), use.g_mS_cm2});
         built.model = make_neuron_model(args);
         if (!ps.channels.empty() && !built.model->takes_channels())
@@ -178,6 +188,17 @@ void build_stimuli(const brain_spec& spec, brain_model& m) {
             s.period_steps = std::max<std::uint64_t>(s.width_steps, steps_of(st.period_ms, m.dt_ms));
         }
         s.probabilistic = st.k == stimulus_spec::kind::probability_pulses;
+        if (st.k == stimulus_spec::kind::value) {
+            if (!pop.ensemble)
+                throw input_error(st.target_loc, fmt::format("a value stimulus feeds an ensemble; '{}' is a population", st.target),
+                                  "an ensemble declared under `ensembles:`");
+            if (st.first != 0 || count != pop.size)
+                throw input_error(st.loc, "a value stimulus feeds the whole ensemble", "no `first` or `count`");
+            s.initial_value = st.value.empty() ? std::vector<double>(pop.ensemble->dimensions, 0.0) : st.value;
+            if (s.initial_value.size() != pop.ensemble->dimensions)
+                throw input_error(st.loc, fmt::format("{} values for an ensemble of {} dimensions", st.value.size(), pop.ensemble->dimensions),
+                                  fmt::format("`value:` with {} numbers", pop.ensemble->dimensions));
+        }
         s.initial_probability = st.probability;
         s.rng_key = core::stream_key(m.seed, "stimulus." + st.name);
         pop.stimulated = true;
@@ -232,13 +253,15 @@ brain_model build_brain(const brain_spec& spec, std::uint64_t seed) {
             if (other->name == c.name) throw input_error(c.loc, fmt::format("channel '{}' is declared twice", c.name), "unique channel names");
         m.channels.push_back(compile_channel(c));
     }
-    build_populations(spec, m);
-    check_projections(spec, m);
+    const expanded_spec x = expand_ensembles(spec, seed);
+    build_populations(x.spec, m, x.ensembles);
+    check_projections(x.spec, m);
     if (m.n_neurons >= UINT32_MAX || m.n_inputs >= UINT32_MAX)
         throw input_error({spec.file}, fmt::format("{} neurons are more than one brain can index", m.n_neurons), "fewer than 2^32");
-    connect(spec, m);
-    build_stimuli(spec, m);
-    build_record(spec, m);
+    connect(x.spec, m);
+    build_stimuli(x.spec, m);
+    build_record(x.spec, m);
+    build_decoded(x.spec, m);
     return m;
 }
 

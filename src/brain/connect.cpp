@@ -149,7 +149,7 @@ void connect(const brain_spec& spec, brain_model& m) {
         const std::int32_t stdp_rule = p.stdp ? add_stdp_rule(m.stdp, *p.stdp, m.dt_ms) : -1;
         core::rng_stream rng(m.seed, "projection." + p.name);
         for_each_pair(p, pre, post, p.pre == p.post, rng, [&](std::size_t i, std::size_t j) {
-            const double raw = draw(p.weight, rng);
+            const double raw = p.weight_matrix.empty() ? draw(p.weight, rng) : p.weight_matrix[i * post.size + j];
             const double w = p.weight_in_pA ? raw : std::max(0.0, raw);  // a conductance cannot be negative
             const double d_steps = std::round(draw(p.delay_ms, rng) / m.dt_ms);
             const auto d = static_cast<std::uint16_t>(std::clamp(d_steps, 1.0, 65535.0));

@@ -3,6 +3,7 @@
 
 #include "neuroloop/scenario/scenario.hpp"
 #include "neuroloop/core/suggest.hpp"
+#include "nef_section.hpp"
 #include "yaml_value.hpp"
 
 namespace neuroloop::scenario {
@@ -252,10 +253,16 @@ stimulus_spec read_stimulus(const yaml_value& v, std::size_t index) {
     if (k == "step") s.k = stimulus_spec::kind::step;
     else if (k == "pulse_train") s.k = stimulus_spec::kind::pulse_train;
     else if (k == "probability_pulses") s.k = stimulus_spec::kind::probability_pulses;
-    else kind.fail(fmt::format("unknown stimulus kind '{}'", k), "'step', 'pulse_train' or 'probability_pulses'");
+    else if (k == "value") s.k = stimulus_spec::kind::value;
+    else kind.fail(fmt::format("unknown stimulus kind '{}'", k), "'step', 'pulse_train', 'probability_pulses' or 'value'");
     if (auto first = v.get("first")) s.first = first->as_count();
     if (auto count = v.get("count")) s.count = count->as_count(1);
-    s.amplitude_nA = v.at("amplitude_nA").as_number();
+    if (s.k == stimulus_spec::kind::value) {
+        if (auto value = v.get("value"))
+            for (const auto& x : value->is_scalar() ? std::vector<yaml_value>{*value} : value->items()) s.value.push_back(x.as_number());
+    } else {
+        s.amplitude_nA = v.at("amplitude_nA").as_number();
+    }
     s.start_ms = v.number("start_ms", 0, 0);
     s.stop_ms = v.number("stop_ms", 1e300, s.start_ms);
     if (s.k == stimulus_spec::kind::pulse_train) {
@@ -294,6 +301,8 @@ record_spec read_record(const yaml_value& v) {
             t.finish();
             r.traces.push_back(ts);
         }
+    if (auto decoded = v.get("decoded"))
+        for (const auto& d : decoded->items()) r.decoded.push_back(read_decoded(d));
     v.finish();
     return r;
 }
@@ -309,7 +318,12 @@ brain_spec read_brain_file(const std::string& file) {
     b.dt_loc = dt.loc();
     if (auto channels = root.get("channels"))
         for (const auto& c : channels->items()) b.channels.push_back(read_channel(c));
-    for (const auto& p : root.at("populations").items()) b.populations.push_back(read_population(p));
+    if (auto ensembles = root.get("ensembles"))
+        for (const auto& e : ensembles->items()) b.ensembles.push_back(read_ensemble(e));
+    if (auto populations = b.ensembles.empty() ? std::optional{root.at("populations")} : root.get("populations"))
+        for (const auto& p : populations->items()) b.populations.push_back(read_population(p));
+    if (auto connections = root.get("connections"))
+        for (const auto& c : connections->items()) b.connections.push_back(read_connection(c));
     if (auto projections = root.get("projections"))
         for (const auto& p : projections->items()) b.projections.push_back(read_projection(p, b.dt_ms));
     if (auto stimuli = root.get("stimuli"))

@@ -14,6 +14,10 @@
 
 namespace neuroloop::brain {
 
+namespace nef {
+struct ensemble;  // neuroloop/brain/nef.hpp
+}
+
 struct population {
     std::string name;
     std::size_t first = 0;       ///< global index of neuron 0
@@ -25,6 +29,7 @@ struct population {
     bool stimulated = false;     ///< some stimulus targets it, so i_ext is recomputed each step
     bool recorded = true;        ///< its spikes go to spikes.csv
     std::vector<std::array<double, 3>> position;  ///< [µm]; all zero without a placement
+    std::shared_ptr<const nef::ensemble> ensemble;  ///< set for an NEF ensemble
 };
 
 /// All synapses, grouped by global presynaptic neuron (CSR) and, within a row, into segments of
@@ -84,6 +89,7 @@ struct stimulus {
     std::uint64_t start_step = 0, stop_step = 0, width_steps = 0, period_steps = 0;  ///< period 0: a step
     bool probabilistic = false;   ///< probability_pulses: each neuron draws its own pulses
     double initial_probability = 0;
+    std::vector<double> initial_value;  ///< a value input of an ensemble when not empty
     std::uint64_t rng_key = 0;
     bool within(std::uint64_t step) const { return step >= start_step && step < stop_step; }
     /// For steps and pulse trains: the current is on in this step.
@@ -97,6 +103,15 @@ struct trace_probe {
     std::string name;  ///< brain.<population>[<i>].<variable>
     std::size_t population = 0, neuron = 0;
     int variable = 0;  ///< state column, or −1 − r for the conductance of receptor r
+};
+
+/// An ensemble's decoded value through a first-order synapse: every spike of neuron i adds
+/// jump · decoders[i] to a value that decays by `decay` per step (Nengo's discrete low-pass).
+struct decoded_readout {
+    std::string name;
+    std::size_t population = 0, dimensions = 1;
+    std::vector<double> decoders;  ///< [neuron · dimensions + k]
+    double decay = 0, jump = 0;
 };
 
 struct brain_model {
@@ -113,10 +128,13 @@ struct brain_model {
     std::uint16_t max_delay_steps = 1;
     std::vector<stimulus> stimuli;
     std::vector<trace_probe> probes;
+    std::vector<decoded_readout> decoded;
     core::tick trace_interval = 1000;
 
     /// Index of the stimulus called `name`, or −1.
     int find_stimulus(const std::string& name) const;
+    /// Index of the decoded readout called `name`, or −1.
+    int find_decoded(const std::string& name) const;
     /// Index of the population called `name`, or −1.
     int find_population(const std::string& name) const;
     /// The population holding global neuron `g`.

@@ -136,6 +136,7 @@ struct projection_spec {
     std::optional<short_term_spec> short_term;
     std::optional<stdp_spec> stdp;
     distribution delay_ms;
+    std::vector<float> weight_matrix;  ///< all_to_all with a weight per pair [pre · n_post + post] (NEF connections)
     source_loc loc, pre_loc, post_loc, receptor_loc;
 };
 
@@ -144,13 +145,14 @@ struct projection_spec {
 /// period_ms each neuron starts a pulse of width_ms with its own probability (NCS's input from a
 /// spike-probability vector, which a transfer function sets while the trial runs).
 struct stimulus_spec {
-    enum class kind { step, pulse_train, probability_pulses };
+    enum class kind { step, pulse_train, probability_pulses, value };
     std::string name, target;
     kind k = kind::step;
     std::size_t first = 0;
     std::optional<std::size_t> count;  ///< all neurons from `first` when absent
     double amplitude_nA = 0, start_ms = 0, stop_ms = 1e300, width_ms = 1, period_ms = 0;
     double probability = 0;  ///< probability_pulses: the initial probability of every neuron
+    std::vector<double> value;  ///< value: the initial vector fed into an ensemble, which transfer functions set
     source_loc loc, target_loc;
 };
 
@@ -161,10 +163,52 @@ struct trace_spec {
     source_loc loc;
 };
 
+/// What an NEF readout computes from the vector x an ensemble represents: x itself; one muparser
+/// expression of x0, x1, … per output; or a function known only at sample points, fitted from
+/// (x, y) pairs.
+struct nef_function_spec {
+    enum class kind { identity, expressions, samples };
+    kind k = kind::identity;
+    std::vector<std::string> expressions;
+    std::vector<std::vector<double>> sample_x, sample_y;
+    source_loc loc;
+};
+
+/// An NEF ensemble of Nengo LIF neurons; the defaults are Nengo's.
+struct ensemble_spec {
+    std::string name;
+    std::size_t neurons = 100, dimensions = 1;
+    double radius = 1;
+    double max_rate_lo_hz = 200, max_rate_hi_hz = 400;
+    double intercept_lo = -1, intercept_hi = 0.9;
+    double tau_rc_ms = 20, tau_ref_ms = 2;
+    source_loc loc;
+};
+
+/// A decoded connection: the function of `pre`'s value, times `transform`, low-pass filtered by
+/// the synapse, added to dimensions `to_dims` of `post`'s value (all of them, in order, if empty).
+struct connection_spec {
+    std::string name, pre, post;
+    std::vector<std::size_t> to_dims;
+    double transform = 1, synapse_ms = 5;
+    nef_function_spec function;
+    source_loc loc, pre_loc, post_loc, to_dims_loc;
+};
+
+/// A decoded value of an ensemble through a synapse, recorded into traces.csv and read by
+/// transfer functions as brain.<name>.
+struct decoded_spec {
+    std::string name, ensemble;
+    double synapse_ms = 5;
+    nef_function_spec function;
+    source_loc loc;
+};
+
 struct record_spec {
     std::vector<std::string> spike_populations;  ///< empty: all populations
     std::vector<source_loc> spike_locs;
     std::vector<trace_spec> traces;
+    std::vector<decoded_spec> decoded;
     double trace_interval_ms = 1;
     source_loc loc;
 };
@@ -177,6 +221,8 @@ struct brain_spec {
     std::vector<population_spec> populations;
     std::vector<projection_spec> projections;
     std::vector<stimulus_spec> stimuli;
+    std::vector<ensemble_spec> ensembles;
+    std::vector<connection_spec> connections;
     record_spec record;
 };
 

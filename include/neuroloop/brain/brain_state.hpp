@@ -56,6 +56,10 @@ struct brain_state {
     /// functions) and the step at which the current pulse ends
     std::vector<std::vector<double>> stimulus_probability;
     std::vector<std::vector<std::uint64_t>> pulse_end;
+    /// value inputs of ensembles, per stimulus (empty for others): set by transfer functions
+    std::vector<std::vector<double>> stimulus_value;
+    /// decoded readouts' current values, per readout
+    std::vector<std::vector<double>> decoded;
     std::vector<float> weights;  ///< every synapse's weight, changed by STDP
     /// STDP traces per (rule, neuron): value just after the last spike, and its step (−1: none)
     std::vector<double> trace_pre, trace_post;

@@ -13,6 +13,10 @@
 
 namespace neuroloop::brain {
 
+namespace nef {
+struct ensemble;
+}
+
 /// Most state columns a model may have.
 inline constexpr std::size_t max_state_columns = 16;
 
@@ -58,6 +62,7 @@ struct model_args {
     const receptor_table& receptors;
     std::uint64_t rng_key;  ///< the population's counter-based random stream
     std::vector<placed_channel> channels = {};  ///< declared channels of spec.channels, resolved
+    const nef::ensemble* ensemble = nullptr;    ///< the drawn ensemble, for an NEF population
 };
 
 class neuron_model {

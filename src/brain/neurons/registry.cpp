@@ -20,6 +20,7 @@ const core::registry<neuron_factory>& models() {
         {"traub_miles", make_traub_miles},
         {"spike_generator", make_spike_generator},
         {"leaky_integrator", make_leaky_integrator},
+        {"nef_lif", make_nef_lif},
     };
     return list;
 }

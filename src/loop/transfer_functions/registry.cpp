@@ -21,6 +21,8 @@ const core::registry<factory>& types() {
         {"reward", make_reward},
         {"state_readout", make_state_readout},
         {"dominance", make_dominance},
+        {"ensemble_input", make_ensemble_input},
+        {"decoded_readout", make_decoded_readout},
     };
     return list;
 }

@@ -1,0 +1,155 @@
+// GCC 12 warns inside its own AVX-512 intrinsics when Eigen's dense solvers are built with
+// -march=native (a known false positive of -Wmaybe-uninitialized); before any include, as
+// the intrinsics arrive with the first Eigen header
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include "nef_build.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "neuroloop/brain/brain_state.hpp"
+#include "neuroloop/core/assert.hpp"
+#include "neuroloop/core/rng.hpp"
+#include "neuroloop/core/suggest.hpp"
+#include "neuroloop/brain/nef.hpp"
+#include "nef_function.hpp"
+
+namespace neuroloop::brain {
+
+using core::input_error;
+
+namespace {
+
+std::uint64_t ensemble_key(std::uint64_t seed, const std::string& name) { return core::stream_key(seed, "ensemble." + name); }
+
+const nef::ensemble& require_ensemble(const expanded_spec& x, const std::string& name, const source_loc& loc) {
+    if (auto it = x.ensembles.find(name); it != x.ensembles.end()) return *it->second;
+    std::vector<std::string> names;
+    for (const auto& [n, e] : x.ensembles) names.push_back(n);
+    throw input_error(loc, fmt::format("no ensemble named '{}'{}", name, core::did_you_mean(name, names)),
+                      names.empty() ? "an ensemble declared under `ensembles:`" : "one of " + core::one_of(names));
+}
+
+// M: post dimensions × decoded outputs
+Eigen::MatrixXd dimension_map(const connection_spec& c, std::size_t outputs, std::size_t post_dims) {
+    std::vector<std::size_t> dims = c.to_dims;
+    if (dims.empty()) {
+        if (outputs != post_dims)
+            throw input_error(c.loc, fmt::format("connection '{}' decodes {} values into an ensemble of {} dimensions", c.name, outputs, post_dims),
+                              "matching sizes, or `to_dims:` naming the dimensions it feeds");
+        for (std::size_t d = 0; d < outputs; ++d) dims.push_back(d);
+    }
+    if (dims.size() != outputs)
+        throw input_error(c.to_dims_loc, fmt::format("{} dimensions named for {} decoded values", dims.size(), outputs), "one dimension per decoded value");
+    Eigen::MatrixXd m = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(post_dims), static_cast<Eigen::Index>(outputs));
+    for (std::size_t k = 0; k < outputs; ++k) {
+        if (dims[k] >= post_dims)
+            throw input_error(c.to_dims_loc, fmt::format("dimension {} outside '{}' of {}", dims[k], c.post, post_dims),
+                              fmt::format("indices below {}", post_dims));
+        m(static_cast<Eigen::Index>(dims[k]), static_cast<Eigen::Index>(k)) = c.transform;
+    }
+    return m;
+}
+
+// what one spike adds to a first-order synapse's output for each unit of decoder (Nengo's
+// zero-order-hold low-pass of spikes of height 1/dt)
+double synapse_jump(double synapse_ms, double dt_ms) { return -std::expm1(-dt_ms / synapse_ms) / (dt_ms / 1000); }
+
+}  // namespace
+
+expanded_spec expand_ensembles(const brain_spec& spec, std::uint64_t seed) {
+    expanded_spec x{spec, {}};
+    for (const auto& es : spec.ensembles) {
+        const bool taken = x.ensembles.count(es.name) ||
+                           std::any_of(spec.populations.begin(), spec.populations.end(), [&](const auto& p) { return p.name == es.name; });
+        if (taken) throw input_error(es.loc, fmt::format("the name '{}' is taken", es.name), "ensemble names distinct from every population");
+        try {
+            x.ensembles[es.name] = std::make_shared<const nef::ensemble>(nef::make_ensemble(es, ensemble_key(seed, es.name)));
+        } catch (const std::invalid_argument& e) {
+            throw input_error(es.loc, e.what(), "max_rates_hz below 1000 / tau_ref_ms");
+        }
+        population_spec p;
+        p.name = es.name;
+        p.size = es.neurons;
+        p.model = "nef_lif";
+        p.loc = p.model_loc = es.loc;
+        for (const auto& c : spec.connections)
+            if (c.post == es.name) p.receptors.push_back({c.name, receptor_spec::shape::exponential, c.synapse_ms, 1, std::nullopt, c.loc});
+        x.spec.populations.push_back(std::move(p));
+    }
+    for (const auto& c : spec.connections) {
+        const auto& pre = require_ensemble(x, c.pre, c.pre_loc);
+        const auto& post = require_ensemble(x, c.post, c.post_loc);
+        const Eigen::MatrixXd d = function_decoders(c.function, pre, ensemble_key(seed, c.pre));
+        const Eigen::MatrixXd map = dimension_map(c, static_cast<std::size_t>(d.cols()), post.dimensions);
+        const Eigen::MatrixXd w = d * map.transpose() * post.scaled_encoders.transpose() * synapse_jump(c.synapse_ms, spec.dt_ms);
+        projection_spec p;
+        p.name = c.name;
+        p.pre = c.pre;
+        p.post = c.post;
+        p.receptor = c.name;
+        p.loc = c.loc;
+        p.pre_loc = c.pre_loc;
+        p.post_loc = c.post_loc;
+        p.receptor_loc = c.loc;
+        p.rule = connect_rule::all_to_all;
+        p.weight_in_pA = true;
+        p.weight.loc = c.loc;
+        p.delay_ms.a = spec.dt_ms;
+        p.delay_ms.loc = c.loc;
+        p.weight_matrix.resize(static_cast<std::size_t>(w.size()));
+        Eigen::Map<Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(p.weight_matrix.data(), w.rows(), w.cols()) = w.cast<float>();
+        x.spec.projections.push_back(std::move(p));
+    }
+    return x;
+}
+
+void build_decoded(const brain_spec& spec, brain_model& m) {
+    for (const auto& r : spec.record.decoded) {
+        const int p = m.find_population(r.ensemble);
+        if (p < 0 || !m.populations[static_cast<std::size_t>(p)].ensemble) {
+            std::vector<std::string> names;
+            for (const auto& pop : m.populations)
+                if (pop.ensemble) names.push_back(pop.name);
+            throw input_error(r.loc, fmt::format("no ensemble named '{}'{}", r.ensemble, core::did_you_mean(r.ensemble, names)),
+                              names.empty() ? "an ensemble declared under `ensembles:`" : "one of " + core::one_of(names));
+        }
+        if (m.find_decoded(r.name) >= 0) throw input_error(r.loc, fmt::format("decoded readout '{}' is defined twice", r.name), "unique names");
+        const auto& e = *m.populations[static_cast<std::size_t>(p)].ensemble;
+        const Eigen::MatrixXd d = function_decoders(r.function, e, ensemble_key(m.seed, r.ensemble));
+        decoded_readout out{r.name, static_cast<std::size_t>(p), static_cast<std::size_t>(d.cols()), {}, std::exp(-m.dt_ms / r.synapse_ms),
+                            synapse_jump(r.synapse_ms, m.dt_ms)};
+        out.decoders.resize(static_cast<std::size_t>(d.size()));
+        Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(out.decoders.data(), d.rows(), d.cols()) = d;
+        m.decoded.push_back(std::move(out));
+    }
+}
+
+void update_decoded(const brain_model& m, brain_state& s, std::uint64_t first_step, std::uint64_t n_steps) {
+    // per partition, the next spike of its log; partitions are worker threads, a handful
+    std::array<std::size_t, 64> cursor{};
+    NEUROLOOP_ASSERT(s.partitions.size() <= cursor.size());
+    for (std::uint64_t step = first_step; step < first_step + n_steps; ++step) {
+        for (auto& y : s.decoded)
+            for (double& v : y) v *= m.decoded[static_cast<std::size_t>(&y - s.decoded.data())].decay;
+        for (std::size_t k = 0; k < s.partitions.size(); ++k) {
+            const auto& part = s.partitions[k];
+            for (; cursor[k] < part.n_log && part.log[cursor[k]].step == step; ++cursor[k]) {
+                const std::size_t g = part.log[cursor[k]].neuron;
+                for (std::size_t r = 0; r < m.decoded.size(); ++r) {
+                    const auto& d = m.decoded[r];
+                    const auto& pop = m.populations[d.population];
+                    if (g < pop.first || g >= pop.first + pop.size) continue;
+                    const double* row = d.decoders.data() + (g - pop.first) * d.dimensions;
+                    for (std::size_t j = 0; j < d.dimensions; ++j) s.decoded[r][j] += d.jump * row[j];
+                }
+            }
+        }
+    }
+}
+
+}  // namespace neuroloop::brain
