@@ -4,7 +4,10 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <cmath>
 #include <fstream>
+#include <map>
+#include <sstream>
 #include <string>
 
 namespace neuroloop::test {
@@ -46,6 +49,21 @@ inline command_result run_neuroloop(const std::string& args) {
 inline std::string read_file(const std::string& path) {
     std::ifstream in(path);
     return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+/// A run directory's traces.csv as probe → (t_ms → value), for the probes that contain `filter`.
+inline std::map<std::string, std::map<long, double>> read_traces(const std::string& dir, const std::string& filter = "") {
+    std::map<std::string, std::map<long, double>> out;
+    std::istringstream in(read_file(dir + "/traces.csv"));
+    std::string line;
+    std::getline(in, line);
+    while (std::getline(in, line)) {
+        const auto a = line.find(','), b = line.find(',', a + 1);
+        const std::string probe = line.substr(a + 1, b - a - 1);
+        if (probe.find(filter) == std::string::npos) continue;
+        out[probe][std::lround(std::stod(line.substr(0, a)))] = std::stod(line.substr(b + 1));
+    }
+    return out;
 }
 
 /// Path of a file in the source tree.

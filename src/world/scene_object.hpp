@@ -24,6 +24,7 @@ public:
 struct object_context {
     core::signal_bus& bus;
     physics& ph;
+    std::uint64_t seed;  ///< the scenario's, for objects that behave at random
 };
 
 using object_factory = std::function<std::unique_ptr<scene_object>(const object_spec&, object_context&)>;

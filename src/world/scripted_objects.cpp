@@ -3,10 +3,14 @@
 //   oscillator  world.<name>.pos.<axis> = offset_m + amplitude_m · sin(2π frequency_hz t + phase_deg);
 //               with radius_m, a ball centred at xyz_m whose <axis> coordinate moves so (a target)
 //   blinker     world.<name>.on = 1 during the first duty fraction of each period of 1/frequency_hz;
-//               with radius_m, an LED at xyz_m that glows while on
+//               with radius_m, an LED at xyz_m that glows while on; with switch_every_s, it is
+//               enabled or not at random (p = 1/2, from the scenario seed) for each such interval,
+//               and world.<name>.enabled says which
 #include <cmath>
 
 #include <fmt/format.h>
+
+#include "neuroloop/core/rng.hpp"
 
 #include "object_settings.hpp"
 #include "scene_object.hpp"
@@ -62,18 +66,26 @@ private:
 
 class blinker final : public scene_object {
 public:
-    blinker(const object_spec& s, core::signal_bus& bus) {
+    blinker(const object_spec& s, core::signal_bus& bus, std::uint64_t seed) : name_(s.name), key_(core::stream_key(seed, "world." + s.name)) {
         core::settings_reader r(s.settings, s.name);
         const double f = r.number("frequency_hz", 1e-6, 1e6);
         const double duty = r.number("duty", 0.5, 0, 1);
+        switch_every_ = static_cast<core::tick>(std::llround(core::ticks_per_s * r.number("switch_every_s", 0, 0, 1e6)));
         at_ = vector3_setting(r, "xyz_m", "0 0 0");
         shape_ = ball(r, "1 0.2 0.1", rgba_);
         r.finish();
         period_ = std::max<core::tick>(1, static_cast<core::tick>(std::llround(core::ticks_per_s / f)));
         on_ = static_cast<core::tick>(std::llround(static_cast<double>(period_) * duty));
-        channel_ = bus.declare(fmt::format("world.{}.on", s.name), on_ > 0 ? 1 : 0);
+        channel_ = bus.declare(fmt::format("world.{}.on", s.name), lit(0) ? 1 : 0);
+        enabled_channel_ = bus.declare(fmt::format("world.{}.enabled", s.name), enabled(0) ? 1 : 0);
     }
-    void publish(core::tick t, core::signal_bus& bus, std::vector<world_event>&) override { bus.write(channel_, lit(t) ? 1.0 : 0.0); }
+    void publish(core::tick t, core::signal_bus& bus, std::vector<world_event>& events) override {
+        bus.write(channel_, lit(t) ? 1.0 : 0.0);
+        const bool e = enabled(t);
+        if (switch_every_ > 0 && e != was_enabled_) events.push_back({core::to_ms(t), "world." + name_, e ? "led_on" : "led_off", ""});
+        was_enabled_ = e;
+        bus.write(enabled_channel_, e ? 1.0 : 0.0);
+    }
     void visuals(core::tick t, std::vector<visual>& out) const override {
         if (shape_.size.x() <= 0) return;
         transform pose = transform::Identity();
@@ -84,17 +96,21 @@ public:
     }
 
 private:
-    bool lit(core::tick t) const { return t % period_ < on_; }
-    core::tick period_, on_;
+    bool enabled(core::tick t) const { return switch_every_ == 0 || core::counter_uniform(key_, static_cast<std::uint64_t>(t / switch_every_), 0) < 0.5; }
+    bool lit(core::tick t) const { return enabled(t) && t % period_ < on_; }
+    std::string name_;
+    std::uint64_t key_;
+    core::tick period_, on_, switch_every_ = 0;
+    bool was_enabled_ = false;  // an event at the first enabled interval too
     Eigen::Vector3d at_;
     shape shape_;
     std::array<float, 4> rgba_;
-    std::size_t channel_;
+    std::size_t channel_, enabled_channel_;
 };
 
 }  // namespace
 
 std::unique_ptr<scene_object> make_oscillator(const object_spec& s, object_context& c) { return std::make_unique<oscillator>(s, c.bus); }
-std::unique_ptr<scene_object> make_blinker(const object_spec& s, object_context& c) { return std::make_unique<blinker>(s, c.bus); }
+std::unique_ptr<scene_object> make_blinker(const object_spec& s, object_context& c) { return std::make_unique<blinker>(s, c.bus, c.seed); }
 
 }  // namespace neuroloop::world

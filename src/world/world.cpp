@@ -35,7 +35,7 @@ world::world(const world_spec& spec, core::tick loop_step, std::uint64_t seed, c
         throw core::input_error(spec.physics.step_loc,
                                 fmt::format("physics step {} ms does not divide the loop step {} ms", core::to_ms(spec.physics.step), core::to_ms(loop_step)),
                                 "a physics step_ms that divides the loop's step_ms");
-    object_context ctx{bus, impl_->ph};
+    object_context ctx{bus, impl_->ph, seed};
     for (const auto& o : spec.objects) {
         const object_factory* make = find_object_kind(o.kind);
         if (!make)

@@ -11,19 +11,6 @@
 
 namespace neuroloop::test {
 
-namespace {
-std::map<std::string, std::map<long, double>> signal_traces(const std::string& dir) {
-    std::map<std::string, std::map<long, double>> out;
-    std::istringstream in(read_file(dir + "/traces.csv"));
-    std::string line;
-    std::getline(in, line);
-    while (std::getline(in, line)) {
-        const auto a = line.find(','), b = line.find(',', a + 1);
-        out[line.substr(a + 1, b - a - 1)][std::lround(std::stod(line.substr(0, a)))] = std::stod(line.substr(b + 1));
-    }
-    return out;
-}
-}  // namespace
 
 TEST(SensingCli, a_300_hz_led_gives_600_bursts_a_second_on_its_side) {
     temp_dir d;
@@ -65,7 +52,7 @@ sensors:
     };
     EXPECT_NEAR(bursts(on_frames), 150, 3);
     EXPECT_NEAR(bursts(off_frames), 150, 3);
-    auto t = signal_traces(d / "r");
+    auto t = read_traces(d / "r");
     double alpha = 0;
     int frames_with_bursts = 0;
     for (const auto& [ms, count] : t["sense.dvs.events"])
@@ -87,7 +74,7 @@ sensors:
   - {name: ball, kind: colour_blob, camera: eye, hue_lo_deg: 90, hue_hi_deg: 150}
 )");
     ASSERT_EQ(run_neuroloop("run " + scene + " --no-video --out " + d / "r").status, 0);
-    auto t = signal_traces(d / "r");
+    auto t = read_traces(d / "r");
     int checked = 0;
     for (const auto& [ms, y] : t["world.ball.pos.y"]) {
         if (ms < 100 || ms % 20 != 0) continue;  // frames at 50 Hz
@@ -117,7 +104,7 @@ TEST(SensingCli, live_video_replaces_the_robots_camera) {
                                                "sensors:\n  - {name: v1, kind: gabor, camera: nose}\n");
     const auto r = run_neuroloop("run " + scene + " --no-video --camera " + video + " --out " + d / "r");
     ASSERT_EQ(r.status, 0) << r.output;
-    auto t = signal_traces(d / "r");
+    auto t = read_traces(d / "r");
     double v_first = 0, h_first = 0, v_second = 0, h_second = 0;
     for (long ms = 300; ms <= 1900; ms += 100) v_first += t["sense.v1.energy.vertical"][ms], h_first += t["sense.v1.energy.horizontal"][ms];
     for (long ms = 2300; ms <= 3900; ms += 100) v_second += t["sense.v1.energy.vertical"][ms], h_second += t["sense.v1.energy.horizontal"][ms];

@@ -13,21 +13,6 @@ namespace neuroloop::test {
 
 namespace {
 
-/// traces.csv as probe → (t_ms → value), for the probes that contain `filter`.
-std::map<std::string, std::map<long, double>> traces(const std::string& dir, const std::string& filter) {
-    std::map<std::string, std::map<long, double>> out;
-    std::istringstream in(read_file(dir + "/traces.csv"));
-    std::string line;
-    std::getline(in, line);
-    while (std::getline(in, line)) {
-        const auto a = line.find(','), b = line.find(',', a + 1);
-        const std::string probe = line.substr(a + 1, b - a - 1);
-        if (probe.find(filter) == std::string::npos) continue;
-        out[probe][std::lround(std::stod(line.substr(0, a)))] = std::stod(line.substr(b + 1));
-    }
-    return out;
-}
-
 /// The sample nearest to t_ms.
 double sample_near(const std::map<long, double>& trace, double t_ms) {
     auto hi = trace.lower_bound(std::lround(t_ms));
@@ -55,7 +40,7 @@ std::string replaced(std::string s, const std::string& from, const std::string& 
 TEST(Robots, dog_holds_its_standing_pose_for_a_minute) {
     temp_dir d;
     ASSERT_EQ(run_neuroloop("run " + source("scenes/dog_stand.yaml") + " --no-video --out " + d / "r").status, 0);
-    auto t = traces(d / "r", "world.dog.");
+    auto t = read_traces(d / "r", "world.dog.");
     const auto& z = t["world.dog.pos.z"];
     const double reference = sample_near(z, 3000);  // stood up by 1.5 s, settled by 3 s
     double lo = reference, hi = reference;
@@ -71,7 +56,7 @@ TEST(Robots, dog_reaches_the_key_poses_of_every_sequence) {
     temp_dir d;
     ASSERT_EQ(run_neuroloop("run " + source("scenes/dog_motions.yaml") + " --no-video --out " + d / "r").status, 0);
     const auto motions = scenario::read_motion_file(source("models/aibo/motions.yaml"));
-    auto angles = traces(d / "r", ".angle");
+    auto angles = read_traces(d / "r", ".angle");
     // each sequence start in events.csv, then each of its keyframes at start + at_s
     std::istringstream events(read_file(d / "r" + "/events.csv"));
     std::string line;
@@ -108,7 +93,7 @@ struct travel {
 
 // From the head's pose at whole cycles of the lateral wave, so the head's own swing cancels.
 travel measure(const std::string& dir, double cycle_s, int cycles) {
-    auto t = traces(dir, "world.snake.");
+    auto t = read_traces(dir, "world.snake.");
     const double a = 1000 * cycle_s, b = 1000 * cycle_s * (cycles + 1);
     const auto& x = t["world.snake.pos.x"];
     const auto& y = t["world.snake.pos.y"];
