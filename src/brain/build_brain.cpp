@@ -155,6 +155,9 @@ void check_projections(const brain_spec& spec, const brain_model& m) {
                               fmt::format("population '{}' has no receptor '{}'{}", p.post, p.receptor, core::did_you_mean(p.receptor, names)),
                               names.empty() ? "a population with receptors" : "one of " + core::one_of(names));
         const std::size_t r = static_cast<std::size_t>(std::find(names.begin(), names.end(), p.receptor) - names.begin());
+        if (post.ensemble && p.weight_matrix.empty())
+            throw input_error(p.post_loc, fmt::format("'{}' is an ensemble, which takes decoded connections only", p.post),
+                              "a connection under `connections:` from another ensemble");
         if (post.receptors.conductance[r] == p.weight_in_pA)
             throw input_error(p.weight.loc,
                               fmt::format("receptor '{}' of '{}' is a {}", p.receptor, p.post, p.weight_in_pA ? "conductance" : "current"),
@@ -188,6 +191,9 @@ void build_stimuli(const brain_spec& spec, brain_model& m) {
             s.period_steps = std::max<std::uint64_t>(s.width_steps, steps_of(st.period_ms, m.dt_ms));
         }
         s.probabilistic = st.k == stimulus_spec::kind::probability_pulses;
+        if (pop.ensemble && st.k != stimulus_spec::kind::value)
+            throw input_error(st.loc, fmt::format("'{}' is an ensemble, whose input current is unitless", st.target),
+                              "a stimulus of kind value");
         if (st.k == stimulus_spec::kind::value) {
             if (!pop.ensemble)
                 throw input_error(st.target_loc, fmt::format("a value stimulus feeds an ensemble; '{}' is a population", st.target),

@@ -5,14 +5,12 @@
 #include "nef_build.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
 #include "neuroloop/brain/brain_state.hpp"
-#include "neuroloop/core/assert.hpp"
 #include "neuroloop/core/rng.hpp"
 #include "neuroloop/core/suggest.hpp"
 #include "neuroloop/brain/nef.hpp"
@@ -82,6 +80,8 @@ expanded_spec expand_ensembles(const brain_spec& spec, std::uint64_t seed) {
         x.spec.populations.push_back(std::move(p));
     }
     for (const auto& c : spec.connections) {
+        if (std::count_if(spec.connections.begin(), spec.connections.end(), [&](const auto& o) { return o.name == c.name; }) > 1)
+            throw input_error(c.loc, fmt::format("connection '{}' is defined twice", c.name), "unique connection names (key `name:`)");
         const auto& pre = require_ensemble(x, c.pre, c.pre_loc);
         const auto& post = require_ensemble(x, c.post, c.post_loc);
         const Eigen::MatrixXd d = function_decoders(c.function, pre, ensemble_key(seed, c.pre));
@@ -130,16 +130,13 @@ void build_decoded(const brain_spec& spec, brain_model& m) {
 }
 
 void update_decoded(const brain_model& m, brain_state& s, std::uint64_t first_step, std::uint64_t n_steps) {
-    // per partition, the next spike of its log; partitions are worker threads, a handful
-    std::array<std::size_t, 64> cursor{};
-    NEUROLOOP_ASSERT(s.partitions.size() <= cursor.size());
+    for (auto& part : s.partitions) part.decoded_cursor = 0;
     for (std::uint64_t step = first_step; step < first_step + n_steps; ++step) {
         for (auto& y : s.decoded)
             for (double& v : y) v *= m.decoded[static_cast<std::size_t>(&y - s.decoded.data())].decay;
-        for (std::size_t k = 0; k < s.partitions.size(); ++k) {
-            const auto& part = s.partitions[k];
-            for (; cursor[k] < part.n_log && part.log[cursor[k]].step == step; ++cursor[k]) {
-                const std::size_t g = part.log[cursor[k]].neuron;
+        for (auto& part : s.partitions) {
+            for (; part.decoded_cursor < part.n_log && part.log[part.decoded_cursor].step == step; ++part.decoded_cursor) {
+                const std::size_t g = part.log[part.decoded_cursor].neuron;
                 for (std::size_t r = 0; r < m.decoded.size(); ++r) {
                     const auto& d = m.decoded[r];
                     const auto& pop = m.populations[d.population];

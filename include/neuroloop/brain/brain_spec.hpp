@@ -195,8 +195,8 @@ struct connection_spec {
     source_loc loc, pre_loc, post_loc, to_dims_loc;
 };
 
-/// A decoded value of an ensemble through a synapse, recorded into traces.csv and read by
-/// transfer functions as brain.<name>.
+/// A decoded value of an ensemble through a synapse, recorded into traces.csv as
+/// brain.<name>.decoded[k] and read by the transfer function decoded_readout.
 struct decoded_spec {
     std::string name, ensemble;
     double synapse_ms = 5;

@@ -32,6 +32,7 @@ struct alignas(64) partition {  // own cache lines: workers update their counter
     std::vector<spike> log;               ///< spikes of the current advance, in step order
     std::size_t n_log = 0;
     mutable std::size_t log_cursor = 0;   ///< read position of for_each_spike
+    std::size_t decoded_cursor = 0;       ///< read position of the decoded readouts' update
     std::uint64_t events = 0;             ///< synaptic events delivered into this partition
     std::int64_t bad_neuron = -1;         ///< first neuron with a non-finite state, or −1
 };

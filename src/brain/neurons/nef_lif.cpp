@@ -6,6 +6,7 @@
 // integrated exactly at frozen J, with the spike time found inside the step and the refractory
 // period counted from it, as Nengo does, so rates match the analytic LIF rate at any dt. τ_rc,
 // τ_ref and the biases come from the population's ensemble (brain file key `ensembles:`).
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
