@@ -23,17 +23,16 @@ world::transform looking(const std::array<double, 3>& from, const std::array<dou
 
 camera_rig::camera_rig(std::vector<render::camera_spec> cameras, const world::world& w, core::tick step) {
     for (auto& c : cameras) {
-        const auto period = static_cast<core::tick>(std::llround(core::ticks_per_s / c.rate_hz));
-        if (period < step || period % step != 0)
-            throw core::input_error(c.rate_loc, fmt::format("camera '{}': rate {} Hz is not a whole number of loop steps of {} ms", c.name, c.rate_hz, core::to_ms(step)),
-                                    fmt::format("a rate of 1000/(n · {}) Hz", core::to_ms(step)));
+        if (c.rate_hz * core::to_s(step) > 1 + 1e-9)
+            throw core::input_error(c.rate_loc, fmt::format("camera '{}': rate {} Hz is above one frame per loop step of {} ms", c.name, c.rate_hz, core::to_ms(step)),
+                                    fmt::format("a rate of at most {} Hz", 1 / core::to_s(step)));
         if (!c.robot.empty()) {
             const auto* m = w.robot_model_of(c.robot);
             if (!m) throw core::input_error(c.robot_loc, fmt::format("camera '{}': no robot '{}'", c.name, c.robot), "the name of a robot in world.robots");
             if (m->link_index(c.link) < 0)
                 throw core::input_error(c.loc, fmt::format("camera '{}': robot '{}' has no link '{}'", c.name, c.robot, c.link), "a link of " + m->file);
         }
-        camera cam{c, period, {}, cv::Mat(c.height, c.width, CV_8UC3, cv::Scalar(0, 0, 0)), false, nullptr, world::transform::Identity()};
+        camera cam{c, step, {}, cv::Mat(c.height, c.width, CV_8UC3, cv::Scalar(0, 0, 0)), false, nullptr, world::transform::Identity()};
         cam.view.width = c.width, cam.view.height = c.height, cam.view.hfov_rad = c.hfov_deg * M_PI / 180, cam.view.floor = c.floor;
         if (c.robot.empty()) cam.view.pose = looking(c.xyz_m, c.look_at_m);
         cam.mount.linear() = (Eigen::AngleAxisd(c.rpy_rad[2], Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(c.rpy_rad[1], Eigen::Vector3d::UnitY()) *
@@ -57,7 +56,9 @@ std::optional<std::size_t> camera_rig::find(const std::string& name) const {
 void camera_rig::capture(core::tick t, const world::world& w) {
     bool visuals_taken = false;
     for (auto& c : cams_) {
-        c.fresh = t % c.period == 0;
+        // frame k at the first step at or after k / rate: a 60 Hz camera in 1 ms steps takes 16 or 17 ms
+        const auto frame_at = [&](core::tick u) { return std::floor(core::to_s(u) * c.spec.rate_hz + 1e-9); };
+        c.fresh = t == 0 || frame_at(t) != frame_at(t - c.step);
         if (!c.fresh) continue;
         if (c.live) {
             c.live->read(c.image);  // at the end of a file the last frame stays

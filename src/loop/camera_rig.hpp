@@ -17,8 +17,8 @@ namespace neuroloop::loop {
 
 class camera_rig {
 public:
-    /// Throws input_error for a camera on a missing robot or link, or a rate that is not a
-    /// whole number of loop steps, or a live source that cannot be opened.
+    /// Throws input_error for a camera on a missing robot or link, a rate above one frame per
+    /// loop step, or a live source that cannot be opened.
     camera_rig(std::vector<render::camera_spec> cameras, const world::world& w, core::tick step);
     ~camera_rig();
 
@@ -35,7 +35,7 @@ public:
 private:
     struct camera {
         render::camera_spec spec;
-        core::tick period;
+        core::tick step;  ///< the loop's
         render::camera_view view;
         cv::Mat image;
         bool fresh = false;

@@ -25,6 +25,8 @@ void write_summary(const std::string& path, const scenario::scenario_spec& spec,
     const double mean_rate = membrane_neurons && sim_s > 0
                                  ? static_cast<double>(membrane_spikes) / static_cast<double>(membrane_neurons) / sim_s
                                  : 0.0;
+    nlohmann::json metrics = {{"mean_rate_hz", mean_rate}, {"isi_cv", rec.isi_cv()}, {"total_spikes", spikes_all}};
+    for (const auto& [name, value] : p.metrics) metrics[name] = value;
     const nlohmann::json j = {
         {"scenario", spec.file},
         {"name", spec.name},
@@ -54,7 +56,7 @@ void write_summary(const std::string& path, const scenario::scenario_spec& spec,
         {"rates_hz", rates},
         {"interrupted", p.interrupted},
         {"failure", p.failure},
-        {"metrics", {{"mean_rate_hz", mean_rate}, {"isi_cv", rec.isi_cv()}, {"total_spikes", spikes_all}}},
+        {"metrics", metrics},
     };
     io::write_file(path, j.dump(2) + "\n");
 }

@@ -2,6 +2,8 @@
 // summary.json of the run-directory contract.
 #include <cstdint>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "neuroloop/brain/brain_state.hpp"
 #include "neuroloop/scenario/scenario.hpp"
@@ -23,6 +25,7 @@ struct run_profile {
     } video;
     bool realtime = false, interrupted = false;
     std::string failure;
+    std::vector<std::pair<std::string, double>> metrics;  ///< the scenario's own measures, by name
 };
 
 void write_summary(const std::string& path, const scenario::scenario_spec& spec, const brain::brain_model& brain,

@@ -259,6 +259,8 @@ run_result trial::impl::run() {
     prof.steps = done_steps;
     prof.interrupted = interrupted;
     prof.failure = failure;
+    for (const auto& tf : tfs)
+        for (const auto& m : tf.fn->metrics()) prof.metrics.emplace_back(tf.name + "." + m.name, m.value);
     write_summary(result.out_dir + "/summary.json", spec, brain, state, rec, prof);
 
     result.wall_s = setup_s + run_s;

@@ -76,6 +76,7 @@ world::robot_spec read_robot(const yaml_value& v, const std::string& file) {
         }
     }
     if (v.has("self_collide")) r.self_collide = v.at("self_collide").as_bool();
+    if (v.has("fixed_base")) r.fixed_base = v.at("fixed_base").as_bool();
     v.finish();
     return r;
 }

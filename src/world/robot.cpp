@@ -189,6 +189,13 @@ void robot::build_bodies(physics& ph, const std::vector<transform>& link_world, 
 }
 
 void robot::build_joints(physics& ph, const std::vector<transform>& link_world, const std::vector<double>& q0, core::signal_bus& bus) {
+    if (spec_.fixed_base) {
+        if (const dBodyID root = bodies_[body_of_link_[model_.root]].body) {  // a "world" root is static already
+            const dJointID weld = dJointCreateFixed(ph.world(), nullptr);
+            dJointAttach(weld, root, nullptr);
+            dJointSetFixed(weld);
+        }
+    }
     for (std::size_t j = 0; j < model_.joints.size(); ++j) {
         const auto& jm = model_.joints[j];
         if (!jm.actuated()) continue;

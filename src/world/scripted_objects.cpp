@@ -1,12 +1,15 @@
 // Scripted objects: state as a function of time, published on the bus and, when given a size,
 // drawn.
 //   oscillator  world.<name>.pos.<axis> = offset_m + amplitude_m · sin(2π frequency_hz t + phase_deg);
-//               with radius_m, a ball centred at xyz_m whose <axis> coordinate moves so (a target)
+//               with radius_m, a ball centred at xyz_m whose <axis> coordinate moves so (a target);
+//               frequencies_hz "f1 f2 …" with cycles_each n plays n whole cycles of each in turn
+//               (the last one then goes on), and world.<name>.frequency_hz says which
 //   blinker     world.<name>.on = 1 during the first duty fraction of each period of 1/frequency_hz;
 //               with radius_m, an LED at xyz_m that glows while on; with switch_every_s, it is
 //               enabled or not at random (p = 1/2, from the scenario seed) for each such interval,
 //               and world.<name>.enabled says which
 #include <cmath>
+#include <sstream>
 
 #include <fmt/format.h>
 
@@ -33,7 +36,18 @@ public:
     oscillator(const object_spec& s, core::signal_bus& bus) {
         core::settings_reader r(s.settings, s.name);
         amplitude_ = r.number("amplitude_m", 0.1, -1e6, 1e6);
-        frequency_ = r.number("frequency_hz", 0.2, 0, 1e6);
+        const double f = r.number("frequency_hz", 0.2, 0, 1e6);
+        const std::string list = r.text("frequencies_hz", "");
+        const double cycles = r.number("cycles_each", 1, 1e-3, 1e9);
+        std::istringstream in(list);
+        for (double fk; in >> fk;) {
+            if (!(fk > 0)) throw core::input_error(r.loc("frequencies_hz"), fmt::format("{}.frequencies_hz: {} is not positive", s.name, fk), "frequencies above 0");
+            segments_.push_back({segments_.empty() ? 0 : segments_.back().end_s, segments_.empty() ? cycles / fk : segments_.back().end_s + cycles / fk, fk});
+        }
+        if (!list.empty() && (segments_.empty() || !in.eof()))
+            throw core::input_error(r.loc("frequencies_hz"), fmt::format("{}.frequencies_hz: got '{}'", s.name, list), "numbers separated by spaces");
+        if (segments_.empty()) segments_.push_back({0, 1e300, f});
+        segments_.back().end_s = 1e300;
         phase_ = r.number("phase_deg", 0, -360, 360) * M_PI / 180;
         offset_ = r.number("offset_m", 0, -1e6, 1e6);
         const std::string axis = r.text("axis", "x");
@@ -44,8 +58,12 @@ public:
         shape_ = ball(r, "0.1 0.8 0.1", rgba_);
         r.finish();
         channel_ = bus.declare(fmt::format("world.{}.pos.{}", s.name, axis), position(0));
+        frequency_channel_ = bus.declare(fmt::format("world.{}.frequency_hz", s.name), segments_.front().frequency_hz);
     }
-    void publish(core::tick t, core::signal_bus& bus, std::vector<world_event>&) override { bus.write(channel_, position(t)); }
+    void publish(core::tick t, core::signal_bus& bus, std::vector<world_event>&) override {
+        bus.write(channel_, position(t));
+        bus.write(frequency_channel_, segment(t).frequency_hz);
+    }
     void visuals(core::tick t, std::vector<visual>& out) const override {
         if (shape_.size.x() <= 0) return;
         transform pose = transform::Identity();
@@ -55,13 +73,25 @@ public:
     }
 
 private:
-    double position(core::tick t) const { return offset_ + amplitude_ * std::sin(2 * M_PI * frequency_ * core::to_s(t) + phase_); }
-    double amplitude_, frequency_, phase_, offset_;
+    struct span {
+        double start_s, end_s, frequency_hz;
+    };
+    const span& segment(core::tick t) const {
+        std::size_t k = 0;
+        while (core::to_s(t) >= segments_[k].end_s) ++k;
+        return segments_[k];
+    }
+    double position(core::tick t) const {
+        const auto& sp = segment(t);
+        return offset_ + amplitude_ * std::sin(2 * M_PI * sp.frequency_hz * (core::to_s(t) - sp.start_s) + phase_);
+    }
+    std::vector<span> segments_;
+    double amplitude_, phase_, offset_;
     int axis_;
     Eigen::Vector3d centre_;
     shape shape_;
     std::array<float, 4> rgba_;
-    std::size_t channel_;
+    std::size_t channel_, frequency_channel_;
 };
 
 class blinker final : public scene_object {

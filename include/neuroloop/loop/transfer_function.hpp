@@ -33,10 +33,19 @@ struct tf_context {
     std::span<const std::uint64_t> spike_counts;   ///< spikes so far, per population
 };
 
+/// A measure a transfer function reports at the end of the trial, into summary.json's metrics
+/// as <transfer function>.<name>.
+struct metric {
+    std::string name;
+    double value;
+};
+
 class transfer_function {
 public:
     virtual ~transfer_function() = default;
     virtual void run(tf_context& ctx) = 0;
+    /// What it measured over the trial, for observers such as `tracking`; most report nothing.
+    virtual std::vector<metric> metrics() const { return {}; }
 };
 
 /// What a factory is given; it validates its settings and resolves names, throwing input_error.

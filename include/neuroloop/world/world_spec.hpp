@@ -54,6 +54,7 @@ struct robot_spec {
     std::vector<virtual_joint> virtual_joints;
     core::source_loc virtual_loc;
     bool self_collide = false;
+    bool fixed_base = false;  ///< the root link welded where it starts, as a mounted robot
     double axial_friction = -1;  ///< μ along each link's x axis (the body axis of a snake); < 0: isotropic
 };
 

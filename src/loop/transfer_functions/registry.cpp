@@ -23,6 +23,8 @@ const core::registry<factory>& types() {
         {"dominance", make_dominance},
         {"ensemble_input", make_ensemble_input},
         {"decoded_readout", make_decoded_readout},
+        {"expression", make_expression},
+        {"tracking", make_tracking},
     };
     return list;
 }

@@ -23,12 +23,12 @@ inline std::size_t population_setting(const tf_args& a, core::settings_reader& r
     return static_cast<std::size_t>(p);
 }
 
-/// The index of the signal in setting `signal`.
-inline std::size_t signal_setting(const tf_args& a, core::settings_reader& r) {
-    const std::string signal = r.text("signal");
+/// The index of the signal named in setting `key`.
+inline std::size_t signal_setting(const tf_args& a, core::settings_reader& r, const std::string& key = "signal") {
+    const std::string signal = r.text(key);
     const auto s = a.signals.find(signal);
     if (!s)
-        throw core::input_error(r.loc("signal"),
+        throw core::input_error(r.loc(key),
                                 fmt::format("{}: no signal named '{}'{}", a.spec.name, signal, core::did_you_mean(signal, a.signals.names())),
                                 a.signals.names().empty() ? "a signal published by the world or another transfer function"
                                                           : "one of " + core::one_of(a.signals.names()));

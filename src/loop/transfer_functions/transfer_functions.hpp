@@ -14,5 +14,7 @@ std::unique_ptr<transfer_function> make_reward(const tf_args&);
 std::unique_ptr<transfer_function> make_dominance(const tf_args&);
 std::unique_ptr<transfer_function> make_ensemble_input(const tf_args&);
 std::unique_ptr<transfer_function> make_decoded_readout(const tf_args&);
+std::unique_ptr<transfer_function> make_expression(const tf_args&);
+std::unique_ptr<transfer_function> make_tracking(const tf_args&);
 
 }  // namespace neuroloop::loop
