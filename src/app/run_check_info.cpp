@@ -2,6 +2,8 @@
 
 #include <thread>
 
+#include <cstdlib>
+
 #include <fmt/format.h>
 
 #include "commands.hpp"
@@ -33,6 +35,21 @@ void use_live_camera(const std::string& arg, scenario::scenario_spec& spec) {
     throw core::input_error({"--camera"}, name.empty() ? "the scene has no camera on a robot" : fmt::format("no camera '{}' in {}", name, spec.file),
                             name.empty() || names.empty() ? "a scene whose cameras: list has one with robot: and link:" : core::one_of(names));
 }
+
+// the scene's plotting script; a figure that cannot be drawn is a warning, the run stands
+void draw_figure(const std::vector<std::string>& command, const std::string& out_dir) {
+    std::string line;
+    const auto quoted = [](const std::string& w) {
+        std::string q = "'";
+        for (char c : w) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+        return q + "'";
+    };
+    for (const auto& w : command) line += quoted(w) + " ";
+    line += quoted(out_dir);
+    std::fflush(stdout);  // the run's line before the script's
+    if (std::system(line.c_str()) != 0) fmt::print(stderr, "neuroloop: warning: the figure script failed: {}\n", line);
+}
+
 }  // namespace
 
 int run_command(const run_args& a, const std::atomic<bool>& interrupt) {
@@ -56,6 +73,7 @@ int run_command(const run_args& a, const std::atomic<bool>& interrupt) {
             fmt::print(stderr, "neuroloop: interrupted at {:.3f} s; outputs in {}\n", r.simulated_s, r.out_dir);
         else
             fmt::print("{}: {:.3f} s simulated in {:.3f} s wall → {}\n", spec.name, r.simulated_s, r.wall_s, r.out_dir);
+        if (!spec.figure.empty() && r.exit_code != core::exit_numerical) draw_figure(spec.figure, r.out_dir);
         return r.exit_code;
     } catch (const core::input_error& e) {
         fmt::print(stderr, "{}\n", e.what());

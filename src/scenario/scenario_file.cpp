@@ -1,5 +1,6 @@
 // scenes/<name>.yaml → scenario_spec. Paths resolve relative to the file that names them.
 #include <filesystem>
+#include <sstream>
 
 #include <fmt/format.h>
 
@@ -78,6 +79,13 @@ scenario_spec read_scenario(const std::string& file) {
     if (const auto interval = root.get("trace_interval_ms")) {
         s.trace_interval_loc = interval->loc();
         s.trace_interval = core::ticks_from_ms(interval->as_number(0.001, 1e6), s.trace_interval_loc, "trace_interval_ms");
+    }
+    if (const auto figure = root.get("figure")) {
+        std::istringstream words(figure->as_string());
+        for (std::string w; words >> w;) s.figure.push_back(w);
+        if (s.figure.empty()) figure->fail("no script given", "a script path and its arguments");
+        s.figure[0] = resolve_path(s.figure[0], file);
+        if (!std::filesystem::exists(s.figure[0])) figure->fail(fmt::format("no script at {}", s.figure[0]), "the path of a plotting script, relative to the scene");
     }
     if (auto world = root.get("world")) s.world = read_world(*world, file);
     if (auto tfs = root.get("transfer_functions"))

@@ -1,0 +1,145 @@
+#!/usr/bin/python3
+"""Figures of a run directory, in the style of the seed papers' figures.
+
+    tools/plot_run.py pursuit RUN_DIR    # seed 001 Fig. 7c: target and eye over time, per frequency
+    tools/plot_run.py headturn RUN_DIR   # seed 001 Fig. 3c: ratios, decoded inputs, motor, command
+    tools/plot_run.py vnr_dog RUN_DIR    # seed 000 Fig. 3: actor events, column rasters, behaviour
+
+Writes RUN_DIR/figure.png. Scenes name their figure with `figure:`, so `neuroloop run` draws it.
+Needs numpy and matplotlib (Debian: python3-numpy, python3-matplotlib).
+"""
+import csv
+import json
+import sys
+from collections import defaultdict
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+
+def traces(run):
+    """probe -> (t_ms array, value array)"""
+    rows = defaultdict(list)
+    with open(run / "traces.csv") as f:
+        for r in csv.DictReader(f):
+            rows[r["probe"]].append((float(r["t_ms"]), float(r["value"])))
+    return {k: (np.array([t for t, _ in v]), np.array([x for _, x in v])) for k, v in rows.items()}
+
+
+def events(run):
+    with open(run / "events.csv") as f:
+        return list(csv.DictReader(f))
+
+
+def spikes(run):
+    by_pop = defaultdict(lambda: ([], []))
+    with open(run / "spikes.csv") as f:
+        for r in csv.DictReader(f):
+            t, n = by_pop[r["population"]]
+            t.append(float(r["t_ms"]))
+            n.append(int(r["neuron"]))
+    return by_pop
+
+
+def pursuit(run, tr):
+    metrics = json.loads((run / "summary.json").read_text())["metrics"]
+    t, target = tr["pursuit.target_deg"]
+    _, eye = tr["pursuit.eye_deg"]
+    t_f, f_of_t = tr["world.ball.frequency_hz"]
+    freqs = sorted(set(f_of_t))
+    fig, axes = plt.subplots(len(freqs), 1, figsize=(10, 2.6 * len(freqs)), squeeze=False)
+    for ax, f in zip(axes[:, 0], freqs):
+        m = np.interp(t, t_f, f_of_t) == f
+        ax.plot(t[m] / 1000, target[m], label="target", color="tab:green")
+        ax.plot(t[m] / 1000, eye[m], label="eye (version)", color="tab:blue")
+        key = f"pursuit_{f:g}hz."
+        if key + "gain" in metrics:
+            ax.set_title(f"{f:g} Hz: gain {metrics[key + 'gain']:.2f}, lag {metrics[key + 'phase_lag_deg']:.1f}°, "
+                         f"RMS error {metrics[key + 'rms_error']:.2f}°", fontsize=10)
+        ax.set_ylabel("horizontal angle [°]")
+        ax.legend(loc="upper right", fontsize=8)
+    axes[-1, 0].set_xlabel("time [s]")
+    fig.suptitle("NeuroSnake visual pursuit: target and eye position (seed 001, Fig. 7c)")
+    return fig
+
+
+def headturn(run, tr):
+    t, a_l = tr["sense.dvs.alpha_left"]
+    _, a_r = tr["sense.dvs.alpha_right"]
+    fig, ax = plt.subplots(4, 1, figsize=(10, 9), sharex=True)
+    s = t / 1000
+    ax[0].plot(s, a_l, label="α_L", lw=0.8)
+    ax[0].plot(s, a_r, label="α_R", lw=0.8)
+    ax[0].set_ylabel("event ratio")
+    for side in ("left", "right"):
+        t_d, x = tr[f"brain.alpha_{side}.decoded[0]"]
+        ax[1].plot(t_d / 1000, x, label=f"decoded α_{side[0].upper()}", lw=0.8)
+    ax[1].set_ylabel("decoded input")
+    sp = spikes(run).get("motor")
+    if sp:
+        ax[2].plot(np.array(sp[0]) / 1000, sp[1], "|", ms=1.5, mew=0.3, color="k")
+    ax[2].set_ylabel("motor neuron")
+    _, left = tr["world.led_left.enabled"]
+    _, right = tr["world.led_right.enabled"]
+    t_led = tr["world.led_left.enabled"][0] / 1000
+    ax[3].plot(t_led, left - right, label="desired M (eq. 1, from the LEDs)", color="tab:green", lw=2)
+    t_m, m = tr["brain.command.decoded[0]"]
+    ax[3].plot(t_m / 1000, m, label="decoded M", color="tab:red", lw=0.8)
+    ax[3].set_ylabel("motor command")
+    ax[3].set_xlabel("time [s]")
+    for a in ax[[0, 1, 3]]:
+        a.legend(loc="upper right", fontsize=8)
+    fig.suptitle("NeuroSnake head turning with the NEF (seed 001, Fig. 3c)")
+    return fig
+
+
+def vnr_dog(run, tr):
+    ev = events(run)
+    sp = spikes(run)
+    cols = [p for p in sp if p.startswith("col_")]
+    fig, ax = plt.subplots(len(cols) + 2, 1, figsize=(10, 1.2 * len(cols) + 3), sharex=True,
+                           gridspec_kw={"height_ratios": [1] + [1.4] * len(cols) + [1]})
+    for e in ev:
+        if e["source"].startswith("actor."):
+            t = float(e["t_ms"]) / 1000
+            ax[0].axvline(t, color="tab:orange", lw=0.8)
+            ax[0].text(t, 0.5, e["event"], rotation=90, fontsize=7, va="center")
+    ax[0].set_yticks([])
+    ax[0].set_ylabel("actor")
+    for a, p in zip(ax[1:-1], cols):
+        t, n = sp[p]
+        a.plot(np.array(t) / 1000, n, "|", ms=3, color="k")
+        a.set_ylabel(p.removeprefix("col_"), rotation=0, ha="right", fontsize=8)
+        a.set_yticks([])
+    names = []
+    for e in ev:
+        if e["event"] == "sequence":
+            names.append((float(e["t_ms"]) / 1000, e["detail"]))
+    end = json.loads((run / "summary.json").read_text())["simulated_s"]
+    labels = sorted({n for _, n in names})
+    for (t0, n), t1 in zip(names, [t for t, _ in names[1:]] + [end]):
+        ax[-1].barh(labels.index(n), t1 - t0, left=t0, color="tab:blue")
+    ax[-1].set_yticks(range(len(labels)), labels, fontsize=8)
+    ax[-1].set_ylabel("dog")
+    ax[-1].set_xlabel("time [s]")
+    fig.suptitle("Friend or foe: actor, pre-motor column rasters, behaviour (seed 000, Fig. 3)")
+    return fig
+
+
+def main():
+    figures = {"pursuit": pursuit, "headturn": headturn, "vnr_dog": vnr_dog}
+    if len(sys.argv) != 3 or sys.argv[1] not in figures:
+        sys.exit(__doc__)
+    run = Path(sys.argv[2])
+    fig = figures[sys.argv[1]](run, traces(run))
+    fig.tight_layout()
+    fig.savefig(run / "figure.png", dpi=110)
+    print(f"figure → {run / 'figure.png'}")
+
+
+if __name__ == "__main__":
+    main()
