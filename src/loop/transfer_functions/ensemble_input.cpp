@@ -15,15 +15,7 @@ class ensemble_input final : public transfer_function {
 public:
     explicit ensemble_input(const tf_args& a) {
         core::settings_reader r(a.spec.settings, a.spec.name);
-        const std::string name = r.text("stimulus");
-        const int k = a.brain.find_stimulus(name);
-        std::vector<std::string> names;
-        for (const auto& st : a.brain.stimuli)
-            if (!st.initial_value.empty()) names.push_back(st.name);
-        if (k < 0 || a.brain.stimuli[static_cast<std::size_t>(k)].initial_value.empty())
-            throw core::input_error(r.loc("stimulus"), fmt::format("{}: no value stimulus named '{}'{}", a.spec.name, name, core::did_you_mean(name, names)),
-                                    names.empty() ? "a stimulus of kind value" : "one of " + core::one_of(names));
-        stimulus_ = static_cast<std::size_t>(k);
+        stimulus_ = stimulus_setting(a, r, "value", [](const brain::stimulus& st) { return !st.initial_value.empty(); });
         const double dims = static_cast<double>(a.brain.stimuli[stimulus_].initial_value.size());
         dimension_ = static_cast<std::size_t>(r.number("dimension", 0, 0, dims - 1));
         signal_ = signal_setting(a, r);

@@ -18,16 +18,7 @@ class pulse_probability final : public transfer_function {
 public:
     explicit pulse_probability(const tf_args& a) {
         core::settings_reader r(a.spec.settings, a.spec.name);
-        const std::string name = r.text("stimulus");
-        const int k = a.brain.find_stimulus(name);
-        std::vector<std::string> names;
-        for (const auto& st : a.brain.stimuli)
-            if (st.probabilistic) names.push_back(st.name);
-        if (k < 0 || !a.brain.stimuli[static_cast<std::size_t>(k)].probabilistic)
-            throw core::input_error(r.loc("stimulus"),
-                                    fmt::format("{}: no probability_pulses stimulus named '{}'{}", a.spec.name, name, core::did_you_mean(name, names)),
-                                    names.empty() ? "a stimulus of kind probability_pulses" : "one of " + core::one_of(names));
-        stimulus_ = static_cast<std::size_t>(k);
+        stimulus_ = stimulus_setting(a, r, "probability_pulses", [](const brain::stimulus& st) { return st.probabilistic; });
         const std::string prefix = r.text("signal_prefix", "");
         if (prefix.empty()) {
             signal_ = signal_setting(a, r);

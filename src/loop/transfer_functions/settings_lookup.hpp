@@ -23,6 +23,20 @@ inline std::size_t population_setting(const tf_args& a, core::settings_reader& r
     return static_cast<std::size_t>(p);
 }
 
+/// The index of the stimulus in setting `stimulus`, which must be of kind `kind` (`of_kind` tells).
+template <class OfKind>
+std::size_t stimulus_setting(const tf_args& a, core::settings_reader& r, const char* kind, OfKind of_kind) {
+    const std::string name = r.text("stimulus");
+    const int k = a.brain.find_stimulus(name);
+    std::vector<std::string> names;
+    for (const auto& st : a.brain.stimuli)
+        if (of_kind(st)) names.push_back(st.name);
+    if (k < 0 || !of_kind(a.brain.stimuli[static_cast<std::size_t>(k)]))
+        throw core::input_error(r.loc("stimulus"), fmt::format("{}: no {} stimulus named '{}'{}", a.spec.name, kind, name, core::did_you_mean(name, names)),
+                                names.empty() ? fmt::format("a stimulus of kind {}", kind) : "one of " + core::one_of(names));
+    return static_cast<std::size_t>(k);
+}
+
 /// The index of the signal named in setting `key`.
 inline std::size_t signal_setting(const tf_args& a, core::settings_reader& r, const std::string& key = "signal") {
     const std::string signal = r.text(key);
