@@ -221,6 +221,7 @@ void build_record(const brain_spec& spec, brain_model& m) {
     }
     m.trace_interval = core::ticks_from_ms(rec.trace_interval_ms, rec.loc, "trace_interval_ms");
     for (const auto& t : rec.traces) {
+        if (!t.projection.empty()) continue;  // build_synapse_probes
         const std::size_t pi = require_population(m, t.population, t.loc);
         const auto& pop = m.populations[pi];
         const auto& vars = pop.model->state_names();
@@ -264,9 +265,10 @@ brain_model build_brain(const brain_spec& spec, std::uint64_t seed) {
     check_projections(x.spec, m);
     if (m.n_neurons >= UINT32_MAX || m.n_inputs >= UINT32_MAX)
         throw input_error({spec.file}, fmt::format("{} neurons are more than one brain can index", m.n_neurons), "fewer than 2^32");
-    connect(x.spec, m);
+    const synapse_origin origin = connect(x.spec, m);
     build_stimuli(x.spec, m);
     build_record(x.spec, m);
+    build_synapse_probes(x.spec, m, origin);
     build_decoded(x.spec, m);
     return m;
 }

@@ -18,6 +18,7 @@ struct draft_synapse {
     std::uint16_t delay;
     std::int64_t stp_slot;    ///< −1: no short-term plasticity
     std::int32_t stdp_rule;   ///< −1: no STDP
+    std::uint32_t projection;
 };
 
 std::int32_t add_stdp_rule(stdp_table& t, const stdp_spec& s, double dt) {
@@ -135,7 +136,8 @@ void index_plastic_inputs(const std::vector<draft_synapse>& all, brain_model& m)
 
 }  // namespace
 
-void connect(const brain_spec& spec, brain_model& m) {
+synapse_origin connect(const brain_spec& spec, brain_model& m) {
+    synapse_origin origin;
     std::vector<draft_synapse> all;
     std::uint16_t max_delay = 1;
     for (const auto& p : spec.projections) {
@@ -146,7 +148,10 @@ void connect(const brain_spec& spec, brain_model& m) {
         const std::size_t nr = post.receptors.size();
         check_rule(p, pre, post);
         const std::int64_t stp_base = p.short_term ? add_stp_slots(m.short_term, *p.short_term, pre.size) : -1;
+        origin.stp_base.push_back(stp_base);
+        const auto index = static_cast<std::uint32_t>(origin.stp_base.size() - 1);
         const std::int32_t stdp_rule = p.stdp ? add_stdp_rule(m.stdp, *p.stdp, m.dt_ms) : -1;
+        origin.stdp_rule.push_back(stdp_rule);
         core::rng_stream rng(m.seed, "projection." + p.name);
         for_each_pair(p, pre, post, p.pre == p.post, rng, [&](std::size_t i, std::size_t j) {
             const double raw = p.weight_matrix.empty() ? draw(p.weight, rng) : p.weight_matrix[i * post.size + j];
@@ -156,7 +161,7 @@ void connect(const brain_spec& spec, brain_model& m) {
             max_delay = std::max(max_delay, d);
             all.push_back({static_cast<std::uint32_t>(pre.first + i),
                            static_cast<std::uint32_t>(post.input_base + j * nr + r), static_cast<float>(w), d,
-                           stp_base < 0 ? -1 : stp_base + static_cast<std::int64_t>(i), stdp_rule});
+                           stp_base < 0 ? -1 : stp_base + static_cast<std::int64_t>(i), stdp_rule, index});
         });
     }
     // CSR by presynaptic neuron, then delay, targets ascending: delivery touches memory in order,
@@ -171,9 +176,11 @@ void connect(const brain_spec& spec, brain_model& m) {
     s.row.assign(m.n_neurons + 1, 0);
     s.target.resize(all.size());
     s.weight.resize(all.size());
+    origin.projection.resize(all.size());
     for (std::size_t k = 0; k < all.size(); ++k) {
         s.target[k] = all[k].target;
         s.weight[k] = all[k].weight;
+        origin.projection[k] = all[k].projection;
         if (k == 0 || all[k].pre != all[k - 1].pre || all[k].delay != all[k - 1].delay || all[k].stp_slot != all[k - 1].stp_slot ||
             all[k].stdp_rule != all[k - 1].stdp_rule) {
             s.segment.push_back(k);
@@ -200,6 +207,7 @@ void connect(const brain_spec& spec, brain_model& m) {
         t.pre_row[g + 1] = t.pre_row[g] + slots_of[g].size();
         t.pre_slots.insert(t.pre_slots.end(), slots_of[g].begin(), slots_of[g].end());
     }
+    return origin;
 }
 
 }  // namespace neuroloop::brain

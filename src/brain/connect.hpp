@@ -4,7 +4,17 @@
 
 namespace neuroloop::brain {
 
+/// Where each synapse came from, for probes of projections.
+struct synapse_origin {
+    std::vector<std::uint32_t> projection;  ///< per synapse, the index of its projection in the spec
+    std::vector<std::int64_t> stp_base;     ///< per projection, its first short-term slot, or −1
+    std::vector<std::int32_t> stdp_rule;    ///< per projection, its STDP rule, or −1
+};
+
 /// Fills m.synapses and m.max_delay_steps from the projections; m.populations must be built.
-void connect(const brain_spec& spec, brain_model& m);
+synapse_origin connect(const brain_spec& spec, brain_model& m);
+
+/// Compiles the spec's projection traces into m.synapse_probes.
+void build_synapse_probes(const brain_spec& spec, brain_model& m, const synapse_origin& origin);
 
 }  // namespace neuroloop::brain

@@ -62,6 +62,7 @@ void recorder::spikes(const brain::brain_state& s, std::uint64_t first_step, std
 
 void recorder::traces(double t_ms, const brain::brain_state& s, const core::signal_bus& bus) {
     for (const auto& p : m_.probes) traces_.print("{:.3f},{},{:.9g}\n", t_ms, p.name, brain::read_probe(m_, s, p));
+    for (const auto& p : m_.synapse_probes) traces_.print("{:.3f},{},{:.9g}\n", t_ms, p.name, brain::read_probe(m_, s, p));
     for (std::size_t r = 0; r < m_.decoded.size(); ++r)
         for (std::size_t k = 0; k < s.decoded[r].size(); ++k)
             traces_.print("{:.3f},brain.{}.decoded[{}],{:.9g}\n", t_ms, m_.decoded[r].name, k, s.decoded[r][k]);

@@ -154,6 +154,16 @@ population_spec read_population(const yaml_value& v) {
     return p;
 }
 
+std::vector<std::pair<std::size_t, std::size_t>> read_pairs(const yaml_value& v) {
+    std::vector<std::pair<std::size_t, std::size_t>> pairs;
+    for (const auto& pair : v.items()) {
+        const auto ends = pair.items();
+        if (ends.size() != 2) pair.fail(fmt::format("{} numbers given", ends.size()), "[pre, post]");
+        pairs.emplace_back(ends[0].as_count(), ends[1].as_count());
+    }
+    return pairs;
+}
+
 connect_rule read_rule(const yaml_value& v) {
     const std::string s = v.as_string();
     if (s == "all_to_all") return connect_rule::all_to_all;
@@ -190,11 +200,7 @@ projection_spec read_projection(const yaml_value& v, double dt_ms) {
         p.max_distance_um = v.number("max_distance_um", 1e300, 0);
     }
     if (p.rule == connect_rule::explicit_list)
-        for (const auto& pair : v.at("pairs").items()) {
-            const auto ends = pair.items();
-            if (ends.size() != 2) pair.fail(fmt::format("{} numbers given", ends.size()), "[pre, post]");
-            p.pairs.emplace_back(ends[0].as_count(), ends[1].as_count());
-        }
+        p.pairs = read_pairs(v.at("pairs"));
     p.allow_self = v.has("allow_self") ? v.at("allow_self").as_bool() : true;
     if (v.has("weight_pA") && !v.has("weight_nS")) {
         p.weight = read_distribution(v.at("weight_pA"));
@@ -295,9 +301,17 @@ record_spec read_record(const yaml_value& v) {
         for (const auto& t : traces->items()) {
             trace_spec ts;
             ts.loc = t.loc();
-            ts.population = t.at("population").as_string();
-            ts.variable = t.string("variable", "v");
-            for (const auto& n : t.at("neurons").items()) ts.neurons.push_back(n.as_count());
+            if (t.has("projection")) {
+                ts.projection = t.at("projection").as_string();
+                ts.variable = t.string("variable", "weight");
+                if (auto neurons = t.get("neurons"))
+                    for (const auto& n : neurons->items()) ts.neurons.push_back(n.as_count());
+                if (auto pairs = t.get("pairs")) ts.pairs = read_pairs(*pairs);
+            } else {
+                ts.population = t.at("population").as_string();
+                ts.variable = t.string("variable", "v");
+                for (const auto& n : t.at("neurons").items()) ts.neurons.push_back(n.as_count());
+            }
             t.finish();
             r.traces.push_back(ts);
         }

@@ -36,6 +36,7 @@ void apply_reward(const brain_model& m, brain_state& s, double reward);
 
 /// Current value of a probe.
 double read_probe(const brain_model& m, const brain_state& s, const trace_probe& p);
+double read_probe(const brain_model& m, const brain_state& s, const synapse_probe& p);
 
 /// The state column `variable` of `population`, or nullptr.
 std::vector<double>* find_column(const brain_model& m, brain_state& s, std::size_t population, const std::string& variable);

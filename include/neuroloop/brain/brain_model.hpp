@@ -105,6 +105,16 @@ struct trace_probe {
     int variable = 0;  ///< state column, or −1 − r for the conductance of receptor r
 };
 
+/// One recorded quantity of a projection's synapses: the mean weight or eligibility of `items`
+/// (synapse indices), or the short-term state of one slot (items holds the slot).
+struct synapse_probe {
+    enum class quantity { weight, eligibility, stp_u, stp_r, stp_a, efficacy };
+    std::string name;  ///< brain.<projection>.<variable>, or brain.<projection>[<pre>:<post>] / [<pre>]
+    quantity q = quantity::weight;
+    std::vector<std::uint64_t> items;
+    std::int32_t rule = -1;  ///< eligibility: the STDP rule that decays it
+};
+
 /// An ensemble's decoded value through a first-order synapse: every spike of neuron i adds
 /// jump · decoders[i] to a value that decays by `decay` per step (Nengo's discrete low-pass).
 struct decoded_readout {
@@ -128,6 +138,7 @@ struct brain_model {
     std::uint16_t max_delay_steps = 1;
     std::vector<stimulus> stimuli;
     std::vector<trace_probe> probes;
+    std::vector<synapse_probe> synapse_probes;
     std::vector<decoded_readout> decoded;
     core::tick trace_interval = 1000;
 

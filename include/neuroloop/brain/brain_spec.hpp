@@ -156,10 +156,14 @@ struct stimulus_spec {
     source_loc loc, target_loc;
 };
 
-/// A state variable of some neurons, sampled every trace_interval_ms into traces.csv.
+/// A state variable sampled every trace_interval_ms into traces.csv: of some neurons of a
+/// population, or of a projection's synapses — `weight` or `eligibility`, averaged over the
+/// projection or given per (pre, post) pair, and `stp_u`, `stp_R`, `stp_A` or `efficacy` per
+/// presynaptic neuron in `neurons` (the values its last spike used).
 struct trace_spec {
-    std::string population, variable;
+    std::string population, projection, variable;
     std::vector<std::size_t> neurons;
+    std::vector<std::pair<std::size_t, std::size_t>> pairs;
     source_loc loc;
 };
 
