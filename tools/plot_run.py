@@ -4,6 +4,7 @@
     tools/plot_run.py pursuit RUN_DIR    # seed 001 Fig. 7c: target and eye over time, per frequency
     tools/plot_run.py headturn RUN_DIR   # seed 001 Fig. 3c: ratios, decoded inputs, motor, command
     tools/plot_run.py vnr_dog RUN_DIR    # seed 000 Fig. 3: actor events, column rasters, behaviour
+    tools/plot_run.py learning RUN_DIR   # reward learning: response per trial, learned weights
 
 Writes RUN_DIR/figure.png. Scenes name their figure with `figure:`, so `neuroloop run` draws it.
 Needs numpy and matplotlib (Debian: python3-numpy, python3-matplotlib).
@@ -115,13 +116,9 @@ def vnr_dog(run, tr):
         a.plot(np.array(t) / 1000, n, "|", ms=3, color="k")
         a.set_ylabel(p.removeprefix("col_"), rotation=0, ha="right", fontsize=8)
         a.set_yticks([])
-    names = []
-    for e in ev:
-        if e["event"] == "sequence":
-            names.append((float(e["t_ms"]) / 1000, e["detail"]))
-    end = json.loads((run / "summary.json").read_text())["simulated_s"]
-    labels = sorted({n for _, n in names})
-    for (t0, n), t1 in zip(names, [t for t, _ in names[1:]] + [end]):
+    spans = behaviour_spans(ev, json.loads((run / "summary.json").read_text())["simulated_s"])
+    labels = sorted({n for _, _, n in spans})
+    for t0, t1, n in spans:
         ax[-1].barh(labels.index(n), t1 - t0, left=t0, color="tab:blue")
     ax[-1].set_yticks(range(len(labels)), labels, fontsize=8)
     ax[-1].set_ylabel("dog")
@@ -130,8 +127,55 @@ def vnr_dog(run, tr):
     return fig
 
 
+def behaviour_spans(ev, end_s):
+    starts = [(float(e["t_ms"]) / 1000, e["detail"]) for e in ev if e["event"] == "sequence"]
+    return [(t0, t1, n) for (t0, n), t1 in zip(starts, [t for t, _ in starts[1:]] + [end_s])]
+
+
+def learning(run, tr):
+    """A trial runs from each offer_bone to the reward (pet or say) after it. Its response is the
+    firing rate of the pre-motor populations (named m_*) and the time spent standing and wagging."""
+    ev = events(run)
+    sp = spikes(run)
+    end = json.loads((run / "summary.json").read_text())["simulated_s"]
+    actions = [(float(e["t_ms"]) / 1000, e["event"]) for e in ev if e["source"].startswith("actor.")]
+    trials = []
+    for i, (t, a) in enumerate(actions):
+        if a == "offer_bone":
+            reward = next((u for u, b in actions[i:] if b in ("pet", "say")), None)
+            if reward is not None:
+                trials.append((t, reward))
+    spans = behaviour_spans(ev, end)
+    motor = [p for p in sp if p.startswith("m_")]
+    fig, ax = plt.subplots(3, 1, figsize=(9, 8))
+    k = np.arange(1, len(trials) + 1)
+    for p in motor:
+        t = np.array(sp[p][0]) / 1000
+        n = max(sp[p][1]) + 1 if sp[p][1] else 1
+        rate = [np.count_nonzero((t >= a) & (t < b)) / (b - a) / n for a, b in trials]
+        ax[0].plot(k, rate, "o-", label=f"{p} (per neuron)")
+    ax[0].set_ylabel("rate during the cue [Hz]")
+    ax[0].legend(fontsize=8)
+    standing = [sum(max(0, min(b, t1) - max(a, t0)) for t0, t1, n in spans if n.startswith("stand")) / (b - a) for a, b in trials]
+    ax[1].bar(k, standing, color="tab:blue")
+    ax[1].set_ylim(0, 1)
+    ax[1].set_ylabel("fraction standing")
+    ax[1].set_xlabel("trial")
+    for name, (t, w) in tr.items():
+        if name.endswith(".weight"):
+            ax[2].plot(t / 1000, w, label=name.removeprefix("brain."))
+    for t, a in actions:
+        if a in ("pet", "say"):
+            ax[2].axvline(t, color="tab:orange", lw=0.6)
+    ax[2].set_ylabel("mean weight [nS]")
+    ax[2].set_xlabel("time [s] (orange: rewards)")
+    ax[2].legend(fontsize=8)
+    fig.suptitle("Reward learning: the response to the cue over trials, and the learned weights")
+    return fig
+
+
 def main():
-    figures = {"pursuit": pursuit, "headturn": headturn, "vnr_dog": vnr_dog}
+    figures = {"pursuit": pursuit, "headturn": headturn, "vnr_dog": vnr_dog, "learning": learning}
     if len(sys.argv) != 3 or sys.argv[1] not in figures:
         sys.exit(__doc__)
     run = Path(sys.argv[2])

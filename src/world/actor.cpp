@@ -7,6 +7,8 @@
 //   world.<name>.bat          arm raise with the bat held, 0 (down) … 1 (bat overhead)
 //   world.<name>.bone         0 … 1 as the bone is offered
 //   world.<name>.squat        0 (standing) … 1 (squatting)
+//   world.<name>.reward       in the step of a `pet` or `say`, its reward (pet: 1, say: 0 unless
+//                             given, e.g. {do: say, text: good dog, reward: 1}); 0 otherwise
 #include <cmath>
 #include <functional>
 
@@ -21,13 +23,13 @@ namespace neuroloop::world {
 namespace {
 
 struct pose_state {
-    double x = 0, y = 0, squat = 0, arm = 0, offer = 0;
+    double x = 0, y = 0, squat = 0, arm = 0, offer = 0, tilt = 0;  // tilt: of the bone from horizontal, as the robot sees it
     bool bat = false, bone = false;
 };
 
 struct segment {
     double at_s = 0, duration_s = 0, swing_hz = 0;  // swing_hz > 0: an arm swings about its pose
-    double swing_rad = 0;
+    double swing_rad = 0, reward = 0;
     bool swing_left = false;
     std::string action, detail;
     pose_state from, to;
@@ -59,20 +61,25 @@ public:
         look_ = look.head<2>();
         pose_state p;
         p.x = start.x(), p.y = start.y();
-        segments_.push_back({0, 0, 0, 0, false, "", "", p, p});
+        segment initial_pose;
+        initial_pose.from = initial_pose.to = p;
+        segments_.push_back(initial_pose);
         for (const auto& a : s.script) add(a);
         const std::string base = fmt::format("world.{}.", s.name);
-        const std::pair<const char*, double> initial[] = {{"pos.x", p.x}, {"pos.y", p.y}, {"bat", 0}, {"bone", 0}, {"squat", 0}};
+        const std::pair<const char*, double> initial[] = {{"pos.x", p.x}, {"pos.y", p.y}, {"bat", 0}, {"bone", 0}, {"squat", 0}, {"reward", 0}};
         for (const auto& [q, v] : initial) channels_.push_back(bus.declare(base + q, v));
     }
 
     void publish(core::tick t, core::signal_bus& bus, std::vector<world_event>& events) override {
         const double ts = core::to_s(t);
-        for (; next_ < segments_.size() && segments_[next_].at_s <= ts + 1e-9; ++next_)
-            if (!segments_[next_].action.empty())
-                events.push_back({1000 * segments_[next_].at_s, "actor." + name_, segments_[next_].action, segments_[next_].detail});
+        double reward = 0;
+        for (; next_ < segments_.size() && segments_[next_].at_s <= ts + 1e-9; ++next_) {
+            const segment& s = segments_[next_];
+            if (!s.action.empty()) events.push_back({1000 * s.at_s, "actor." + name_, s.action, s.detail});
+            reward += s.reward;
+        }
         const pose_state p = state(ts);
-        const double values[] = {p.x, p.y, p.bat ? p.arm : 0, p.bone ? p.offer : 0, p.squat};
+        const double values[] = {p.x, p.y, p.bat ? p.arm : 0, p.bone ? p.offer : 0, p.squat, reward};
         for (std::size_t i = 0; i < channels_.size(); ++i) bus.write(channels_[i], values[i]);
     }
 
@@ -101,7 +108,8 @@ public:
             out.push_back({&hand_, hand, skin_});
             if (y < 0 && p.bat) out.push_back({&bat_, hand * at({0, 0, -0.35}), bat_colour_});
             if (y > 0 && p.bone) {
-                const transform bone = hand * at({0, 0, -0.04}, M_PI / 2, Eigen::Vector3d::UnitX());
+                // the hand's z axis points back along the arm, toward the actor: a turn about it tilts the bone in the robot's view
+                const transform bone = hand * at({0, 0, -0.04}, p.tilt, Eigen::Vector3d::UnitZ()) * at({0, 0, 0}, M_PI / 2, Eigen::Vector3d::UnitX());
                 out.push_back({&bone_, bone, bone_colour_});
                 for (double e : {-0.17, 0.17}) out.push_back({&knob_, bone * at({0, 0, e}), bone_colour_});
             }
@@ -138,7 +146,7 @@ private:
             s.swing_hz = r.number("frequency_hz", 1.5, 0.01, 20);
             s.swing_rad = 0.6;  // a downward chop and back
         } else if (a.action == "wave_bone") {
-            s.to.bone = true, s.to.offer = 1;
+            s.to.bone = true, s.to.offer = 1, s.to.tilt = r.number("tilt_deg", s.from.tilt * 180 / M_PI, -90, 90) * M_PI / 180;
             s.duration_s = r.number("duration_s", 2, 0, 1e6);
             s.swing_hz = r.number("frequency_hz", 1.5, 0.01, 20);
             s.swing_rad = 0.25;  // the bone bobs up and down, held out
@@ -151,11 +159,12 @@ private:
             s.to.squat = a.action == "squat" ? 1 : 0;
             s.duration_s = r.number("duration_s", 0.8, 0, 1e6);
         } else if (a.action == "offer_bone") {
-            s.to.bone = true, s.to.offer = 1;
+            s.to.bone = true, s.to.offer = 1, s.to.tilt = r.number("tilt_deg", 0, -90, 90) * M_PI / 180;
         } else if (a.action == "withdraw_bone") {
             s.to.offer = 0;
         } else if (a.action == "pet" || a.action == "say" || a.action == "wait") {
             s.detail = r.text(a.action == "say" ? "text" : "what", a.action == "say" ? "good dog" : "");
+            if (a.action != "wait") s.reward = r.number("reward", a.action == "pet" ? 1 : 0, -1e6, 1e6);
             s.duration_s = 0;
         } else {
             throw core::input_error(a.loc, fmt::format("{}: unknown action '{}'{}", name_, a.action, core::did_you_mean(a.action, actions)), core::one_of(actions));
@@ -176,7 +185,7 @@ private:
         pose_state p = s.to;
         const auto mix = [u](double a, double b) { return a + (b - a) * u; };
         p.x = mix(s.from.x, s.to.x), p.y = mix(s.from.y, s.to.y), p.squat = mix(s.from.squat, s.to.squat);
-        p.arm = mix(s.from.arm, s.to.arm), p.offer = mix(s.from.offer, s.to.offer);
+        p.arm = mix(s.from.arm, s.to.arm), p.offer = mix(s.from.offer, s.to.offer), p.tilt = mix(s.from.tilt, s.to.tilt);
         p.bat = s.to.bat || (s.from.bat && u < 1), p.bone = s.to.bone || (s.from.bone && u < 1);
         if (s.to.bat && !s.from.bat) p.bat = true;
         if (s.action == "withdraw_bone") p.bone = u < 1;

@@ -2,43 +2,14 @@
 // actor — sit and bark within 300 ms of each bat action, stand and wag within 300 ms of the
 // bone, lie and growl while nothing moves — and the same seed gives the same events.csv with
 // one thread or two.
-#include <map>
-#include <sstream>
-
 #include <gtest/gtest.h>
 
 #include "../render/bar_video.hpp"
 #include "../test_util.hpp"
+#include "dog_events.hpp"
 
 namespace neuroloop::test {
 
-namespace {
-struct trial_events {
-    std::map<double, std::string> behaviour;            ///< time → sequence started
-    std::vector<std::pair<double, std::string>> actor;  ///< actions in order
-    /// The behaviour running at t_ms.
-    std::string at(double t_ms) const {
-        auto it = behaviour.upper_bound(t_ms);
-        return it == behaviour.begin() ? "" : std::prev(it)->second;
-    }
-};
-
-trial_events parse(const std::string& csv) {
-    trial_events e;
-    std::istringstream in(csv);
-    std::string line;
-    while (std::getline(in, line)) {
-        std::vector<std::string> f;
-        std::istringstream row(line);
-        for (std::string x; std::getline(row, x, ',');) f.push_back(x);
-        if (f.size() < 3 || f[0] == "t_ms") continue;
-        const double t = std::stod(f[0]);
-        if (f[1] == "motor.behaviour" && f[2] == "sequence") e.behaviour[t] = f.size() > 3 ? f[3] : "";
-        if (f[1] == "actor.actor") e.actor.emplace_back(t, f[2]);
-    }
-    return e;
-}
-}  // namespace
 
 TEST(VnrDog, the_dog_answers_the_actor_and_repeats_itself) {
     temp_dir d;
@@ -49,7 +20,7 @@ TEST(VnrDog, the_dog_answers_the_actor_and_repeats_itself) {
     const auto without_start = [](std::string s) { return s.erase(0, s.find("\n1.000,")); };
     EXPECT_EQ(without_start(csv), without_start(read_file(d / "b" + "/events.csv")));
     EXPECT_EQ(read_file(d / "a" + "/spikes.csv"), read_file(d / "b" + "/spikes.csv"));
-    const trial_events e = parse(csv);
+    const trial_events e = parse_dog_events(csv);
     int threats = 0, offers = 0;
     for (const auto& [t, action] : e.actor) {
         if (action == "raise_bat" || action == "swing_bat") {
@@ -74,7 +45,7 @@ TEST(VnrDog, a_person_before_a_real_camera_gets_the_same_answers) {
     const std::string video = d / "actor.avi";
     ASSERT_TRUE(write_bar_video(video, 10, {{bars::vertical, 30}, {bars::still, 30}, {bars::horizontal, 30}}));
     ASSERT_EQ(run_neuroloop("run " + source("scenes/vnr_dog.yaml") + " --duration-s 9 --no-video --camera nose=" + video + " --out " + d / "r").status, 0);
-    const trial_events e = parse(read_file(d / "r" + "/events.csv"));
+    const trial_events e = parse_dog_events(read_file(d / "r" + "/events.csv"));
     EXPECT_EQ(e.at(2500), "sit_bark");
     EXPECT_EQ(e.at(5500), "lie_growl");
     EXPECT_EQ(e.at(8500), "stand_wag_breathe");

@@ -1,5 +1,6 @@
 // dominance (neuron→robot): seed 000's BRAINSTEM decision. Over a sliding window, the population
-// that fired most wins if it out-fired every other by `margin`; when one winner — or no winner —
+// that fired most wins if it fired `min_spikes` and out-fired every other by `margin` (a single
+// population wins on min_spikes alone); when one winner — or no winner —
 // has held for `hold_ms`, its behaviour is played by setting motor.<program>.play.<behaviour>.
 //   populations  "a b c"        the competing columns
 //   behaviours   "x y z"        what each one's dominance plays (a sequence of the motion program)
@@ -30,9 +31,9 @@ public:
     explicit dominance(const tf_args& a) : period_(a.period) {
         core::settings_reader r(a.spec.settings, a.spec.name);
         const auto pops = words(r.text("populations")), behaviours = words(r.text("behaviours"));
-        if (pops.size() != behaviours.size() || pops.size() < 2)
+        if (pops.size() != behaviours.size() || pops.empty())
             throw core::input_error(r.loc("behaviours"), fmt::format("{}: {} populations but {} behaviours", a.spec.name, pops.size(), behaviours.size()),
-                                    "one behaviour for each of at least two populations");
+                                    "one behaviour for each population");
         std::vector<std::string> names;
         for (const auto& p : a.brain.populations) names.push_back(p.name);
         for (const auto& p : pops) {
