@@ -23,7 +23,7 @@ namespace neuroloop::world {
 namespace {
 
 struct pose_state {
-    double x = 0, y = 0, squat = 0, arm = 0, offer = 0, tilt = 0;  // tilt: of the bone from horizontal, as the robot sees it
+    double x = 0, y = 0, squat = 0, arm = 0, offer = 0;
     bool bat = false, bone = false;
 };
 
@@ -108,8 +108,7 @@ public:
             out.push_back({&hand_, hand, skin_});
             if (y < 0 && p.bat) out.push_back({&bat_, hand * at({0, 0, -0.35}), bat_colour_});
             if (y > 0 && p.bone) {
-                // the hand's z axis points back along the arm, toward the actor: a turn about it tilts the bone in the robot's view
-                const transform bone = hand * at({0, 0, -0.04}, p.tilt, Eigen::Vector3d::UnitZ()) * at({0, 0, 0}, M_PI / 2, Eigen::Vector3d::UnitX());
+                const transform bone = hand * at({0, 0, -0.04}, M_PI / 2, Eigen::Vector3d::UnitX());
                 out.push_back({&bone_, bone, bone_colour_});
                 for (double e : {-0.17, 0.17}) out.push_back({&knob_, bone * at({0, 0, e}), bone_colour_});
             }
@@ -146,7 +145,7 @@ private:
             s.swing_hz = r.number("frequency_hz", 1.5, 0.01, 20);
             s.swing_rad = 0.6;  // a downward chop and back
         } else if (a.action == "wave_bone") {
-            s.to.bone = true, s.to.offer = 1, s.to.tilt = r.number("tilt_deg", s.from.tilt * 180 / M_PI, -90, 90) * M_PI / 180;
+            s.to.bone = true, s.to.offer = 1;
             s.duration_s = r.number("duration_s", 2, 0, 1e6);
             s.swing_hz = r.number("frequency_hz", 1.5, 0.01, 20);
             s.swing_rad = 0.25;  // the bone bobs up and down, held out
@@ -159,7 +158,7 @@ private:
             s.to.squat = a.action == "squat" ? 1 : 0;
             s.duration_s = r.number("duration_s", 0.8, 0, 1e6);
         } else if (a.action == "offer_bone") {
-            s.to.bone = true, s.to.offer = 1, s.to.tilt = r.number("tilt_deg", 0, -90, 90) * M_PI / 180;
+            s.to.bone = true, s.to.offer = 1;
         } else if (a.action == "withdraw_bone") {
             s.to.offer = 0;
         } else if (a.action == "pet" || a.action == "say" || a.action == "wait") {
@@ -185,7 +184,7 @@ private:
         pose_state p = s.to;
         const auto mix = [u](double a, double b) { return a + (b - a) * u; };
         p.x = mix(s.from.x, s.to.x), p.y = mix(s.from.y, s.to.y), p.squat = mix(s.from.squat, s.to.squat);
-        p.arm = mix(s.from.arm, s.to.arm), p.offer = mix(s.from.offer, s.to.offer), p.tilt = mix(s.from.tilt, s.to.tilt);
+        p.arm = mix(s.from.arm, s.to.arm), p.offer = mix(s.from.offer, s.to.offer);
         p.bat = s.to.bat || (s.from.bat && u < 1), p.bone = s.to.bone || (s.from.bone && u < 1);
         if (s.to.bat && !s.from.bat) p.bat = true;
         if (s.action == "withdraw_bone") p.bone = u < 1;
