@@ -73,6 +73,13 @@ void camera_rig::capture(core::tick t, const world::world& w) {
     }
 }
 
+void camera_rig::warm_up(const world::world& w) {
+    w.visuals(visuals_);
+    cv::Mat scratch;
+    for (auto& c : cams_)
+        if (!c.live) renderer_->render(visuals_, c.view, scratch);
+}
+
 render::camera_spec default_observer(const world::world& w) {
     render::camera_spec c;
     c.name = "observer";

@@ -24,6 +24,9 @@ public:
 
     /// Renders every camera due at t; fresh(i) tells which did.
     void capture(core::tick t, const world::world& w);
+    /// Renders every camera once and throws the images away, so that the renderer's one-time
+    /// costs (uploading meshes and textures, compiling shaders) are paid before a paced run starts.
+    void warm_up(const world::world& w);
     std::optional<std::size_t> find(const std::string& name) const;
     const render::camera_spec& spec(std::size_t i) const { return cams_[i].spec; }
     const cv::Mat& image(std::size_t i) const { return cams_[i].image; }

@@ -18,6 +18,7 @@ struct run_profile {
     double setup_s = 0, run_s = 0;                                  ///< wall time
     double advance_s = 0, world_s = 0, world_ode_s = 0, record_s = 0, transfer_s = 0;  ///< per stage; world_ode_s inside ODE itself
     double render_s = 0;
+    double max_lag_ms = 0;  ///< --realtime: how far the loop fell behind the wall clock at worst
     std::size_t render_frames = 0;
     struct video_info {
         std::string path, codec;

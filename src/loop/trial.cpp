@@ -178,6 +178,7 @@ run_result trial::impl::run() {
         motor_logs.push_back([&, source = source](std::string_view what, std::string_view detail) {
             log(core::to_ms(static_cast<core::tick>(done_steps + 1) * step), source, std::string(what), std::string(detail));
         });
+    if (opt.realtime) rig->warm_up(world);
     const double setup_s = prof.setup_s = seconds_since(t_setup);
     const auto t_run = clock_type::now();
     std::string failure;
@@ -230,7 +231,9 @@ run_result trial::impl::run() {
         prof.record_s += seconds_since(t3);
         if (opt.realtime) {
             const auto deadline = t_run + std::chrono::microseconds(t_end);
-            if (clock_type::now() > deadline + std::chrono::microseconds(step)) {
+            const auto now = clock_type::now();
+            prof.max_lag_ms = std::max(prof.max_lag_ms, std::chrono::duration<double, std::milli>(now - deadline).count());
+            if (now > deadline + std::chrono::microseconds(step)) {
                 if (++prof.deadline_misses <= 10) rec.event(core::to_ms(t_end), "loop", "deadline_miss", "behind the wall clock by more than one step");
             } else {
                 std::this_thread::sleep_until(deadline);

@@ -167,4 +167,8 @@ TEST(cli, realtime_paces_to_the_wall_clock) {
     std::size_t listed = 0;
     for (std::size_t p = 0; (p = events.find(",deadline_miss,", p)) != std::string::npos; ++p) ++listed;
     EXPECT_EQ(listed, std::min<std::size_t>(s["deadline_misses"].get<std::size_t>(), 10));  // the first ten are listed
+    // a miss is a lag beyond one 1 ms step, so misses imply the worst lag says so
+    const double lag = s["max_lag_ms"].get<double>();
+    EXPECT_TRUE(s["deadline_misses"].get<std::size_t>() == 0 || lag > 1.0) << lag;
+    EXPECT_LT(lag, 500.0);
 }
