@@ -75,7 +75,7 @@ struct dvs_emulator::impl {
 
     explicit impl(const dvs_spec& s)
         : spec(checked(s)), w(s.width), h(s.height), n(static_cast<std::size_t>(s.width) * static_cast<std::size_t>(s.height)),
-          leak_rng(s.seed, s.name + ".leak"), shot_rng(s.seed, s.name + ".shot"), window(s.window_us, s.window_frames) {
+          leak_rng(s.seed, s.name + ".leak"), shot_rng(s.seed, s.name + ".shot"), window(s.window_us, s.window_frames, s.width) {
         for (int v = 0; v < 256; ++v) lut[static_cast<std::size_t>(v)] = static_cast<float>(std::log(v / 255.0 + s.log_eps));
         core::rng_stream thresholds(s.seed, s.name + ".thresholds");
         ref.assign(n, 0.0f);
@@ -210,7 +210,7 @@ struct dvs_emulator::impl {
             primed = true;
             t_prev = t;
             cv::swap(cur, prev);
-            window.add(t, 0, 0);
+            window.add(t, 0, 0, 0);
             return 0;
         }
         const std::size_t first = out.size();
@@ -250,10 +250,10 @@ struct dvs_emulator::impl {
         }
         const std::span<dvs_event> added(out.data() + first, out.size() - first);
         sorter.sort(added, t_prev, t - t_prev);
-        std::uint64_t left = 0;
+        std::uint64_t left = 0, sum_x = 0;
         const auto half = static_cast<std::uint16_t>(w / 2);
-        for (const auto& e : added) left += e.x < half;
-        window.add(t, left, added.size() - left);
+        for (const auto& e : added) left += e.x < half, sum_x += e.x;
+        window.add(t, left, added.size() - left, sum_x);
         t_prev = t;
         cv::swap(cur, prev);
         return added.size();

@@ -45,23 +45,25 @@ void event_sorter::sort(std::span<dvs_event> events, core::tick t0, core::tick s
     std::copy_n(tmp_.begin(), events.size(), events.begin());
 }
 
-ratio_window::ratio_window(core::tick window_us, int capacity)
-    : window_us_(window_us), ring_(static_cast<std::size_t>(std::max(capacity, 1))) {}
+ratio_window::ratio_window(core::tick window_us, int capacity, int width)
+    : window_us_(window_us), width_(width), ring_(static_cast<std::size_t>(std::max(capacity, 1))) {}
 
 void ratio_window::drop_oldest() {
     const frame& f = ring_[head_];
     n_left_ -= f.n_left;
     n_right_ -= f.n_right;
+    sum_x_ -= f.sum_x;
     head_ = (head_ + 1) % ring_.size();
     --size_;
 }
 
-void ratio_window::add(core::tick t, std::uint64_t n_left, std::uint64_t n_right) {
+void ratio_window::add(core::tick t, std::uint64_t n_left, std::uint64_t n_right, std::uint64_t sum_x) {
     if (size_ == ring_.size()) drop_oldest();
-    ring_[(head_ + size_) % ring_.size()] = {t, n_left, n_right};
+    ring_[(head_ + size_) % ring_.size()] = {t, n_left, n_right, sum_x};
     ++size_;
     n_left_ += n_left;
     n_right_ += n_right;
+    sum_x_ += sum_x;
     if (window_us_ <= 0) {
         while (size_ > 1) drop_oldest();
         return;
@@ -70,17 +72,19 @@ void ratio_window::add(core::tick t, std::uint64_t n_left, std::uint64_t n_right
 }
 
 dvs_ratios ratio_window::ratios() const {
-    dvs_ratios r{n_left_, n_right_, 0, 0};
+    dvs_ratios r{n_left_, n_right_, 0, 0, 0};
     if (const std::uint64_t n = n_left_ + n_right_; n > 0) {
         r.alpha_left = static_cast<double>(n_left_) / static_cast<double>(n);
         r.alpha_right = static_cast<double>(n_right_) / static_cast<double>(n);
+        // pixel column c spans [c, c + 1): its centre is c + 1/2
+        r.centroid_x = 2 * (static_cast<double>(sum_x_) / static_cast<double>(n) + 0.5) / width_ - 1;
     }
     return r;
 }
 
 void ratio_window::clear() {
     head_ = size_ = 0;
-    n_left_ = n_right_ = 0;
+    n_left_ = n_right_ = sum_x_ = 0;
 }
 
 }  // namespace neuroloop::sense::detail

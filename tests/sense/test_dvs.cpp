@@ -177,6 +177,8 @@ TEST(Dvs, alpha_left_is_one_when_only_the_left_led_blinks) {
             if (on != led_on((((k - 1) * 1000000) + 3000) / 6000) || window > 0) {
                 const auto r = dvs.ratios();
                 if (k > 20) min_alpha = std::min(min_alpha, r.alpha_left);
+                // the events' mean column is the left LED's centre, column 32 of 128: 2 · 32.5 / 128 − 1
+                if (k > 20) EXPECT_NEAR(r.centroid_x, 2 * 32.5 / 128 - 1, 0.02) << "frame " << k;
                 EXPECT_NEAR(r.alpha_left + r.alpha_right, r.n_left + r.n_right > 0 ? 1.0 : 0.0, 1e-12);
             }
         }
@@ -197,6 +199,7 @@ TEST(Dvs, alpha_left_is_one_when_only_the_left_led_blinks) {
     still.process(uniform(50), 1000);
     EXPECT_EQ(still.ratios().alpha_left, 0.0);
     EXPECT_EQ(still.ratios().alpha_right, 0.0);
+    EXPECT_EQ(still.ratios().centroid_x, 0.0);
 }
 
 TEST(Dvs, the_same_seed_gives_the_same_events_and_another_seed_another_sensor) {

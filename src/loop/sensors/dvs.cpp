@@ -19,6 +19,7 @@ public:
         events_ = a.bus.declare(base + "events");
         left_ = a.bus.declare(base + "alpha_left");
         right_ = a.bus.declare(base + "alpha_right");
+        centroid_ = a.bus.declare(base + "centroid_x");
         buffer_.reserve(1 << 16);
     }
     void start(const std::string& out_dir) override {
@@ -35,6 +36,7 @@ public:
         bus.write(events_, static_cast<double>(n));
         bus.write(left_, r.alpha_left);
         bus.write(right_, r.alpha_right);
+        bus.write(centroid_, r.centroid_x);
         if (!out_) return;
         for (const auto& e : buffer_) {
             out_->put_uint(e.x), out_->put(','), out_->put_uint(e.y), out_->put(','), out_->put_uint(static_cast<std::uint64_t>(e.t_us));
@@ -71,7 +73,7 @@ private:
     sense::dvs_emulator emulator_;
     std::vector<sense::dvs_event> buffer_;
     std::unique_ptr<io::output_file> out_;
-    std::size_t events_, left_, right_;
+    std::size_t events_, left_, right_, centroid_;
 };
 
 }  // namespace
