@@ -1,8 +1,10 @@
 # Seed 001's autonomous locomotion: the NeuroSnake slithers toward a blinking LED. The chain CPG
 # plays the slithering gait of Table II, and the head-scanning gait turns the head module against
-# the body's wave, so the DVS on the head keeps looking the way the snake travels. The events of
-# the LED in each half of the DVS field steer it: bias = 25° · (α_L − α_R).
+# the body's wave, so the DVS on the head keeps looking the way the snake travels. Where the
+# LED's events fall steers it: bias = 30° · the events' mean column (−1 left … +1 right).
+# Table II's ω = 1 rad/s is tripled: on this floor it slithers 4 cm/s instead of 1.
 name: snake_slither
+figure: ../tools/plot_run.py path   # figure.png in the run directory
 duration_s: 30
 seed: 1
 step_ms: 1
@@ -18,7 +20,7 @@ world:
       axial_friction: 0.05
   objects:
     - {name: floor, kind: ground}
-    - {name: led, kind: blinker, frequency_hz: 50, xyz_m: "1.5 0.6 0.05", radius_m: 0.05}
+    - {name: led, kind: blinker, frequency_hz: 50, xyz_m: "1.0 0.35 0.05", radius_m: 0.05}
 cameras:
   - {name: dvs, robot: snake, link: dvs, width: 64, height: 64, fov_deg: 60, rate_hz: 200, floor: false}
 sensors:
@@ -29,7 +31,9 @@ motor:
     kind: cpg
     robot: snake
     gait: slithering
-    gait_settings: {omega_odd_rad_s: 2, omega_even_rad_s: 4}
+    gait_settings: {omega_odd_rad_s: 3, omega_even_rad_s: 6}
     head_scan: {amplitude_deg: 0}
 transfer_functions:
-  - {name: steer, type: expression, rate_hz: 100, expression: "25 * (sense.dvs.alpha_right - sense.dvs.alpha_left)", output: motor.gait.bias_deg}
+  - {name: steer, type: expression, rate_hz: 100, expression: "30 * sense.dvs.centroid_x", output: motor.gait.bias_deg}
+  - {name: goal, type: expression, rate_hz: 100, expression: "sqrt((world.snake.pos.x - world.led.pos.x)^2 + (world.snake.pos.y - world.led.pos.y)^2)", output: goal.distance_m}
+  - {name: reach, type: goal, rate_hz: 100, signal: goal.distance_m, within: 0.15, from_s: 0.1}

@@ -5,6 +5,7 @@
     tools/plot_run.py headturn RUN_DIR   # seed 001 Fig. 3c: ratios, decoded inputs, motor, command
     tools/plot_run.py vnr_dog RUN_DIR    # seed 000 Fig. 3: actor events, column rasters, behaviour
     tools/plot_run.py learning RUN_DIR   # reward learning: response per trial, learned weights
+    tools/plot_run.py path RUN_DIR       # a robot's path toward an LED, seen from above, and its distance
 
 Writes RUN_DIR/figure.png. Scenes name their figure with `figure:`, so `neuroloop run` draws it.
 Needs numpy and matplotlib (Debian: python3-numpy, python3-matplotlib).
@@ -174,8 +175,43 @@ def learning(run, tr):
     return fig
 
 
+def path(run, tr):
+    """The first robot's root link from above, with every blinker (an LED) that publishes a position."""
+    robot = next(k.split(".")[1] for k in tr if k.startswith("world.") and k.endswith(".imu.yaw"))
+    _, x = tr[f"world.{robot}.pos.x"]
+    _, y = tr[f"world.{robot}.pos.y"]
+    leds = [k.split(".")[1] for k in tr if k.endswith(".enabled")]
+    fig, ax = plt.subplots(1, 2, figsize=(11, 4.5), gridspec_kw={"width_ratios": [1.2, 1]})
+    ax[0].plot(x, y, color="tab:blue", label=f"{robot} (head)")
+    ax[0].plot(x[:1], y[:1], "o", color="tab:blue")
+    for led in leds:
+        ax[0].plot(tr[f"world.{led}.pos.x"][1][:1], tr[f"world.{led}.pos.y"][1][:1], "*", ms=14, color="tab:red", label=led)
+    ax[0].set_aspect("equal")
+    ax[0].set_xlabel("x [m]")
+    ax[0].set_ylabel("y [m]")
+    ax[0].legend(fontsize=8)
+    ax[0].set_title("path from above")
+    if "goal.distance_m" in tr:
+        t, d = tr["goal.distance_m"]
+        ax[1].plot(t[1:] / 1000, d[1:], color="tab:blue")  # the first sample precedes the first run
+        metrics = json.loads((run / "summary.json").read_text())["metrics"]
+        reached = next((v for k, v in metrics.items() if k.endswith(".reached_s")), -1)
+        if reached >= 0:
+            ax[1].axvline(reached, color="tab:green", lw=0.8, label=f"reached at {reached:.1f} s")
+            ax[1].legend(fontsize=8)
+        ax[1].set_xlabel("time [s]")
+        ax[1].set_ylabel("distance to the LED [m]")
+    for k in ("motor.gait.bias_deg",):
+        if k in tr:
+            twin = ax[1].twinx()
+            twin.plot(tr[k][0] / 1000, tr[k][1], color="tab:orange", lw=0.6)
+            twin.set_ylabel("turning bias [deg]", color="tab:orange")
+    fig.suptitle("Slithering toward the LED (seed 001, section V-B)")
+    return fig
+
+
 def main():
-    figures = {"pursuit": pursuit, "headturn": headturn, "vnr_dog": vnr_dog, "learning": learning}
+    figures = {"pursuit": pursuit, "headturn": headturn, "vnr_dog": vnr_dog, "learning": learning, "path": path}
     if len(sys.argv) != 3 or sys.argv[1] not in figures:
         sys.exit(__doc__)
     run = Path(sys.argv[2])

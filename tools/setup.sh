@@ -12,7 +12,7 @@ packages=(
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev libmuparser-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   ffmpeg
-  python3-brian python3-numpy python3-matplotlib
+  python3-brian python3-numpy python3-matplotlib python3-yaml
 )
 
 missing=()

@@ -7,7 +7,7 @@
 //   blinker     world.<name>.on = 1 during the first duty fraction of each period of 1/frequency_hz;
 //               with radius_m, an LED at xyz_m that glows while on; with switch_every_s, it is
 //               enabled or not at random (p = 1/2, from the scenario seed) for each such interval,
-//               and world.<name>.enabled says which
+//               and world.<name>.enabled says which; world.<name>.pos.x/.y/.z is where it stands
 #include <cmath>
 #include <sstream>
 
@@ -108,6 +108,7 @@ public:
         on_ = static_cast<core::tick>(std::llround(static_cast<double>(period_) * duty));
         channel_ = bus.declare(fmt::format("world.{}.on", s.name), lit(0) ? 1 : 0);
         enabled_channel_ = bus.declare(fmt::format("world.{}.enabled", s.name), enabled(0) ? 1 : 0);
+        for (int k = 0; k < 3; ++k) bus.declare(fmt::format("world.{}.pos.{}", s.name, "xyz"[k]), at_[k]);  // constant
     }
     void publish(core::tick t, core::signal_bus& bus, std::vector<world_event>& events) override {
         bus.write(channel_, lit(t) ? 1.0 : 0.0);

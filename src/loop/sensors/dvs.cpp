@@ -20,6 +20,7 @@ public:
         left_ = a.bus.declare(base + "alpha_left");
         right_ = a.bus.declare(base + "alpha_right");
         centroid_ = a.bus.declare(base + "centroid_x");
+        window_events_ = a.bus.declare(base + "window_events");
         buffer_.reserve(1 << 16);
     }
     void start(const std::string& out_dir) override {
@@ -37,6 +38,7 @@ public:
         bus.write(left_, r.alpha_left);
         bus.write(right_, r.alpha_right);
         bus.write(centroid_, r.centroid_x);
+        bus.write(window_events_, static_cast<double>(r.n_left + r.n_right));
         if (!out_) return;
         for (const auto& e : buffer_) {
             out_->put_uint(e.x), out_->put(','), out_->put_uint(e.y), out_->put(','), out_->put_uint(static_cast<std::uint64_t>(e.t_us));
@@ -73,7 +75,7 @@ private:
     sense::dvs_emulator emulator_;
     std::vector<sense::dvs_event> buffer_;
     std::unique_ptr<io::output_file> out_;
-    std::size_t events_, left_, right_, centroid_;
+    std::size_t events_, left_, right_, centroid_, window_events_;
 };
 
 }  // namespace

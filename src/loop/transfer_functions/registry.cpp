@@ -25,6 +25,7 @@ const core::registry<factory>& types() {
         {"decoded_readout", make_decoded_readout},
         {"expression", make_expression},
         {"tracking", make_tracking},
+        {"goal", make_goal},
     };
     return list;
 }
