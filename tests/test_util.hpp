@@ -9,6 +9,10 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
+
+#include <gtest/gtest.h>
 
 namespace neuroloop::test {
 
@@ -34,17 +38,19 @@ struct command_result {
     std::string output;  ///< stdout and stderr
 };
 
-/// Runs the neuroloop binary with `args` (a shell fragment).
-inline command_result run_neuroloop(const std::string& args) {
+/// Runs a shell command, capturing stdout and stderr.
+inline command_result run_command(const std::string& command) {
     command_result r;
-    const std::string cmd = std::string(NEUROLOOP_BINARY) + " " + args + " 2>&1";
-    FILE* p = ::popen(cmd.c_str(), "r");
+    FILE* p = ::popen((command + " 2>&1").c_str(), "r");
     char buf[4096];
     while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) r.output.append(buf, n);
     const int st = ::pclose(p);
     r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
     return r;
 }
+
+/// Runs the neuroloop binary with `args` (a shell fragment).
+inline command_result run_neuroloop(const std::string& args) { return run_command(std::string(NEUROLOOP_BINARY) + " " + args); }
 
 inline std::string read_file(const std::string& path) {
     std::ifstream in(path);
@@ -68,5 +74,22 @@ inline std::map<std::string, std::map<long, double>> read_traces(const std::stri
 
 /// Path of a file in the source tree.
 inline std::string source(const std::string& rel) { return std::string(NEUROLOOP_SOURCE_DIR) + "/" + rel; }
+
+/// A copy in `dir` of the scene `rel` (under scenes/), its relative paths made absolute and each
+/// `from` replaced by its `to`; a `from` that is not in the scene fails the test.
+inline std::string scene_variant(const temp_dir& dir, const std::string& rel, const std::vector<std::pair<std::string, std::string>>& edits) {
+    std::string s = read_file(source("scenes/" + rel));
+    const auto replace_all = [&s](const std::string& a, const std::string& b) {
+        for (std::size_t p = 0; (p = s.find(a, p)) != std::string::npos; p += b.size()) s.replace(p, a.size(), b);
+    };
+    replace_all("../", source(""));
+    replace_all("file: assets/", "file: " + source("scenes/assets/"));
+    for (const auto& [from, to] : edits) {
+        const auto at = s.find(from);
+        EXPECT_NE(at, std::string::npos) << from;
+        if (at != std::string::npos) s.replace(at, from.size(), to);
+    }
+    return dir.file(rel, s);
+}
 
 }  // namespace neuroloop::test

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Seed 001's automatic turning (section V-B1), learnt by random exploration.
 
-    tools/learn_turning.py [--episodes 5] [--seed 1] [--out brains/snake_turning.yaml]
+    tools/learn_turning.py [--episodes 5] [--seed 1] [--bearings -27 … 27] [--out brains/snake_turning.yaml]
 
 For each LED placement (bearings of ±8 … ±27° at 1 m), episodes of scenes/snake_turn_explore.yaml
 slither with a random turning bias (uniform in ±20°). An episode's sensory state is where the
@@ -88,6 +88,7 @@ def brain_file(examples, log, episodes):
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--episodes", type=int, default=5, help="episodes per placement")
+    p.add_argument("--bearings", type=int, nargs="+", default=BEARINGS_DEG, help="LED placements [deg, left +] at 1 m")
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--neuroloop", default=str(ROOT / "build" / "neuroloop"))
     p.add_argument("--out", default=str(ROOT / "brains" / "snake_turning.yaml"))
@@ -95,11 +96,11 @@ def main():
     rng = random.Random(a.seed)
     template = yaml.safe_load((ROOT / "scenes" / "snake_turn_explore.yaml").read_text())
     best, log = {}, []
-    total = len(BEARINGS_DEG) * a.episodes
+    total = len(a.bearings) * a.episodes
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
         for k in range(a.episodes):
-            for i, bearing in enumerate(BEARINGS_DEG):
+            for i, bearing in enumerate(a.bearings):
                 bias = rng.uniform(-BIAS_RANGE_DEG, BIAS_RANGE_DEG)
                 episode_scene(template, bearing, bias, tmp / "episode.yaml")
                 x, t = run_episode(a.neuroloop, tmp / "episode.yaml", tmp / "run")
@@ -107,7 +108,7 @@ def main():
                 if improved:
                     best[bearing] = (x, bias, t)
                     log.append((bearing, x, bias, t))
-                done = k * len(BEARINGS_DEG) + i + 1
+                done = k * len(a.bearings) + i + 1
                 outcome = f"centred in {t:.2f} s" if t >= 0 else "never centred"
                 print(f"[{done:3d}/{total}] LED {bearing:+3d}° (centroid {x:+.2f}), bias {bias:+6.1f}°: {outcome}"
                       + ("  → recorded" if improved else ""), flush=True)

@@ -37,20 +37,6 @@ learning_run run_learning(const std::string& scene, const std::string& dir) {
     return out;
 }
 
-// the scene, its paths made absolute, with `from` replaced by `to`
-std::string variant(const temp_dir& dir, const std::string& from, const std::string& to) {
-    std::string s = read_file(source("scenes/vnr_dog_learning.yaml"));
-    const auto replace_all = [&s](const std::string& a, const std::string& b) {
-        for (std::size_t p = 0; (p = s.find(a, p)) != std::string::npos; p += b.size()) s.replace(p, a.size(), b);
-    };
-    replace_all("../", source(""));
-    replace_all("file: assets/", "file: " + source("scenes/assets/"));
-    const auto at = s.find(from);
-    EXPECT_NE(at, std::string::npos) << from;
-    if (at != std::string::npos) s.replace(at, from.size(), to);
-    return dir.file("scene.yaml", s);
-}
-
 }  // namespace
 
 TEST(VnrDogLearning, petting_teaches_the_dog_to_greet_the_bone) {
@@ -78,7 +64,7 @@ TEST(VnrDogLearning, petting_teaches_the_dog_to_greet_the_bone) {
 
 TEST(VnrDogLearning, scolding_moves_the_weights_the_other_way) {
     temp_dir d;
-    const learning_run run = run_learning(variant(d, "signal: world.actor.reward, gain: 1", "signal: world.actor.reward, gain: -1"), d / "scold");
+    const learning_run run = run_learning(scene_variant(d, "vnr_dog_learning.yaml", {{"signal: world.actor.reward, gain: 1", "signal: world.actor.reward, gain: -1"}}), d / "scold");
     ASSERT_FALSE(run.weight.empty());
     EXPECT_LT(run.weight.rbegin()->second, run.weight.begin()->second);
     EXPECT_LT(run.events.fraction("stand_wag_breathe", run.trials.back().first, run.trials.back().second), 0.2);
