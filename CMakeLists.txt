@@ -47,6 +47,9 @@ add_compile_options(-ffp-contract=off)
 file(GLOB_RECURSE engine_sources CONFIGURE_DEPENDS src/*.cpp)
 list(FILTER engine_sources EXCLUDE REGEX "src/app/main\\.cpp$")
 add_library(neuroloop_engine STATIC ${engine_sources})
+# the Hodgkin–Huxley membranes spend their time in exp: fast math lets the compiler call the
+# vector exp of glibc's libmvec (contraction stays off, as everywhere)
+set_source_files_properties(src/brain/neurons/hh.cpp PROPERTIES COMPILE_OPTIONS "-ffast-math;-ffp-contract=off")
 target_include_directories(neuroloop_engine PUBLIC include PRIVATE src)
 target_compile_definitions(neuroloop_engine PUBLIC NEUROLOOP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(neuroloop_engine

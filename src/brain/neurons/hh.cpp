@@ -32,6 +32,7 @@
 //                      start of the step (first order; Brian 2's scheme)
 //   crank_nicolson     Strang splitting (the default): gates exactly over dt/2 at V_n, V by
 //                      Crank–Nicolson with those gates, gates over dt/2 at V_{n+1} (second order)
+#include <algorithm>
 #include <cmath>
 
 #include "../param_reader.hpp"
@@ -44,8 +45,12 @@ namespace {
 
 enum class integrator { exponential_euler, crank_nicolson };
 
-// x / (1 − e^{−x/k}), continuous at x = 0
-double linoid(double x, double k) { return std::abs(x) < 1e-7 ? k : x / (1 - std::exp(-x / k)); }
+// x / (1 − e^{−x/k}), continuous at x = 0; a select, not a branch, so that loops vectorise
+inline double linoid(double x, double k) {
+    const double near_zero = std::abs(x) < 1e-7 ? 1e-7 : x;
+    const double value = near_zero / (1 - std::exp(-near_zero / k));
+    return std::abs(x) < 1e-7 ? k : value;
+}
 
 struct rates {
     double am, bm, ah, bh, an, bn;
@@ -119,34 +124,76 @@ public:
     bool takes_channels() const override { return true; }
 
     void advance(neuron_block& b) const override {
+        // chunks of 64: the synaptic conductances first, then the membranes in a loop of plain
+        // arithmetic over all 64 lanes (a short chunk is padded), which the compiler vectorises,
+        // exp included (this file is built with fast math). Every neuron takes the same vector
+        // path wherever the chunks and the threads' ranges begin, so results do not depend on them.
+        alignas(64) double g_syn[chunk], drive[chunk], v0[chunk];
         double* v = b.vars[0];
         std::size_t fired = 0;
-        for (std::size_t i = b.begin; i < b.end; ++i) {
-            const auto [g_syn, ge_syn] = step_conductances(receptors_, b.g, b.g_aux, b.input, i);
-            const double v0 = v[i];
-            const double drive = ge_syn + b.i_ext[i];
-            if (method_ == integrator::exponential_euler) {
-                const auto [g, ge] = membrane(b.vars, i, g_syn, drive);
-                const double v_inf = ge / g;
-                v[i] = v_inf + (v0 - v_inf) * std::exp(-dt_ * g / c_);
-                step_gates(b.vars, i, v0, dt_);
-            } else {
-                step_gates(b.vars, i, v0, dt_ / 2);
-                const auto [g, ge] = membrane(b.vars, i, g_syn, drive);
-                // C (V1 − V0)/dt = ge − g (V0 + V1)/2
-                v[i] = (v0 * (c_ / dt_ - g / 2) + ge) / (c_ / dt_ + g / 2);
-                step_gates(b.vars, i, v[i], dt_ / 2);
+        for (std::size_t start = b.begin; start < b.end; start += chunk) {
+            const std::size_t n = std::min(chunk, b.end - start);
+            for (std::size_t k = 0; k < n; ++k) {
+                const auto [g, ge] = step_conductances(receptors_, b.g, b.g_aux, b.input, start + k);
+                g_syn[k] = g, drive[k] = ge + b.i_ext[start + k], v0[k] = v[start + k];
             }
-            if (v0 < v_th_ && v[i] >= v_th_) b.fired[fired++] = static_cast<std::uint32_t>(i);
+            if (method_ == integrator::exponential_euler && declared_.empty())
+                euler_compiled(b.vars, start, n, g_syn, drive);
+            else
+                for (std::size_t k = 0; k < n; ++k) step_one(b.vars, start + k, g_syn[k], drive[k]);
+            for (std::size_t k = 0; k < n; ++k)
+                if (v0[k] < v_th_ && v[start + k] >= v_th_) b.fired[fired++] = static_cast<std::uint32_t>(start + k);
         }
         b.n_fired = fired;
     }
 
 private:
+    static constexpr std::size_t chunk = 64;
+
     struct declared {
         std::shared_ptr<const channel_table> table;
         double g_nS;
     };
+
+    // exponential Euler for n ≤ chunk neurons from `first` with the compiled channels only
+    void euler_compiled(double* const* vars, std::size_t first, std::size_t n, double* g_syn, double* drive) const {
+        alignas(64) double v[chunk], m[chunk], h[chunk], nk[chunk];
+        for (std::size_t k = 0; k < chunk; ++k) {
+            const std::size_t i = first + (k < n ? k : 0);  // padding repeats the first neuron
+            v[k] = vars[0][i], m[k] = vars[1][i], h[k] = vars[2][i], nk[k] = vars[3][i];
+            if (k >= n) g_syn[k] = g_syn[0], drive[k] = drive[0];
+        }
+        for (std::size_t k = 0; k < chunk; ++k) {
+            const double v0 = v[k];
+            const rates r = Channels::at(v0, v_t_);
+            const double gna = g_na_ * m[k] * m[k] * m[k] * h[k], gk = g_k_ * nk[k] * nk[k] * nk[k] * nk[k];
+            const double g = gna + gk + g_l_ + g_syn[k], ge = gna * e_na_ + gk * e_k_ + g_l_ * e_l_ + drive[k];
+            const double v_inf = ge / g;
+            v[k] = v_inf + (v0 - v_inf) * std::exp(-dt_ * g / c_);
+            m[k] = gate_step(m[k], r.am, r.bm, dt_);
+            h[k] = gate_step(h[k], r.ah, r.bh, dt_);
+            nk[k] = gate_step(nk[k], r.an, r.bn, dt_);
+        }
+        for (std::size_t k = 0; k < n; ++k)
+            vars[0][first + k] = v[k], vars[1][first + k] = m[k], vars[2][first + k] = h[k], vars[3][first + k] = nk[k];
+    }
+
+    void step_one(double* const* vars, std::size_t i, double g_syn, double drive) const {
+        double* v = vars[0];
+        const double v0 = v[i];
+        if (method_ == integrator::exponential_euler) {
+            const auto [g, ge] = membrane(vars, i, g_syn, drive);
+            const double v_inf = ge / g;
+            v[i] = v_inf + (v0 - v_inf) * std::exp(-dt_ * g / c_);
+            step_gates(vars, i, v0, dt_);
+        } else {
+            step_gates(vars, i, v0, dt_ / 2);
+            const auto [g, ge] = membrane(vars, i, g_syn, drive);
+            // C (V1 − V0)/dt = ge − g (V0 + V1)/2
+            v[i] = (v0 * (c_ / dt_ - g / 2) + ge) / (c_ / dt_ + g / 2);
+            step_gates(vars, i, v[i], dt_ / 2);
+        }
+    }
 
     // every gate of neuron i exactly over dt_part at frozen v: the compiled ones from their
     // rates, the declared ones from their tables
