@@ -90,6 +90,7 @@ void add_receptor(receptor_table& t, const receptor_spec& r, double dt) {
     t.jump.push_back(jump);
     t.e_rev_mV.push_back(r.e_rev_mV.value_or(0));
     t.conductance.push_back(r.e_rev_mV.has_value());
+    t.compartment.push_back(r.compartment);
 }
 
 std::shared_ptr<const channel_table> find_channel(const brain_model& m, const channel_use& use) {
@@ -121,11 +122,11 @@ void build_populations(const brain_spec& spec, brain_model& m, const std::map<st
         if (auto e = ensembles.find(ps.name); e != ensembles.end()) built.ensemble = e->second;
         model_args args{ps, spec.dt_ms, built.receptors, core::stream_key(m.seed, "population." + ps.name)};
         args.ensemble = built.ensemble.get();
-        for (const auto& use : ps.channels) args.channels.push_back({find_channel(m, use), use.g_mS_cm2});
+        for (const auto& use : ps.channels) args.channels.push_back({find_channel(m, use), use.g_mS_cm2, use.compartment, use.loc});
         built.model = make_neuron_model(args);
         if (!ps.channels.empty() && !built.model->takes_channels())
             throw input_error(ps.channels.front().loc, fmt::format("model '{}' takes no declared channels", ps.model),
-                              "a model with a Hodgkin–Huxley membrane (hh, traub_miles)");
+                              "a model with a Hodgkin–Huxley membrane (hh, traub_miles, compartmental)");
         const auto& vars = built.model->state_names();
         if (vars.size() > max_state_columns)
             throw input_error(ps.loc, fmt::format("population '{}' has {} state variables", ps.name, vars.size()),

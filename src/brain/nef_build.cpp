@@ -76,7 +76,7 @@ expanded_spec expand_ensembles(const brain_spec& spec, std::uint64_t seed) {
         p.model = "nef_lif";
         p.loc = p.model_loc = es.loc;
         for (const auto& c : spec.connections)
-            if (c.post == es.name) p.receptors.push_back({c.name, receptor_spec::shape::exponential, c.synapse_ms, 1, std::nullopt, c.loc});
+            if (c.post == es.name) p.receptors.push_back({c.name, receptor_spec::shape::exponential, c.synapse_ms, 1, std::nullopt, "", c.loc});
         x.spec.populations.push_back(std::move(p));
     }
     for (const auto& c : spec.connections) {

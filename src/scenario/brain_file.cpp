@@ -120,6 +120,7 @@ population_spec read_population(const yaml_value& v) {
             rs.name = r.at("name").as_string();
             rs.tau_ms = r.at("tau_ms").as_number(1e-6);
             if (auto e = r.get("e_rev_mV")) rs.e_rev_mV = e->as_number();
+            rs.compartment = r.string("compartment", "");
             if (auto kind = r.get("kind")) {
                 const std::string k = kind->as_string();
                 if (k == "exponential") rs.kind = receptor_spec::shape::exponential;
@@ -145,8 +146,21 @@ population_spec read_population(const yaml_value& v) {
             u.loc = c.loc();
             u.name = c.at("name").as_string();
             u.g_mS_cm2 = c.at("g_mS_cm2").as_number(0);
+            u.compartment = c.string("compartment", "");
             c.finish();
             p.channels.push_back(u);
+        }
+    if (auto compartments = v.get("compartments"))
+        for (const auto& c : compartments->items()) {
+            compartment_spec cs;
+            cs.loc = c.loc();
+            for (const auto& [key, value] : c.entries()) {
+                if (key == "name") cs.name = value.as_string();
+                else if (key == "parent") cs.parent = value.as_string(), cs.parent_loc = value.loc();
+                else cs.params[key] = {value.as_number(), value.loc()};
+            }
+            if (cs.name.empty()) c.at("name");  // fails: a compartment needs a name
+            p.compartments.push_back(cs);
         }
     if (auto init = v.get("init"))
         for (const auto& [key, value] : init->entries()) p.init[key] = read_distribution(value);

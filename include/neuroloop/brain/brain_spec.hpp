@@ -39,6 +39,7 @@ struct receptor_spec {
     double tau_ms = 5;       ///< decay (exponential, dual), or time to peak (alpha)
     double tau_rise_ms = 1;  ///< dual_exponential only
     std::optional<double> e_rev_mV;
+    std::string compartment;  ///< compartmental neurons: where it sits (empty: the first)
     source_loc loc;
 };
 
@@ -64,7 +65,16 @@ struct channel_spec {
 struct channel_use {
     std::string name;
     double g_mS_cm2 = 0;
+    std::string compartment;  ///< compartmental neurons: where it sits (empty: the first)
     source_loc loc;
+};
+
+/// One compartment of a compartmental neuron (NCS): a membrane of `params` coupled to its parent
+/// by a forward conductance (parent → this one) and a reverse one (this one → parent).
+struct compartment_spec {
+    std::string name, parent;  ///< the first compartment, the soma, has no parent
+    param_map params;
+    source_loc loc, parent_loc;
 };
 
 /// Where a population's neurons sit in 3-D [µm], as NCS lays out layers and columns: a regular
@@ -90,7 +100,8 @@ struct population_spec {
     std::vector<receptor_spec> receptors;
     std::vector<std::vector<double>> spike_times_ms;  ///< spike_generator: per neuron
     placement_spec placement;
-    std::vector<channel_use> channels;  ///< declared channels added to the membrane (hh, traub_miles)
+    std::vector<channel_use> channels;  ///< declared channels added to the membrane (hh, traub_miles, compartmental)
+    std::vector<compartment_spec> compartments;  ///< compartmental: soma first, each parent before its children
     source_loc loc, model_loc, integrator_loc, spike_times_loc;
 };
 

@@ -18,7 +18,7 @@ struct ensemble;
 }
 
 /// Most state columns a model may have.
-inline constexpr std::size_t max_state_columns = 16;
+inline constexpr std::size_t max_state_columns = 64;
 
 /// The neurons [begin, end) of one population that one worker advances by one dt. Columns are
 /// indexed by the population-local neuron index.
@@ -44,6 +44,7 @@ struct receptor_table {
     std::vector<double> jump;        ///< what one unit of weight adds: 1, e (alpha), peak normalisation (dual)
     std::vector<double> e_rev_mV;    ///< 0 for a current receptor
     std::vector<bool> conductance;   ///< false: a current receptor
+    std::vector<std::string> compartment;  ///< compartmental neurons: where each sits (empty: the first)
     std::size_t size() const { return names.size(); }
     /// Every receptor an exponential conductance: the models' vectorised path applies.
     bool all_exponential_conductances() const;
@@ -53,6 +54,8 @@ struct receptor_table {
 struct placed_channel {
     std::shared_ptr<const channel_table> table;
     double g_mS_cm2;
+    std::string compartment;  ///< compartmental neurons: where it sits (empty: the first)
+    source_loc loc;
 };
 
 /// What a model factory is given.

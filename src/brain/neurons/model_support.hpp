@@ -28,33 +28,39 @@ Method pick_integrator(const population_spec& spec, std::initializer_list<std::p
                             core::one_of(names));
 }
 
-/// Advances the receptors of neuron i by one step with their exact propagators, adds the
-/// arriving increments (zeroing them) and returns Σ g_r over conductances and Σ g_r·E_r plus the
-/// current receptors' currents, so that the synaptic current is second − first · v.
-inline std::pair<double, double> step_conductances(const receptor_table& r, double* g, double* g_aux, double* in, std::size_t i) {
+/// Advances receptor k of neuron i by one step with its exact propagator, adds the arriving
+/// increment (zeroing it) and returns its conductance [nS] or, for a current receptor, current [pA].
+inline double step_receptor(const receptor_table& r, double* g, double* g_aux, double* in, std::size_t i, std::size_t k) {
     using shape = receptor_spec::shape;
-    const std::size_t nr = r.size();
-    double g_sum = 0, drive = 0;
-    for (std::size_t k = 0; k < nr; ++k) {
-        const std::size_t j = i * nr + k;
-        const double arriving = in[j] * r.jump[k];
-        in[j] = 0;
-        double gk = g[j] * r.decay[k] + arriving;  // exponential
-        switch (r.shape[k]) {
-            case shape::exponential:
-                break;
-            case shape::alpha:  // x' = −x/τ, g' = (x − g)/τ: g(t) = x₀ (t/τ) e^{−t/τ}
-                gk = (g[j] + g_aux[j] * r.decay_rise[k]) * r.decay[k];
-                g_aux[j] = g_aux[j] * r.decay[k] + arriving;
-                break;
-            case shape::dual_exponential: {  // g = a − b, a with τ, b with τ_rise; g_aux holds b
-                const double b = g_aux[j] * r.decay_rise[k] + arriving;
-                gk = (g[j] + g_aux[j]) * r.decay[k] + arriving - b;
-                g_aux[j] = b;
-                break;
-            }
+    const std::size_t j = i * r.size() + k;
+    const double arriving = in[j] * r.jump[k];
+    in[j] = 0;
+    double gk = g[j] * r.decay[k] + arriving;  // exponential
+    switch (r.shape[k]) {
+        case shape::exponential:
+            break;
+        case shape::alpha:  // x' = −x/τ, g' = (x − g)/τ: g(t) = x₀ (t/τ) e^{−t/τ}
+            gk = (g[j] + g_aux[j] * r.decay_rise[k]) * r.decay[k];
+            g_aux[j] = g_aux[j] * r.decay[k] + arriving;
+            break;
+        case shape::dual_exponential: {  // g = a − b, a with τ, b with τ_rise; g_aux holds b
+            const double b = g_aux[j] * r.decay_rise[k] + arriving;
+            gk = (g[j] + g_aux[j]) * r.decay[k] + arriving - b;
+            g_aux[j] = b;
+            break;
         }
-        g[j] = gk;
+    }
+    g[j] = gk;
+    return gk;
+}
+
+/// Advances the receptors of neuron i by one step (step_receptor) and returns Σ g_r over
+/// conductances and Σ g_r·E_r plus the current receptors' currents, so that the synaptic current
+/// is second − first · v.
+inline std::pair<double, double> step_conductances(const receptor_table& r, double* g, double* g_aux, double* in, std::size_t i) {
+    double g_sum = 0, drive = 0;
+    for (std::size_t k = 0; k < r.size(); ++k) {
+        const double gk = step_receptor(r, g, g_aux, in, i, k);
         if (r.conductance[k]) {
             g_sum += gk;
             drive += gk * r.e_rev_mV[k];

@@ -13,5 +13,6 @@ std::unique_ptr<neuron_model> make_traub_miles(const model_args&);
 std::unique_ptr<neuron_model> make_spike_generator(const model_args&);
 std::unique_ptr<neuron_model> make_leaky_integrator(const model_args&);
 std::unique_ptr<neuron_model> make_nef_lif(const model_args&);
+std::unique_ptr<neuron_model> make_compartmental(const model_args&);
 
 }  // namespace neuroloop::brain

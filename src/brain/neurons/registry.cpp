@@ -21,6 +21,7 @@ const core::registry<neuron_factory>& models() {
         {"spike_generator", make_spike_generator},
         {"leaky_integrator", make_leaky_integrator},
         {"nef_lif", make_nef_lif},
+        {"compartmental", make_compartmental},
     };
     return list;
 }
