@@ -1,4 +1,6 @@
 // brains/<name>.yaml → brain::brain_spec. The format is documented in brains/README.md.
+#include <filesystem>
+
 #include <fmt/format.h>
 
 #include "neuroloop/scenario/scenario.hpp"
@@ -49,11 +51,17 @@ channel_spec read_channel(const yaml_value& v) {
     c.loc = v.loc();
     c.name = v.at("name").as_string();
     c.e_rev_mV = v.at("e_rev_mV").as_number();
+    c.calcium = v.has("calcium") && v.at("calcium").as_bool();
     for (const auto& g : v.at("gates").items()) {
         gate_spec gs;
         gs.loc = g.loc();
         gs.name = g.at("name").as_string();
         gs.power = static_cast<int>(g.has("power") ? g.at("power").as_count(1, 8) : 1);
+        if (auto of = g.get("of")) {
+            const std::string x = of->as_string();
+            if (x != "v" && x != "ca") of->fail(fmt::format("a gate of '{}'", x), "'v' (the default) or 'ca', the calcium concentration [uM]");
+            gs.of_calcium = x == "ca";
+        }
         const auto text = [&](const char* key, std::string& out, source_loc& loc) {
             if (auto e = g.get(key)) {
                 out = e->as_string();
@@ -344,6 +352,15 @@ brain_spec read_brain_file(const std::string& file) {
     const auto dt = root.at("dt_ms");
     b.dt_ms = dt.as_number(0.001, 10);
     b.dt_loc = dt.loc();
+    // channel libraries first, relative to this file: a brain may then declare more of its own
+    if (auto files = root.get("channel_files"))
+        for (const auto& f : files->items()) {
+            const auto path = (std::filesystem::path(file).parent_path() / f.as_string()).string();
+            if (!std::filesystem::exists(path)) f.fail(fmt::format("no file '{}'", path), "a YAML file with a `channels:` list, relative to this brain file");
+            const auto library = yaml_value::load_file(path);
+            for (const auto& c : library.at("channels").items()) b.channels.push_back(read_channel(c));
+            library.finish();
+        }
     if (auto channels = root.get("channels"))
         for (const auto& c : channels->items()) b.channels.push_back(read_channel(c));
     if (auto ensembles = root.get("ensembles"))

@@ -43,21 +43,25 @@ struct receptor_spec {
     source_loc loc;
 };
 
-/// A gating particle of a declared channel, raised to `power`: either rates α(v), β(v) [1/ms]
-/// with dx/dt = α(1 − x) − βx, or x∞(v) and τ(v) [ms] with dx/dt = (x∞ − x)/τ. Each is an
-/// expression of v [mV] (muparser syntax).
+/// A gating particle of a declared channel, raised to `power`: either rates α, β [1/ms] with
+/// dx/dt = α(1 − x) − βx, or x∞ and τ [ms] with dx/dt = (x∞ − x)/τ. Each is an expression
+/// (muparser syntax) of v [mV], or, for a calcium-gated particle, of ca, the membrane's
+/// calcium concentration [µM].
 struct gate_spec {
     std::string name;
     int power = 1;
+    bool of_calcium = false;
     std::string alpha, beta, inf, tau_ms;
     source_loc loc, alpha_loc, beta_loc, inf_loc, tau_loc;
 };
 
 /// A channel declared in the brain file: ḡ Π x^p (E_rev − v), its gates given as expressions.
+/// A calcium channel's current fills the membrane's calcium pool.
 struct channel_spec {
     std::string name;
     std::vector<gate_spec> gates;
     double e_rev_mV = 0;
+    bool calcium = false;
     source_loc loc;
 };
 

@@ -15,6 +15,7 @@
 // | area_um2        | 10000   | µm²    |  (for channel densities in mS/cm²)
 // | g_forward_nS    | 10      | nS     |  (children only)
 // | g_reverse_nS    | 10      | nS     |  (children only)
+// | ca_tau_ms, ca_rest_uM, ca_shell_um | 80, 0.05, 0.1 | | (its calcium pool, channel_set.hpp)
 //
 // Each step, as the `hh` model's crank_nicolson: every gate exactly over dt/2 at V_n, then all
 // voltages at once, implicitly — the coupled system is a tree, solved exactly in O(n) by
@@ -26,6 +27,7 @@
 #include <cmath>
 
 #include "../param_reader.hpp"
+#include "channel_set.hpp"
 #include "model_support.hpp"
 #include "neuron_models.hpp"
 
@@ -65,6 +67,7 @@ public:
             k.e_l = p.get("E_L_mV", -65);
             k.area_cm2 = p.get("area_um2", 10000, 1e-6) * 1e-8;
             if (c > 0) k.g_fwd = p.get("g_forward_nS", 10, 0), k.g_rev = p.get("g_reverse_nS", 10, 0);
+            k.calcium = {k.area_cm2 * 1e8, p.get("ca_shell_um", 0.1, 1e-6), p.get("ca_tau_ms", 80, 1e-6), p.get("ca_rest_uM", 0.05, 0)};
             p.finish();
             known.push_back(cs[c].name);
             comps_.push_back(k);
@@ -78,11 +81,12 @@ public:
         };
         for (std::size_t r = 0; r < receptors_.size(); ++r) receptor_at_.push_back(where(receptors_.compartment[r], a.spec.receptors[r].loc));
         for (std::size_t c = 0; c < comps_.size(); ++c) names_.push_back(c == 0 ? "v" : "v_" + known[c]);
+        const auto suffix = [&](std::size_t c) { return c == 0 ? std::string() : "_" + known[c]; };
         for (const auto& ch : a.channels) {
             const std::size_t c = where(ch.compartment, ch.loc);
-            channels_.push_back({ch.table, ch.g_mS_cm2 * comps_[c].area_cm2 * 1e6, c, names_.size()});
-            for (const auto& g : ch.table->gates) names_.push_back(ch.table->name + "_" + g.name + (c == 0 ? "" : "_" + known[c]));
+            channels_.place(ch.table, ch.g_mS_cm2 * comps_[c].area_cm2 * 1e6, c, suffix(c), names_);
         }
+        for (std::size_t c = 0; c < comps_.size(); ++c) channels_.add_pool_if_needed(c, comps_[c].calcium, suffix(c), names_);
         param_reader p(a.spec.params, a.spec.loc);
         v_th_ = p.get("V_th_mV", -50);
         v_reset_ = p.get("V_reset_mV", -60);
@@ -95,12 +99,8 @@ public:
     std::vector<double> default_state() const override {
         std::vector<double> s;
         for (const auto& c : comps_) s.push_back(c.e_l);
-        for (const auto& ch : channels_)
-            for (const auto& g : ch.table->gates) {
-                double inf, tau;
-                g.at(comps_[ch.compartment].e_l, inf, tau);
-                s.push_back(inf);
-            }
+        const std::vector<double> rest = s;
+        channels_.initial(rest, s);
         return s;
     }
     bool takes_channels() const override { return true; }
@@ -119,9 +119,10 @@ public:
             }
             drive[0] += b.i_ext[i];
             for (std::size_t c = 0; c < n; ++c) v0[c] = b.vars[c][i];
-            step_gates(b.vars, i, dt_ / 2);
+            channels_.step_gates(b.vars, i, dt_ / 2);
             solve_voltages(b.vars, i, g_syn, drive, v0);
-            step_gates(b.vars, i, dt_ / 2);
+            channels_.step_gates(b.vars, i, dt_ / 2);
+            channels_.step_calcium(b.vars, i, dt_);
             double& soma = b.vars[0][i];
             if (b.refractory[i] > 0) {
                 --b.refractory[i];
@@ -139,25 +140,8 @@ private:
     struct compartment {
         int parent;
         double c_pF, g_l, e_l, area_cm2, g_fwd = 0, g_rev = 0;
+        calcium_params calcium;
     };
-    struct channel {
-        std::shared_ptr<const channel_table> table;
-        double g_nS;
-        std::size_t compartment, first_column;
-    };
-
-    void step_gates(double* const* vars, std::size_t i, double dt_part) const {
-        for (const auto& ch : channels_) {
-            const double v = vars[ch.compartment][i];
-            std::size_t col = ch.first_column;
-            for (const auto& g : ch.table->gates) {
-                double inf, tau;
-                g.at(v, inf, tau);
-                vars[col][i] = inf + (vars[col][i] - inf) * std::exp(-dt_part / tau);
-                ++col;
-            }
-        }
-    }
 
     // all compartments at the present gates: (C/dt + θG) V1 = (C/dt − (1 − θ)G) V0 + I, G the
     // membrane conductances on the diagonal plus the couplings, θ ½ (Crank–Nicolson) or 1
@@ -166,16 +150,7 @@ private:
         const std::size_t n = comps_.size();
         double g[max_compartments], ge[max_compartments];  // membrane conductance and Σ g·E + I per compartment
         for (std::size_t c = 0; c < n; ++c) g[c] = comps_[c].g_l + g_syn[c], ge[c] = comps_[c].g_l * comps_[c].e_l + drive[c];
-        for (const auto& ch : channels_) {
-            double open = ch.g_nS;
-            std::size_t col = ch.first_column;
-            for (const auto& gate : ch.table->gates) {
-                for (int k = 0; k < gate.power; ++k) open *= vars[col][i];
-                ++col;
-            }
-            g[ch.compartment] += open;
-            ge[ch.compartment] += open * ch.table->e_rev_mV;
-        }
+        channels_.add_conductances(vars, i, g, ge);
         // row c: diag d[c], to its parent u[c], and the parent's row to c: l[c]
         double d[max_compartments], u[max_compartments], l[max_compartments], rhs[max_compartments];
         for (std::size_t c = 0; c < n; ++c) {
@@ -201,7 +176,7 @@ private:
     }
 
     std::vector<compartment> comps_;
-    std::vector<channel> channels_;
+    channel_set channels_;
     std::vector<std::size_t> receptor_at_;
     std::vector<std::string> names_;
     const receptor_table receptors_;  // a copy: the model outlives moves of the population list

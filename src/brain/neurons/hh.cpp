@@ -26,8 +26,10 @@
 // | V_th_mV       | 0        | mV      |
 //
 // Declared channels (population key `channels`, brain.channels) add ḡ Π x^p (E − V) with their
-// gates, named <channel>_<gate>, stepped from tabulated x∞(V), τ(V) like the compiled ones.
-// Gates start at their steady state for the resting V. Integrators:
+// gates, named <channel>_<gate>, stepped from tabulated x∞, τ like the compiled ones; calcium
+// channels fill a pool `ca` (params ca_tau_ms 80, ca_rest_uM 0.05, ca_shell_um 0.1; see
+// channel_set.hpp) that calcium-gated ones sense. Gates start at their steady state for the
+// resting V. Integrators:
 //   exponential_euler  Rush–Larsen: every variable advanced exactly with the others frozen at the
 //                      start of the step (first order; Brian 2's scheme)
 //   crank_nicolson     Strang splitting (the default): gates exactly over dt/2 at V_n, V by
@@ -36,6 +38,7 @@
 #include <cmath>
 
 #include "../param_reader.hpp"
+#include "channel_set.hpp"
 #include "model_support.hpp"
 #include "neuron_models.hpp"
 
@@ -100,11 +103,10 @@ public:
         e_l_ = p.get("EL_mV", Channels::el);
         v_th_ = p.get("V_th_mV", Channels::v_th);
         if constexpr (Channels::uses_vt) v_t_ = p.get("VT_mV", -63);
+        calcium_params ca{area_cm2 * 1e8, p.get("ca_shell_um", 0.1, 1e-6), p.get("ca_tau_ms", 80, 1e-6), p.get("ca_rest_uM", 0.05, 0)};
         p.finish();
-        for (const auto& ch : a.channels) {
-            declared_.push_back({ch.table, ch.g_mS_cm2 * area_cm2 * 1e6});
-            for (const auto& g : ch.table->gates) names_.push_back(ch.table->name + "_" + g.name);
-        }
+        for (const auto& ch : a.channels) declared_.place(ch.table, ch.g_mS_cm2 * area_cm2 * 1e6, 0, "", names_);
+        declared_.add_pool_if_needed(0, ca, "", names_);
         method_ = pick_integrator(a.spec, {{"exponential_euler", integrator::exponential_euler}, {"crank_nicolson", integrator::crank_nicolson}},
                                   integrator::crank_nicolson);
     }
@@ -113,12 +115,7 @@ public:
     std::vector<double> default_state() const override {
         const rates r = Channels::at(Channels::v_rest, v_t_);
         std::vector<double> s{Channels::v_rest, r.am / (r.am + r.bm), r.ah / (r.ah + r.bh), r.an / (r.an + r.bn)};
-        for (const auto& ch : declared_)
-            for (const auto& g : ch.table->gates) {
-                double inf, tau;
-                g.at(Channels::v_rest, inf, tau);
-                s.push_back(inf);
-            }
+        declared_.initial({Channels::v_rest}, s);
         return s;
     }
     bool takes_channels() const override { return true; }
@@ -150,10 +147,6 @@ public:
 private:
     static constexpr std::size_t chunk = 64;
 
-    struct declared {
-        std::shared_ptr<const channel_table> table;
-        double g_nS;
-    };
 
     // exponential Euler for n ≤ chunk neurons from `first` with the compiled channels only
     void euler_compiled(double* const* vars, std::size_t first, std::size_t n, double* g_syn, double* drive) const {
@@ -184,8 +177,8 @@ private:
         if (method_ == integrator::exponential_euler) {
             const auto [g, ge] = membrane(vars, i, g_syn, drive);
             const double v_inf = ge / g;
+            step_gates(vars, i, v0, dt_);  // before V moves: the declared gates read it
             v[i] = v_inf + (v0 - v_inf) * std::exp(-dt_ * g / c_);
-            step_gates(vars, i, v0, dt_);
         } else {
             step_gates(vars, i, v0, dt_ / 2);
             const auto [g, ge] = membrane(vars, i, g_syn, drive);
@@ -193,23 +186,17 @@ private:
             v[i] = (v0 * (c_ / dt_ - g / 2) + ge) / (c_ / dt_ + g / 2);
             step_gates(vars, i, v[i], dt_ / 2);
         }
+        declared_.step_calcium(vars, i, dt_);
     }
 
     // every gate of neuron i exactly over dt_part at frozen v: the compiled ones from their
-    // rates, the declared ones from their tables
+    // rates, the declared ones from their tables (at v, which column 0 holds)
     void step_gates(double* const* vars, std::size_t i, double v, double dt_part) const {
         const rates r = Channels::at(v, v_t_);
         vars[1][i] = gate_step(vars[1][i], r.am, r.bm, dt_part);
         vars[2][i] = gate_step(vars[2][i], r.ah, r.bh, dt_part);
         vars[3][i] = gate_step(vars[3][i], r.an, r.bn, dt_part);
-        std::size_t col = 4;
-        for (const auto& ch : declared_)
-            for (const auto& g : ch.table->gates) {
-                double inf, tau;
-                g.at(v, inf, tau);
-                vars[col][i] = inf + (vars[col][i] - inf) * std::exp(-dt_part / tau);
-                ++col;
-            }
+        declared_.step_gates(vars, i, dt_part);
     }
 
     // total conductance [nS] and Σ g·E + I [pA] at the present gates
@@ -217,21 +204,12 @@ private:
         const double m = vars[1][i], h = vars[2][i], n = vars[3][i];
         const double gna = g_na_ * m * m * m * h, gk = g_k_ * n * n * n * n;
         double g = gna + gk + g_l_ + g_syn, ge = gna * e_na_ + gk * e_k_ + g_l_ * e_l_ + drive;
-        std::size_t col = 4;
-        for (const auto& ch : declared_) {
-            double open = ch.g_nS;
-            for (const auto& gate : ch.table->gates) {
-                for (int k = 0; k < gate.power; ++k) open *= vars[col][i];
-                ++col;
-            }
-            g += open;
-            ge += open * ch.table->e_rev_mV;
-        }
+        declared_.add_conductances(vars, i, &g, &ge);
         return {g, ge};
     }
 
     std::vector<std::string> names_{"v", "m", "h", "n"};
-    std::vector<declared> declared_;
+    channel_set declared_;
     const receptor_table receptors_;  // a copy: the model outlives moves of the population list
     double dt_, c_, g_na_, g_k_, g_l_, e_na_, e_k_, e_l_, v_th_, v_t_ = 0;
     integrator method_;
