@@ -75,11 +75,15 @@ public:
     }
 
     void run(double t_s, core::signal_bus& bus, const event_sink& log) override {
+        // what the script writes is read back one run later, when the bus has published it
+        const bool scripted = script_wrote_;
         script_->run(t_s, bus);
+        script_wrote_ = script_->wrote();
         const double amplitude = bus.read(amplitude_), bias = bus.read(bias_) * M_PI / 180, frequency = bus.read(frequency_);
         if (amplitude != amplitude_now_ || bias != bias_now_ || frequency != frequency_now_) {
             retarget(amplitude, bias, frequency);
-            log("gait", fmt::format("amplitude x{} bias {:.1f} deg frequency x{}", amplitude, bias * 180 / M_PI, frequency));
+            // the script's commands are events; a transfer function steering every step is a trace
+            if (scripted) log("gait", fmt::format("amplitude x{} bias {:.1f} deg frequency x{}", amplitude, bias * 180 / M_PI, frequency));
         }
         cpg_.step(t_s - t_last_);
         t_last_ = t_s;
@@ -114,6 +118,7 @@ private:
     std::size_t amplitude_, bias_, frequency_;
     std::unique_ptr<script_player> script_;
     double amplitude_now_ = 1, bias_now_ = 0, frequency_now_ = 1, t_last_ = 0;
+    bool script_wrote_ = false;
 };
 
 }  // namespace

@@ -31,17 +31,21 @@ public:
     /// Writes the inputs of entries due by t_s; returns the sequence to play, or nullptr.
     const std::string* run(double t_s, core::signal_bus& bus) {
         const std::string* play = nullptr;
+        wrote_ = false;
         for (; next_ < entries_.size() && entries_[next_].at_s <= t_s + 1e-9; ++next_) {
-            for (const auto& [input, value] : entries_[next_].set) bus.write(channels_[written_++], value);
+            for (const auto& [input, value] : entries_[next_].set) bus.write(channels_[written_++], value), wrote_ = true;
             if (!entries_[next_].play.empty()) play = &entries_[next_].play;
         }
         return play;
     }
+    /// True if the last run() set an input.
+    bool wrote() const { return wrote_; }
 
 private:
     std::vector<script_entry> entries_;
     std::vector<std::size_t> channels_;
     std::size_t next_ = 0, written_ = 0;
+    bool wrote_ = false;
 };
 
 }  // namespace neuroloop::motor
