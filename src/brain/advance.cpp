@@ -210,6 +210,11 @@ void check_finite(const brain_model& m, const brain_state& s) {
 
 double read_probe(const brain_model& m, const brain_state& s, const trace_probe& p) {
     const auto& ps = s.populations[p.population];
+    if (p.current >= 0) {
+        const double* vars[max_state_columns];
+        for (std::size_t c = 0; c < ps.vars.size(); ++c) vars[c] = ps.vars[c].data();
+        return m.populations[p.population].model->current(static_cast<std::size_t>(p.current), vars, p.neuron);
+    }
     if (p.variable >= 0) return ps.vars[static_cast<std::size_t>(p.variable)][p.neuron];
     const std::size_t nr = m.populations[p.population].receptors.size();
     return ps.g[p.neuron * nr + static_cast<std::size_t>(-1 - p.variable)];

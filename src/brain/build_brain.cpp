@@ -226,9 +226,12 @@ void build_record(const brain_spec& spec, brain_model& m) {
         const std::size_t pi = require_population(m, t.population, t.loc);
         const auto& pop = m.populations[pi];
         const auto& vars = pop.model->state_names();
-        int var = -1;
+        const auto& currents = pop.model->current_names();
+        int var = -1, current = -1;
         if (auto it = std::find(vars.begin(), vars.end(), t.variable); it != vars.end()) {
             var = static_cast<int>(it - vars.begin());
+        } else if (auto c = std::find(currents.begin(), currents.end(), t.variable); c != currents.end()) {
+            current = static_cast<int>(c - currents.begin());
         } else if (auto r = std::find(pop.receptors.names.begin(), pop.receptors.names.end(),
                                       t.variable.rfind("g_", 0) == 0 ? t.variable.substr(2) : "");
                    r != pop.receptors.names.end()) {
@@ -236,6 +239,7 @@ void build_record(const brain_spec& spec, brain_model& m) {
         } else {
             std::vector<std::string> known = vars;
             for (const auto& r2 : pop.receptors.names) known.push_back("g_" + r2);
+            known.insert(known.end(), currents.begin(), currents.end());
             throw input_error(t.loc, fmt::format("population '{}' has no variable '{}'{}", t.population, t.variable, core::did_you_mean(t.variable, known)),
                               "one of " + core::one_of(known));
         }
@@ -243,7 +247,7 @@ void build_record(const brain_spec& spec, brain_model& m) {
             if (n >= pop.size)
                 throw input_error(t.loc, fmt::format("neuron {} outside population '{}' of {}", n, t.population, pop.size),
                                   fmt::format("an index below {}", pop.size));
-            m.probes.push_back({fmt::format("brain.{}[{}].{}", t.population, n, t.variable), pi, n, var});
+            m.probes.push_back({fmt::format("brain.{}[{}].{}", t.population, n, t.variable), pi, n, var, current});
         }
     }
 }

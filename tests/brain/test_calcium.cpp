@@ -92,3 +92,33 @@ stimuli:
     r.steps(400);  // the pulse depolarises the dendrite through the forward conductance
     EXPECT_GT(r.var("cell", "ca_dend", 0), before);
 }
+
+TEST(calcium, membrane_currents_are_probes_and_balance_at_rest) {
+    const std::string yaml = fmt::format(R"(
+dt_ms: 0.01
+channel_files: [{}]
+populations:
+  - {{name: axon, size: 1, model: hh, channels: [{{name: km, g_mS_cm2: 0.5}}]}}
+record:
+  traces:
+    - {{population: axon, neurons: [0], variable: i_Na}}
+    - {{population: axon, neurons: [0], variable: i_K}}
+    - {{population: axon, neurons: [0], variable: i_L}}
+    - {{population: axon, neurons: [0], variable: i_km}}
+)",
+                                         neuroloop::test::source("brains/channels.yaml"));
+    brain_run r(yaml);
+    r.steps(50000);  // 500 ms without input: the membrane settles where its currents cancel
+    double sum = 0, largest = 0;
+    for (const auto& p : r.model.probes) {
+        const double i = neuroloop::brain::read_probe(r.model, r.state, p);
+        sum += i;
+        largest = std::max(largest, std::abs(i));
+    }
+    ASSERT_EQ(r.model.probes.size(), 4u);
+    EXPECT_GT(largest, 1.0);  // pA: the channels are open at rest, so the balance is not trivial
+    EXPECT_LT(std::abs(sum), 1e-6 * largest + 1e-9);
+    // i_km is ḡ w (E_K − v) from the state
+    const double v = r.var("axon", "v", 0), w = r.var("axon", "km_w", 0);
+    EXPECT_NEAR(neuroloop::brain::read_probe(r.model, r.state, r.model.probes[3]), 0.5 * 1e-4 * 1e6 * w * (-90 - v), 1e-9);
+}

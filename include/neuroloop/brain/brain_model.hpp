@@ -103,6 +103,7 @@ struct trace_probe {
     std::string name;  ///< brain.<population>[<i>].<variable>
     std::size_t population = 0, neuron = 0;
     int variable = 0;  ///< state column, or −1 − r for the conductance of receptor r
+    int current = -1;  ///< ≥ 0: the model's membrane current of that index instead (neuron_model::current)
 };
 
 /// One recorded quantity of a projection's synapses: the mean weight or eligibility of `items`

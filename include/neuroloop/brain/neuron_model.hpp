@@ -79,6 +79,13 @@ public:
     virtual bool takes_channels() const { return false; }
     /// True for spike sources (Poisson, given times) that do not integrate a membrane.
     virtual bool is_source() const { return false; }
+    /// Names of the membrane currents the model can report, e.g. {"i_Na", "i_K"} [pA, inward +].
+    virtual const std::vector<std::string>& current_names() const {
+        static const std::vector<std::string> none;
+        return none;
+    }
+    /// Membrane current k of neuron i at the present state.
+    virtual double current(std::size_t /*k*/, const double* const* /*vars*/, std::size_t /*i*/) const { return 0; }
     /// Advances the block by one dt and lists the neurons that spiked. Never allocates or throws.
     virtual void advance(neuron_block& b) const = 0;
 };

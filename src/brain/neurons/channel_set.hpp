@@ -25,6 +25,14 @@ public:
     void place(std::shared_ptr<const channel_table> t, double g_nS, std::size_t c, const std::string& suffix, std::vector<std::string>& names) {
         channels_.push_back({t, g_nS, c, names.size()});
         for (const auto& g : t->gates) names.push_back(t->name + "_" + g.name + suffix);
+        current_names_.push_back("i_" + t->name + suffix);
+    }
+    /// i_<channel><suffix> for each channel, in order of place().
+    const std::vector<std::string>& current_names() const { return current_names_; }
+    /// The current of channel k [pA, inward +] of neuron i.
+    double current_pA(std::size_t k, const double* const* vars, std::size_t i) const {
+        const auto& ch = channels_[k];
+        return open_nS(ch, vars, i) * (ch.table->e_rev_mV - vars[ch.compartment][i]);
     }
     /// Adds a pool, column ca<suffix>, to compartment c if one of its channels carries or senses
     /// calcium; call after every place().
@@ -115,6 +123,7 @@ private:
     }
     std::vector<placed> channels_;
     std::vector<pool> pools_;
+    std::vector<std::string> current_names_;
 };
 
 }  // namespace neuroloop::brain

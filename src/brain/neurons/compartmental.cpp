@@ -104,6 +104,8 @@ public:
         return s;
     }
     bool takes_channels() const override { return true; }
+    const std::vector<std::string>& current_names() const override { return channels_.current_names(); }
+    double current(std::size_t k, const double* const* vars, std::size_t i) const override { return channels_.current_pA(k, vars, i); }
 
     void advance(neuron_block& b) const override {
         const std::size_t n = comps_.size();

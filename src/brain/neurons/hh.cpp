@@ -107,6 +107,8 @@ public:
         p.finish();
         for (const auto& ch : a.channels) declared_.place(ch.table, ch.g_mS_cm2 * area_cm2 * 1e6, 0, "", names_);
         declared_.add_pool_if_needed(0, ca, "", names_);
+        current_names_ = {"i_Na", "i_K", "i_L"};
+        current_names_.insert(current_names_.end(), declared_.current_names().begin(), declared_.current_names().end());
         method_ = pick_integrator(a.spec, {{"exponential_euler", integrator::exponential_euler}, {"crank_nicolson", integrator::crank_nicolson}},
                                   integrator::crank_nicolson);
     }
@@ -119,6 +121,16 @@ public:
         return s;
     }
     bool takes_channels() const override { return true; }
+    const std::vector<std::string>& current_names() const override { return current_names_; }
+    double current(std::size_t k, const double* const* vars, std::size_t i) const override {
+        const double v = vars[0][i], m = vars[1][i], h = vars[2][i], n = vars[3][i];
+        switch (k) {
+            case 0: return g_na_ * m * m * m * h * (e_na_ - v);
+            case 1: return g_k_ * n * n * n * n * (e_k_ - v);
+            case 2: return g_l_ * (e_l_ - v);
+            default: return declared_.current_pA(k - 3, vars, i);
+        }
+    }
 
     void advance(neuron_block& b) const override {
         // chunks of 64: the synaptic conductances first, then the membranes in a loop of plain
@@ -208,7 +220,7 @@ private:
         return {g, ge};
     }
 
-    std::vector<std::string> names_{"v", "m", "h", "n"};
+    std::vector<std::string> names_{"v", "m", "h", "n"}, current_names_;
     channel_set declared_;
     const receptor_table receptors_;  // a copy: the model outlives moves of the population list
     double dt_, c_, g_na_, g_k_, g_l_, e_na_, e_k_, e_l_, v_th_, v_t_ = 0;
