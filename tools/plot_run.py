@@ -6,6 +6,7 @@
     tools/plot_run.py vnr_dog RUN_DIR    # seed 000 Fig. 3: actor events, column rasters, behaviour
     tools/plot_run.py learning RUN_DIR   # reward learning: response per trial, learned weights
     tools/plot_run.py path RUN_DIR       # a robot's path toward an LED, seen from above, and its distance
+    tools/plot_run.py climb RUN_DIR      # seed 001 Fig. 8: the stages toward a pole, from above, and the height climbed
 
 Writes RUN_DIR/figure.png. Scenes name their figure with `figure:`, so `neuroloop run` draws it.
 Needs numpy and matplotlib (Debian: python3-numpy, python3-matplotlib).
@@ -210,8 +211,47 @@ def path(run, tr):
     return fig
 
 
+def climb(run, tr):
+    """A stages transfer function's stages on the robot's path from above, and its centre of mass's height."""
+    robot = next(k.split(".")[1] for k in tr if k.startswith("world.") and k.endswith(".com.z"))
+    t, cx = tr[f"world.{robot}.com.x"]
+    _, cy = tr[f"world.{robot}.com.y"]
+    _, cz = tr[f"world.{robot}.com.z"]
+    t = t / 1000
+    stages = [(float(e["t_ms"]) / 1000, e["detail"]) for e in events(run) if e["event"] == "stage"]
+    colours = plt.cm.tab10(np.arange(len(stages)) % 10)
+    fig, ax = plt.subplots(1, 2, figsize=(12, 4.8), gridspec_kw={"width_ratios": [1.2, 1]})
+    ax[0].plot(tr[f"world.{robot}.pos.x"][1], tr[f"world.{robot}.pos.y"][1], color="0.75", lw=0.6, label="head")
+    for k, (start, name) in enumerate(stages):
+        end = stages[k + 1][0] if k + 1 < len(stages) else t[-1]
+        span = (t >= start) & (t <= end)
+        ax[0].plot(cx[span], cy[span], color=colours[k], lw=1.6, label=name)
+        ax[1].axvspan(start, end, color=colours[k], alpha=0.15)
+        ax[1].text(start, 1.0, name, rotation=90, va="top", fontsize=7, transform=ax[1].get_xaxis_transform())
+    leds = {k.split(".")[1] for k in tr if k.endswith(".enabled")}
+    for thing in sorted({k.split(".")[1] for k in tr if k.startswith("world.") and k.endswith(".pos.x")} - {robot}):
+        px, py = tr[f"world.{thing}.pos.x"][1][0], tr[f"world.{thing}.pos.y"][1][0]
+        if thing in leds:
+            ax[0].plot(px, py, "*", ms=12, color="tab:red", label=thing)
+        else:
+            ax[0].plot(px, py, "o", ms=9, mfc="none", color="tab:brown", label=thing)
+    ax[0].set_aspect("equal")
+    ax[0].set_xlabel("x [m]")
+    ax[0].set_ylabel("y [m]")
+    ax[0].legend(fontsize=7, ncol=2)
+    ax[0].set_title("centre of mass from above, by stage")
+    ax[1].plot(t, cz, color="tab:blue")
+    ax[1].set_xlabel("time [s]")
+    ax[1].set_ylabel("centre of mass height [m]")
+    metrics = json.loads((run / "summary.json").read_text())["metrics"]
+    gained = next((v for k, v in metrics.items() if k.endswith(".max") and k.startswith("height")), None)
+    ax[1].set_title(f"height gained {gained:.2f} m" if gained is not None else "height")
+    fig.suptitle("Semi-autonomous pole climbing (seed 001, Fig. 8)")
+    return fig
+
+
 def main():
-    figures = {"pursuit": pursuit, "headturn": headturn, "vnr_dog": vnr_dog, "learning": learning, "path": path}
+    figures = {"pursuit": pursuit, "headturn": headturn, "vnr_dog": vnr_dog, "learning": learning, "path": path, "climb": climb}
     if len(sys.argv) != 3 or sys.argv[1] not in figures:
         sys.exit(__doc__)
     run = Path(sys.argv[2])

@@ -85,6 +85,7 @@ struct trial::impl {
             if (!cam) throw core::input_error(x.camera_loc, fmt::format("sensor '{}': no camera '{}'", x.name, x.camera), "the name of a camera in cameras");
             sensors.emplace_back(*cam, make_sensor({x, rig->spec(*cam), bus, seed}));
         }
+        for (const auto& t : s.transfer_functions) declare_stage_signals(t, bus);
         for (const auto& t : s.transfer_functions) {
             const auto period = static_cast<core::tick>(std::llround(core::ticks_per_s / t.rate_hz));
             if (period % s.step != 0)
@@ -178,6 +179,9 @@ run_result trial::impl::run() {
         motor_logs.push_back([&, source = source](std::string_view what, std::string_view detail) {
             log(core::to_ms(static_cast<core::tick>(done_steps + 1) * step), source, std::string(what), std::string(detail));
         });
+    const tf_event_sink tf_log = [&](const std::string& source, std::string_view what, std::string_view detail) {
+        log(core::to_ms(static_cast<core::tick>(done_steps + 1) * step), source, std::string(what), std::string(detail));
+    };
     if (opt.realtime) rig->warm_up(world);
     const double setup_s = prof.setup_s = seconds_since(t_setup);
     const auto t_run = clock_type::now();
@@ -216,7 +220,7 @@ run_result trial::impl::run() {
             prof.render_s += std::chrono::duration<double>(t_rendered - t2).count();
             t2 = t_rendered;
         }
-        tf_context ctx{brain, state, bus, t_end, rec.counts()};
+        tf_context ctx{brain, state, bus, t_end, rec.counts(), tf_log};
         for (auto& tf : tfs)
             if (t_end % tf.period == 0) tf.fn->run(ctx);
         if (!programs.empty()) {

@@ -27,6 +27,29 @@ std::vector<motor::script_entry> read_script(const yaml_value& v) {
     return out;
 }
 
+// gait, gait_settings and head_scan: of a cpg program itself, or of one entry of its gaits
+motor::gait_choice read_gait_choice(const yaml_value& v) {
+    motor::gait_choice c;
+    c.loc = v.loc();
+    if (auto g = v.get("gait")) {
+        c.preset = g->as_string();
+        c.loc = g->loc();
+    }
+    if (auto g = v.get("gait_settings")) {
+        c.settings_loc = g->loc();
+        for (const auto& [key, value] : g->entries()) c.settings.emplace_back(key, value.as_number());
+    }
+    if (auto h = v.get("head_scan")) {
+        motor::head_scan_params hs;
+        hs.amplitude_rad = h->number("amplitude_deg", hs.amplitude_rad * 180 / M_PI, 0, 180) * M_PI / 180;
+        hs.frequency_hz = h->number("frequency_hz", hs.frequency_hz, 0, 100);
+        hs.phase_rad = h->number("phase_deg", 0, -360, 360) * M_PI / 180;
+        h->finish();
+        c.head_scan = hs;
+    }
+    return c;
+}
+
 }  // namespace
 
 motor::program_spec read_motor_program(const yaml_value& v, const std::string& file) {
@@ -47,13 +70,16 @@ motor::program_spec read_motor_program(const yaml_value& v, const std::string& f
         p.motions = read_motion_file(path);
         p.initial = v.string("initial", "");
     } else if (p.kind == "cpg") {
-        if (auto g = v.get("gait")) {
-            p.gait = g->as_string();
-            p.gait_loc = g->loc();
-        }
-        if (auto g = v.get("gait_settings")) {
-            p.gait_settings_loc = g->loc();
-            for (const auto& [key, value] : g->entries()) p.gait_settings.emplace_back(key, value.as_number());
+        if (auto gaits = v.get("gaits")) {
+            if (v.get("gait") || v.get("gait_settings") || v.get("head_scan"))
+                gaits->fail("both gaits and a single gait", "either gaits: [{gait, gait_settings, head_scan}, …] or gait:, gait_settings:, head_scan:");
+            for (const auto& g : gaits->items()) {
+                p.gaits.push_back(read_gait_choice(g));
+                g.finish();
+            }
+            if (p.gaits.empty()) gaits->fail("no gaits", "a list of at least one {gait: slithering|rolling, …}");
+        } else {
+            p.gaits.push_back(read_gait_choice(v));
         }
         if (auto d = v.get("direction")) {
             const std::string dir = d->as_string();
@@ -63,14 +89,6 @@ motor::program_spec read_motor_program(const yaml_value& v, const std::string& f
         p.joint_prefix = v.string("joint_prefix", p.joint_prefix);
         p.a_per_s = v.number("convergence_per_s", p.a_per_s, 1e-3, 1e4);
         p.mu_per_s = v.number("coupling_per_s", p.mu_per_s, 0, 1e4);
-        if (auto h = v.get("head_scan")) {
-            motor::head_scan_params hs;
-            hs.amplitude_rad = h->number("amplitude_deg", hs.amplitude_rad * 180 / M_PI, 0, 180) * M_PI / 180;
-            hs.frequency_hz = h->number("frequency_hz", hs.frequency_hz, 0, 100);
-            hs.phase_rad = h->number("phase_deg", 0, -360, 360) * M_PI / 180;
-            h->finish();
-            p.head_scan = hs;
-        }
     }
     v.finish();
     return p;

@@ -39,7 +39,11 @@ loop::transfer_function_spec read_transfer_function(const yaml_value& v) {
     const auto rate = v.at("rate_hz");
     t.rate_hz = rate.as_number(1e-3, 1e6);
     t.rate_loc = rate.loc();
-    t.settings = read_settings(v, {"name", "type", "rate_hz"});
+    t.settings = read_settings(v, {"name", "type", "rate_hz", "stages"});
+    if (auto stages = v.get("stages")) {
+        t.stages_loc = stages->loc();
+        for (const auto& s : stages->items()) t.stages.push_back(read_settings(s, {}));
+    }
     return t;
 }
 

@@ -39,6 +39,7 @@ const dvs_spec& checked(const dvs_spec& s) {
     positive("log_eps", s.log_eps);
     non_negative("window_us", static_cast<double>(s.window_us));
     if (s.window_frames < 1) bad("window_frames", s.window_frames, "at least 1 frame");
+    non_negative("blink_hz", s.blink_hz);
     return s;
 }
 
@@ -63,6 +64,8 @@ struct dvs_emulator::impl {
     // level < below[i], the same test as on log intensities since the table is increasing
     std::vector<std::uint8_t> above, below;
     std::vector<core::tick> last_event;
+    std::vector<core::tick> last_on, last_onset;  // for blink_hz
+    core::tick blink_period = 0;
     detail::frame_scratch scratch;
     cv::Mat cur, prev;
     bool primed = false;
@@ -86,6 +89,9 @@ struct dvs_emulator::impl {
             c_off[i] = static_cast<float>(std::max(s.threshold_min, s.threshold_off + s.threshold_sigma * thresholds.normal()));
         }
         last_event.assign(n, never);
+        last_on.assign(n, never);
+        last_onset.assign(n, never);
+        if (s.blink_hz > 0) blink_period = static_cast<core::tick>(std::llround(core::ticks_per_s / s.blink_hz));
         above.assign(n, 255);
         below.assign(n, 0);
         cur.create(h, w, CV_8U);
@@ -197,6 +203,19 @@ struct dvs_emulator::impl {
         return next;
     }
 
+    // an ON onset one period (± a quarter) after the pixel's previous one; events come in time order
+    bool blinking(const dvs_event& e) {
+        if (e.p < 0) return false;
+        const std::size_t i = static_cast<std::size_t>(e.y) * static_cast<std::size_t>(w) + e.x;
+        const core::tick quarter = blink_period / 4;
+        const bool onset = e.t_us - last_on[i] > quarter;
+        last_on[i] = e.t_us;
+        if (!onset) return false;
+        const core::tick since = e.t_us - last_onset[i];
+        last_onset[i] = e.t_us;
+        return since >= blink_period - quarter && since <= blink_period + quarter;
+    }
+
     std::size_t process(const cv::Mat& frame, core::tick t, std::vector<dvs_event>& out) {
         detail::check_frame(frame, "dvs_emulator");
         if (primed && t < t_prev) throw std::invalid_argument(fmt::format("dvs_emulator: frame at {} us comes before the previous one at {} us", t, t_prev));
@@ -250,10 +269,11 @@ struct dvs_emulator::impl {
         }
         const std::span<dvs_event> added(out.data() + first, out.size() - first);
         sorter.sort(added, t_prev, t - t_prev);
-        std::uint64_t left = 0, sum_x = 0;
+        std::uint64_t left = 0, sum_x = 0, counted = 0;
         const auto half = static_cast<std::uint16_t>(w / 2);
-        for (const auto& e : added) left += e.x < half, sum_x += e.x;
-        window.add(t, left, added.size() - left, sum_x);
+        for (const auto& e : added)
+            if (blink_period == 0 || blinking(e)) left += e.x < half, sum_x += e.x, ++counted;
+        window.add(t, left, counted - left, sum_x);
         t_prev = t;
         cv::swap(cur, prev);
         return added.size();
@@ -283,6 +303,8 @@ void dvs_emulator::reset() {
     auto& m = *impl_;
     m.primed = false;
     std::fill(m.last_event.begin(), m.last_event.end(), never);
+    std::fill(m.last_on.begin(), m.last_on.end(), never);
+    std::fill(m.last_onset.begin(), m.last_onset.end(), never);
     m.leak_rng = core::rng_stream(m.spec.seed, m.spec.name + ".leak");
     m.shot_rng = core::rng_stream(m.spec.seed, m.spec.name + ".shot");
     m.window.clear();

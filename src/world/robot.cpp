@@ -260,6 +260,9 @@ void robot::declare_sensors(physics& ph, core::signal_bus& bus) {
     pose_out_ = bus.declare(base + "pos.x");
     bus.declare(base + "pos.y");
     bus.declare(base + "pos.z");
+    com_out_ = bus.declare(base + "com.x");
+    bus.declare(base + "com.y");
+    bus.declare(base + "com.z");
     imu_out_ = bus.declare(base + "imu.roll");
     for (const char* q : {"imu.pitch", "imu.yaw", "imu.wx", "imu.wy", "imu.wz", "imu.ax", "imu.ay", "imu.az"}) bus.declare(base + q);
 }
@@ -352,6 +355,19 @@ void robot::sense(core::tick t, const physics& ph, core::signal_bus& bus) {
     const dBodyID root = bodies_[body_of_link_[model_.root]].body;
     const transform pose = link_pose(model_.root);
     for (int k = 0; k < 3; ++k) bus.write(pose_out_ + k, pose.translation()[k]);
+    // the whole body's centre of mass: a climbing snake's height, whatever its head does
+    Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+    double mass = 0;
+    for (const auto& b : bodies_) {
+        if (!b.body) continue;
+        dMass m;
+        dBodyGetMass(b.body, &m);
+        const dReal* p = dBodyGetPosition(b.body);
+        moment += m.mass * Eigen::Vector3d(p[0], p[1], p[2]);
+        mass += m.mass;
+    }
+    const Eigen::Vector3d com = mass > 0 ? Eigen::Vector3d(moment / mass) : pose.translation();
+    for (int k = 0; k < 3; ++k) bus.write(com_out_ + k, com[k]);
     if (!root) return;
     // IMU at the root link: orientation as roll, pitch, yaw; rates and proper acceleration in its frame
     const Eigen::Matrix3d r = pose.linear();

@@ -81,7 +81,7 @@ private:
     std::vector<std::vector<float>> trimesh_vertices_;
     std::vector<std::vector<dTriIndex>> trimesh_indices_;
     core::tick sense_period_;
-    std::size_t pose_out_, imu_out_;
+    std::size_t pose_out_, com_out_, imu_out_;
     Eigen::Vector3d last_velocity_{0, 0, 0};
     core::tick last_sense_ = 0;
 };

@@ -1,7 +1,8 @@
 // Static scenery: geoms with no body, so they collide but never move.
 //   ground  the plane z = 0
 //   box     size_m = "x y z" centred at xyz_m, yaw_deg about z, colour (walls, screens, steps)
-//   pole    a vertical cylinder of radius_m and height_m standing at x_m, y_m, colour
+//   pole    a vertical cylinder of radius_m and height_m standing at x_m, y_m, colour; its axis
+//           is published as world.<name>.pos.x/.y (a target to walk to or climb)
 //   image   a picture (file: PNG or JPEG) on a thin upright board of width_m × height_m centred
 //           at xyz_m, facing along yaw_deg; drawn only, it does not collide (a backdrop)
 #include <filesystem>
@@ -78,6 +79,8 @@ std::unique_ptr<scene_object> make_pole(const object_spec& s, object_context& c)
     r.finish();
     const dGeomID g = dCreateCylinder(c.ph.space(), radius, height);
     dGeomSetPosition(g, x, y, height / 2);
+    c.bus.declare(fmt::format("world.{}.pos.x", s.name), x);
+    c.bus.declare(fmt::format("world.{}.pos.y", s.name), y);
     c.ph.tag(g, {});
     shape cyl;
     cyl.kind = shape_kind::cylinder;

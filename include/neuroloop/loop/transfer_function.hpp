@@ -4,9 +4,11 @@
 // step, on what that step published. A new kind is one file in src/loop/transfer_functions/
 // plus a line in its registry.cpp.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "neuroloop/brain/brain_model.hpp"
@@ -21,8 +23,12 @@ struct transfer_function_spec {
     std::string name, type;
     double rate_hz = 1000;
     core::settings settings;
-    core::source_loc loc, type_loc, rate_loc;
+    std::vector<core::settings> stages;  ///< a `stages` list, for the transfer functions that take one
+    core::source_loc loc, type_loc, rate_loc, stages_loc;
 };
+
+/// Where a transfer function reports a discrete happening for events.csv, under its own name.
+using tf_event_sink = std::function<void(const std::string& source, std::string_view event, std::string_view detail)>;
 
 /// What a transfer function sees when it runs.
 struct tf_context {
@@ -31,6 +37,7 @@ struct tf_context {
     core::signal_bus& signals;
     core::tick now;                                ///< end of the step just completed
     std::span<const std::uint64_t> spike_counts;   ///< spikes so far, per population
+    const tf_event_sink& log;
 };
 
 /// A measure a transfer function reports at the end of the trial, into summary.json's metrics
@@ -57,6 +64,9 @@ struct tf_args {
 };
 
 std::vector<std::string> transfer_function_types();
+/// A stages transfer function's signals (its stage index and what its stages hold) exist before
+/// any transfer function is made, so those listed before it may read them too, a run late.
+void declare_stage_signals(const transfer_function_spec& spec, core::signal_bus& signals);
 std::unique_ptr<transfer_function> make_transfer_function(const tf_args& args);
 
 }  // namespace neuroloop::loop

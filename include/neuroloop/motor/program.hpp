@@ -5,7 +5,8 @@
 //   motion  key-framed sequences from a motor file; input `sequence` (index in the file, -1 none),
 //           and a trigger `play.<sequence>` per sequence (set it to 1 to play that one)
 //   cpg     the chain CPG following a gait (eqs. 2–7 of seed 001); inputs `amplitude_scale` (1),
-//           `bias_deg` (0, lateral: turns the snake), `frequency_scale` (1)
+//           `bias_deg` (0, lateral: turns the snake), `frequency_scale` (1), `gait` (0: which of
+//           its gaits, the CPG converging from one to the next)
 #include <functional>
 #include <memory>
 #include <optional>
@@ -27,6 +28,18 @@ struct script_entry {
     core::source_loc loc;
 };
 
+/// A gait a cpg program can follow: a preset, changes to its eq. 7 parameters and, optionally,
+/// the head-scanning gait on top of it.
+struct gait_choice {
+    std::string preset = "slithering";  ///< a gait_presets() name
+    core::source_loc loc;
+    /// amplitude_odd_deg, amplitude_even_deg, offset_odd_deg, offset_even_deg, cycles_odd,
+    /// cycles_even, w, omega_odd_rad_s, omega_even_rad_s, y, z, delta_deg
+    std::vector<std::pair<std::string, double>> settings;
+    core::source_loc settings_loc;
+    std::optional<head_scan_params> head_scan;
+};
+
 struct program_spec {
     std::string name, kind, robot;
     core::source_loc loc, kind_loc, robot_loc;
@@ -35,13 +48,7 @@ struct program_spec {
     motion_file motions;
     std::string initial;  ///< sequence started at t = 0, or ""
     // cpg
-    std::string gait = "slithering";  ///< a gait_preset name
-    core::source_loc gait_loc;
-    /// Changes to the preset's eq. 7 parameters: amplitude_odd_deg, amplitude_even_deg,
-    /// offset_odd_deg, offset_even_deg, cycles_odd, cycles_even, w, omega_odd_rad_s,
-    /// omega_even_rad_s, y, z, delta_deg
-    std::vector<std::pair<std::string, double>> gait_settings;
-    core::source_loc gait_settings_loc;
+    std::vector<gait_choice> gaits;  ///< input `gait` picks one by index (the first at t = 0)
     /// Eq. 7 as printed, with module 1 at the head, sends its wave from the tail to the head,
     /// which drives the snake tail first; head_first reverses the wave's time direction.
     bool head_first = true;

@@ -74,7 +74,8 @@ public:
     std::span<const dvs_event> process(const cv::Mat& frame, core::tick t_us);
 
     /// Counts and ratios over the last frame interval, or over spec.window_us: every frame that
-    /// arrived after t − window_us counts whole, with all of its events.
+    /// arrived after t − window_us counts whole, with all of its events (or, with blink_hz,
+    /// the onsets of its blinking pixels).
     dvs_ratios ratios() const;
 
     /// The pixels' thresholds, row-major.

@@ -49,6 +49,10 @@ struct dvs_spec {
     double log_eps = 0.01;           ///< L = log(I + ε), I in [0, 1]; see dvs_emulator.hpp
     core::tick window_us = 0;        ///< α_L, α_R over this window; 0: over the last frame interval
     int window_frames = 1024;        ///< frames the window can hold (older ones are forgotten)
+    /// > 0: only pixels blinking at this rate count toward the ratios and the centroid (an LED
+    /// among moving edges): an ON onset (the first ON after a quarter period without one) that
+    /// comes one period ± a quarter after the pixel's previous onset
+    double blink_hz = 0;
     std::uint64_t seed = 0;          ///< scenario seed
     std::string name = "dvs";        ///< names the random streams, with the seed
     core::source_loc loc;

@@ -63,6 +63,7 @@ private:
         d.leak_rate_hz = r.number("leak_hz", d.leak_rate_hz, 0, 1e6);
         d.shot_noise_rate_hz = r.number("shot_noise_hz", d.shot_noise_rate_hz, 0, 1e6);
         d.window_us = static_cast<core::tick>(std::llround(1000 * r.number("window_ms", 0, 0, 1e6)));
+        d.blink_hz = r.number("blink_hz", 0, 0, 1e6);
         record = r.text("record", "false") == "true";
         r.finish();
         d.seed = a.seed;

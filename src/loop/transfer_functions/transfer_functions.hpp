@@ -17,5 +17,6 @@ std::unique_ptr<transfer_function> make_decoded_readout(const tf_args&);
 std::unique_ptr<transfer_function> make_expression(const tf_args&);
 std::unique_ptr<transfer_function> make_tracking(const tf_args&);
 std::unique_ptr<transfer_function> make_goal(const tf_args&);
+std::unique_ptr<transfer_function> make_stages(const tf_args&);
 
 }  // namespace neuroloop::loop

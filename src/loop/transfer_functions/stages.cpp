@@ -1,0 +1,99 @@
+// stages (either way): a behaviour as a sequence of stages, the way seed 001 lays out its pole
+// climbing (Fig. 8: scan, approach, stop, roll, climb). A stage holds signals — motor inputs,
+// mostly — at the values of its expressions until its `until` condition holds; then the next
+// stage begins. Expressions may use `stage_s`, the time since the stage began. Each start is
+// logged to events.csv (`<name>,stage,<stage>`), `<name>.stage` carries the current stage's
+// index, and summary.json reports when each began (`<name>.<stage>_s`, −1 if never).
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "signal_expression.hpp"
+#include "transfer_functions.hpp"
+
+namespace neuroloop::loop {
+
+namespace {
+
+class stages final : public transfer_function {
+public:
+    explicit stages(const tf_args& a) : name_(a.spec.name) {
+        if (a.spec.stages.empty())
+            throw core::input_error(a.spec.loc, fmt::format("{}: no stages", name_), "stages: [{stage: <name>, until: <condition>, <signal>: <expression>, …}, …]");
+        declare_stage_signals(a.spec, a.signals);  // so that any stage may read what another one holds
+        index_ = *a.signals.find(name_ + ".stage");
+        const std::vector<std::pair<std::string, const double*>> locals{{"stage_s", &stage_s_}};
+        for (std::size_t k = 0; k < a.spec.stages.size(); ++k) {
+            const auto& st = a.spec.stages[k];
+            stage s;
+            const auto named = st.find("stage");
+            if (named == st.end())
+                throw core::input_error(st.empty() ? a.spec.stages_loc : st.begin()->second.loc, fmt::format("{}: stage {} has no name", name_, k + 1), "stage: <name>");
+            s.name = named->second.text;
+            for (const auto& other : stages_)
+                if (other.name == s.name) throw core::input_error(named->second.loc, fmt::format("{}: a second stage '{}'", name_, s.name), "a name of its own");
+            const std::string owner = fmt::format("{}.{}", name_, s.name);
+            if (const auto until = st.find("until"); until != st.end())
+                s.until = std::make_unique<signal_expression>(until->second.text, until->second.loc, owner, a.signals, locals);
+            else if (k + 1 < a.spec.stages.size())
+                throw core::input_error(named->second.loc, fmt::format("{}: stage '{}' never ends", owner, s.name), "until: <condition>, on every stage but the last");
+            for (const auto& [key, value] : st)
+                if (key != "stage" && key != "until")
+                    s.holds.emplace_back(*a.signals.find(key), std::make_unique<signal_expression>(value.text, value.loc, owner, a.signals, locals));
+            stages_.push_back(std::move(s));
+        }
+    }
+
+    void run(tf_context& c) override {
+        // a stage lasts at least one run, so its condition sees what the previous stage held
+        if (!started_) {
+            begin(0, c);
+        } else {
+            stage_s_ = core::to_s(c.now - began_);
+            if (auto& until = stages_[current_].until; until && until->evaluate(c.signals) != 0) begin(current_ + 1, c);
+        }
+        for (auto& [out, value] : stages_[current_].holds) c.signals.write(out, value->evaluate(c.signals));
+        c.signals.write(index_, static_cast<double>(current_));
+    }
+
+    std::vector<metric> metrics() const override {
+        std::vector<metric> out;
+        for (const auto& s : stages_) out.push_back({s.name + "_s", s.began_s});
+        return out;
+    }
+
+private:
+    struct stage {
+        std::string name;
+        std::unique_ptr<signal_expression> until;  ///< null: the last stage, which lasts
+        std::vector<std::pair<std::size_t, std::unique_ptr<signal_expression>>> holds;
+        double began_s = -1;
+    };
+
+    void begin(std::size_t k, tf_context& c) {
+        current_ = k, began_ = c.now, stage_s_ = 0, started_ = true;
+        stages_[k].began_s = core::to_s(c.now);
+        c.log(name_, "stage", stages_[k].name);
+    }
+
+    std::string name_;
+    std::vector<stage> stages_;
+    std::size_t index_, current_ = 0;
+    core::tick began_ = 0;
+    double stage_s_ = 0;
+    bool started_ = false;
+};
+
+}  // namespace
+
+void declare_stage_signals(const transfer_function_spec& spec, core::signal_bus& signals) {
+    if (spec.type != "stages") return;
+    signals.declare(spec.name + ".stage");
+    for (const auto& st : spec.stages)
+        for (const auto& [key, value] : st)
+            if (key != "stage" && key != "until") signals.declare(key);
+}
+
+std::unique_ptr<transfer_function> make_stages(const tf_args& a) { return std::make_unique<stages>(a); }
+
+}  // namespace neuroloop::loop
