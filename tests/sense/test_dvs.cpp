@@ -1,5 +1,6 @@
 // The DVS emulator: polarity and timing of events at moving edges, threshold crossings between
-// frames, the refractory period, noise rates, a 300 Hz LED, seeds and the left/right ratios.
+// frames, the refractory period, noise rates, a 300 Hz LED, seeds, the left/right ratios and the
+// blink filter that keeps an LED's events from moving edges'.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -200,6 +201,36 @@ TEST(Dvs, alpha_left_is_one_when_only_the_left_led_blinks) {
     EXPECT_EQ(still.ratios().alpha_left, 0.0);
     EXPECT_EQ(still.ratios().alpha_right, 0.0);
     EXPECT_EQ(still.ratios().centroid_x, 0.0);
+}
+
+// a 50 Hz LED (on for 10 ms of every 20) at column 32 and a bar sweeping back and forth over the right half
+TEST(Dvs, blink_hz_counts_the_blinking_led_and_not_the_moving_edges) {
+    const auto frame = [](tick t) {
+        const bool on = (t / 10000) % 2 == 0;
+        cv::Mat f = leds(on, false);
+        const int k = static_cast<int>(t / 5000) % 20;  // 5 ms frames, 20 positions each way
+        const int x = 70 + 2 * (k < 10 ? k : 20 - k);
+        cv::rectangle(f, cv::Point(x, 30), cv::Point(x + 9, 99), cv::Scalar(200), cv::FILLED);
+        return f;
+    };
+    dvs_spec plain = quiet();
+    plain.window_us = 100000;
+    dvs_spec filtered = plain;
+    filtered.blink_hz = 50;
+    dvs_emulator all{plain}, led{filtered};
+    for (tick t = 0; t <= 1000000; t += 5000) all.process(frame(t), t), led.process(frame(t), t);
+    const double led_column = 2 * 32.5 / 128 - 1;
+    // every edge counts without the filter: the centroid lies between the LED and the bar
+    EXPECT_GT(all.ratios().centroid_x, led_column + 0.3);
+    // with it, only the LED's pixels, once per period: about its 200 pixels × 5 periods in 100 ms
+    EXPECT_NEAR(led.ratios().centroid_x, led_column, 0.02);
+    EXPECT_EQ(led.ratios().n_right, 0u);
+    EXPECT_GT(led.ratios().n_left, 500u);
+    EXPECT_LT(led.ratios().n_left, all.ratios().n_left);
+    // the same LED at 25 Hz is not counted as blinking at 50
+    dvs_emulator slow{filtered};
+    for (tick t = 0; t <= 1000000; t += 5000) slow.process(leds((t / 20000) % 2 == 0, false), t);
+    EXPECT_EQ(slow.ratios().n_left, 0u);
 }
 
 TEST(Dvs, the_same_seed_gives_the_same_events_and_another_seed_another_sensor) {
