@@ -229,7 +229,7 @@ struct dvs_emulator::impl {
             primed = true;
             t_prev = t;
             cv::swap(cur, prev);
-            window.add(t, 0, 0, 0);
+            window.add(t, 0, 0, 0, 0);
             return 0;
         }
         const std::size_t first = out.size();
@@ -269,11 +269,11 @@ struct dvs_emulator::impl {
         }
         const std::span<dvs_event> added(out.data() + first, out.size() - first);
         sorter.sort(added, t_prev, t - t_prev);
-        std::uint64_t left = 0, sum_x = 0, counted = 0;
+        std::uint64_t left = 0, sum_x = 0, sum_x2 = 0, counted = 0;
         const auto half = static_cast<std::uint16_t>(w / 2);
         for (const auto& e : added)
-            if (blink_period == 0 || blinking(e)) left += e.x < half, sum_x += e.x, ++counted;
-        window.add(t, left, counted - left, sum_x);
+            if (blink_period == 0 || blinking(e)) left += e.x < half, sum_x += e.x, sum_x2 += std::uint64_t{e.x} * e.x, ++counted;
+        window.add(t, left, counted - left, sum_x, sum_x2);
         t_prev = t;
         cv::swap(cur, prev);
         return added.size();

@@ -53,17 +53,19 @@ void ratio_window::drop_oldest() {
     n_left_ -= f.n_left;
     n_right_ -= f.n_right;
     sum_x_ -= f.sum_x;
+    sum_x2_ -= f.sum_x2;
     head_ = (head_ + 1) % ring_.size();
     --size_;
 }
 
-void ratio_window::add(core::tick t, std::uint64_t n_left, std::uint64_t n_right, std::uint64_t sum_x) {
+void ratio_window::add(core::tick t, std::uint64_t n_left, std::uint64_t n_right, std::uint64_t sum_x, std::uint64_t sum_x2) {
     if (size_ == ring_.size()) drop_oldest();
-    ring_[(head_ + size_) % ring_.size()] = {t, n_left, n_right, sum_x};
+    ring_[(head_ + size_) % ring_.size()] = {t, n_left, n_right, sum_x, sum_x2};
     ++size_;
     n_left_ += n_left;
     n_right_ += n_right;
     sum_x_ += sum_x;
+    sum_x2_ += sum_x2;
     if (window_us_ <= 0) {
         while (size_ > 1) drop_oldest();
         return;
@@ -72,19 +74,23 @@ void ratio_window::add(core::tick t, std::uint64_t n_left, std::uint64_t n_right
 }
 
 dvs_ratios ratio_window::ratios() const {
-    dvs_ratios r{n_left_, n_right_, 0, 0, 0};
+    dvs_ratios r{n_left_, n_right_, 0, 0, 0, 0};
     if (const std::uint64_t n = n_left_ + n_right_; n > 0) {
         r.alpha_left = static_cast<double>(n_left_) / static_cast<double>(n);
         r.alpha_right = static_cast<double>(n_right_) / static_cast<double>(n);
         // pixel column c spans [c, c + 1): its centre is c + 1/2
-        r.centroid_x = 2 * (static_cast<double>(sum_x_) / static_cast<double>(n) + 0.5) / width_ - 1;
+        const double mean = static_cast<double>(sum_x_) / static_cast<double>(n);
+        r.centroid_x = 2 * (mean + 0.5) / width_ - 1;
+        // integer sums: the variance is exact however many events the window holds
+        const double variance = std::max(0.0, static_cast<double>(sum_x2_) / static_cast<double>(n) - mean * mean);
+        r.spread_x = 2 * std::sqrt(variance) / width_;
     }
     return r;
 }
 
 void ratio_window::clear() {
     head_ = size_ = 0;
-    n_left_ = n_right_ = sum_x_ = 0;
+    n_left_ = n_right_ = sum_x_ = sum_x2_ = 0;
 }
 
 }  // namespace neuroloop::sense::detail

@@ -33,21 +33,21 @@ class ratio_window {
 public:
     ratio_window(core::tick window_us, int capacity, int width);
     /// Adds a frame at t with its counts and forgets the frames the window has left behind.
-    void add(core::tick t, std::uint64_t n_left, std::uint64_t n_right, std::uint64_t sum_x);
+    void add(core::tick t, std::uint64_t n_left, std::uint64_t n_right, std::uint64_t sum_x, std::uint64_t sum_x2);
     dvs_ratios ratios() const;
     void clear();
 
 private:
     struct frame {
         core::tick t;
-        std::uint64_t n_left, n_right, sum_x;
+        std::uint64_t n_left, n_right, sum_x, sum_x2;
     };
     void drop_oldest();
     core::tick window_us_;
     int width_;
     std::vector<frame> ring_;
     std::size_t head_ = 0, size_ = 0;
-    std::uint64_t n_left_ = 0, n_right_ = 0, sum_x_ = 0;
+    std::uint64_t n_left_ = 0, n_right_ = 0, sum_x_ = 0, sum_x2_ = 0;
 };
 
 }  // namespace neuroloop::sense::detail

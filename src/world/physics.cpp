@@ -1,5 +1,6 @@
 #include "physics.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <memory>
 #include <mutex>
@@ -107,8 +108,12 @@ void physics::step() {
     for (std::size_t i = 0; i < feedback_n_; ++i) {
         const auto& f = feedback_[i];
         const auto& u = feedback_use_[i];
-        if (u.slot_a >= 0) touch_[u.slot_a] += std::sqrt(f.f1[0] * f.f1[0] + f.f1[1] * f.f1[1] + f.f1[2] * f.f1[2]);
-        if (u.slot_b >= 0) touch_[u.slot_b] += std::sqrt(f.f2[0] * f.f2[0] + f.f2[1] * f.f2[1] + f.f2[2] * f.f2[2]);
+        // the contact's force: equal and opposite on two bodies, all on the one body when the
+        // other side is static scenery (a pole that reports touch)
+        const double force = std::max(std::sqrt(f.f1[0] * f.f1[0] + f.f1[1] * f.f1[1] + f.f1[2] * f.f1[2]),
+                                      std::sqrt(f.f2[0] * f.f2[0] + f.f2[1] * f.f2[1] + f.f2[2] * f.f2[2]));
+        if (u.slot_a >= 0) touch_[u.slot_a] += force;
+        if (u.slot_b >= 0) touch_[u.slot_b] += force;
     }
 }
 

@@ -2,7 +2,8 @@
 //   ground  the plane z = 0
 //   box     size_m = "x y z" centred at xyz_m, yaw_deg about z, colour (walls, screens, steps)
 //   pole    a vertical cylinder of radius_m and height_m standing at x_m, y_m, colour; its axis
-//           is published as world.<name>.pos.x/.y (a target to walk to or climb)
+//           is published as world.<name>.pos.x/.y (a target to walk to or climb) and, with
+//           touch: true, the force of whatever touches it as world.<name>.touch
 //   image   a picture (file: PNG or JPEG) on a thin upright board of width_m × height_m centred
 //           at xyz_m, facing along yaw_deg; drawn only, it does not collide (a backdrop)
 #include <filesystem>
@@ -45,6 +46,20 @@ private:
 
 class no_visual final : public scene_object {};
 
+// a drawn shape whose geom reports contact: publishes the force of the last physics substep
+class touched_shape final : public scene_object {
+public:
+    touched_shape(std::unique_ptr<scene_object> drawn, const physics& ph, int slot, std::size_t out) : drawn_(std::move(drawn)), ph_(ph), slot_(slot), out_(out) {}
+    void publish(core::tick, core::signal_bus& bus, std::vector<world_event>&) override { bus.write(out_, ph_.touch(slot_)); }
+    void visuals(core::tick t, std::vector<visual>& out) const override { drawn_->visuals(t, out); }
+
+private:
+    std::unique_ptr<scene_object> drawn_;
+    const physics& ph_;
+    int slot_;
+    std::size_t out_;
+};
+
 }  // namespace
 
 std::unique_ptr<scene_object> make_ground(const object_spec& s, object_context& c) {
@@ -76,16 +91,22 @@ std::unique_ptr<scene_object> make_pole(const object_spec& s, object_context& c)
     const double x = r.number("x_m", 0, -1e4, 1e4), y = r.number("y_m", 0, -1e4, 1e4);
     const double radius = r.number("radius_m", 0.05, 1e-4, 100), height = r.number("height_m", 1, 1e-4, 1e3);
     const auto rgba = colour_setting(r, "colour", "0.6 0.45 0.3");
+    const std::string touch = r.text("touch", "false");
+    if (touch != "true" && touch != "false") throw core::input_error(r.loc("touch"), fmt::format("{}.touch: '{}'", s.name, touch), "true or false");
     r.finish();
     const dGeomID g = dCreateCylinder(c.ph.space(), radius, height);
     dGeomSetPosition(g, x, y, height / 2);
     c.bus.declare(fmt::format("world.{}.pos.x", s.name), x);
     c.bus.declare(fmt::format("world.{}.pos.y", s.name), y);
-    c.ph.tag(g, {});
+    geom_tag tag;
+    if (touch == "true") tag.touch_slot = c.ph.add_touch_slot();
+    c.ph.tag(g, tag);
     shape cyl;
     cyl.kind = shape_kind::cylinder;
     cyl.size = {radius, height, 0};
-    return std::make_unique<drawn_shape>(cyl, pose_of({x, y, height / 2}, 0), rgba);
+    auto drawn = std::make_unique<drawn_shape>(cyl, pose_of({x, y, height / 2}, 0), rgba);
+    if (tag.touch_slot < 0) return drawn;
+    return std::make_unique<touched_shape>(std::move(drawn), c.ph, tag.touch_slot, c.bus.declare(fmt::format("world.{}.touch", s.name)));
 }
 
 std::unique_ptr<scene_object> make_image(const object_spec& s, object_context&) {

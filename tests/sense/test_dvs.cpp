@@ -180,6 +180,8 @@ TEST(Dvs, alpha_left_is_one_when_only_the_left_led_blinks) {
                 if (k > 20) min_alpha = std::min(min_alpha, r.alpha_left);
                 // the events' mean column is the left LED's centre, column 32 of 128: 2 · 32.5 / 128 − 1
                 if (k > 20) EXPECT_NEAR(r.centroid_x, 2 * 32.5 / 128 - 1, 0.02) << "frame " << k;
+                // one LED of radius 8 alone: a spread of a few columns (4 for a filled disk, 5.7 for its rim)
+                if (k > 20) EXPECT_LT(r.spread_x, 2 * 6.5 / 128) << "frame " << k;
                 EXPECT_NEAR(r.alpha_left + r.alpha_right, r.n_left + r.n_right > 0 ? 1.0 : 0.0, 1e-12);
             }
         }
@@ -194,6 +196,8 @@ TEST(Dvs, alpha_left_is_one_when_only_the_left_led_blinks) {
         dvs.process(leds(led_on(t), led_on(t)), t);
     }
     EXPECT_NEAR(dvs.ratios().alpha_left, 0.5, 0.05);
+    // and their columns spread by half the distance between them, 32 of 128 columns: 0.5
+    EXPECT_NEAR(dvs.ratios().spread_x, 0.5, 0.02);
     // no events at all: both ratios 0
     dvs_emulator still{quiet()};
     still.process(uniform(50), 0);

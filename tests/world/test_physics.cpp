@@ -157,6 +157,31 @@ TEST(Physics, a_resting_block_feels_its_weight_and_one_g_up) {
     EXPECT_NEAR(bus.read(*bus.find("world.b.imu.roll")), 0, 1e-3);
 }
 
+TEST(Physics, a_pole_that_reports_touch_feels_what_rests_on_it) {
+    // a 2 kg box on top of a 0.5 m pole: the pole (static scenery) reads what the box does, about
+    // m g (a sum of the contacts' magnitudes, which their small sideways parts push above it),
+    // and the box's centre of mass sits 0.1 m above the pole's top
+    test::temp_dir d;
+    const auto urdf = d.file("box.urdf", R"(<robot name="box"><link name="box">
+  <inertial><mass value="2"/><inertia ixx="0.0133" iyy="0.0133" izz="0.0133" ixy="0" ixz="0" iyz="0"/></inertial>
+  <collision><geometry><box size="0.2 0.2 0.2"/></geometry></collision></link></robot>)");
+    world_spec spec;
+    object_spec pole;
+    pole.name = "pole", pole.kind = "pole";
+    pole.settings = {{"radius_m", {"0.08", {}}}, {"height_m", {"0.5", {}}}, {"touch", {"true", {}}}};
+    spec.objects.push_back(pole);
+    robot_spec r;
+    r.name = "b", r.urdf = urdf, r.xyz_m = {0, 0, 0.61}, r.touch_links = {"box"};
+    spec.robots.push_back(r);
+    core::signal_bus bus;
+    world w(spec, 1000, 1, bus);
+    for (core::tick t = 1000; t <= 1'000'000; t += 1000) w.advance(t, bus), bus.publish();
+    EXPECT_NEAR(bus.read(*bus.find("world.pole.touch")), 2 * 9.81, 0.1 * 2 * 9.81);
+    EXPECT_DOUBLE_EQ(bus.read(*bus.find("world.pole.touch")), bus.read(*bus.find("world.b.box.touch")));
+    EXPECT_NEAR(bus.read(*bus.find("world.b.com.z")), 0.6, 2e-3);
+    EXPECT_EQ(bus.read(*bus.find("world.pole.pos.x")), 0);
+}
+
 }  // namespace neuroloop::world
 
 namespace neuroloop::world {

@@ -55,6 +55,7 @@ struct dvs_ratios {
     std::uint64_t n_left = 0, n_right = 0;
     double alpha_left = 0, alpha_right = 0;
     double centroid_x = 0;  ///< mean event column, −1 at the left edge … +1 at the right; 0 without events
+    double spread_x = 0;    ///< the columns' standard deviation in the same units: two equal LEDs at ±c give c
 };
 
 class dvs_emulator {

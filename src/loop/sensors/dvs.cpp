@@ -20,6 +20,7 @@ public:
         left_ = a.bus.declare(base + "alpha_left");
         right_ = a.bus.declare(base + "alpha_right");
         centroid_ = a.bus.declare(base + "centroid_x");
+        spread_ = a.bus.declare(base + "spread_x");
         window_events_ = a.bus.declare(base + "window_events");
         buffer_.reserve(1 << 16);
     }
@@ -38,6 +39,7 @@ public:
         bus.write(left_, r.alpha_left);
         bus.write(right_, r.alpha_right);
         bus.write(centroid_, r.centroid_x);
+        bus.write(spread_, r.spread_x);
         bus.write(window_events_, static_cast<double>(r.n_left + r.n_right));
         if (!out_) return;
         for (const auto& e : buffer_) {
@@ -76,7 +78,7 @@ private:
     sense::dvs_emulator emulator_;
     std::vector<sense::dvs_event> buffer_;
     std::unique_ptr<io::output_file> out_;
-    std::size_t events_, left_, right_, centroid_, window_events_;
+    std::size_t events_, left_, right_, centroid_, spread_, window_events_;
 };
 
 }  // namespace
