@@ -12,77 +12,41 @@ ten in all, becomes the samples of an NEF connection in the brain file written t
 scenes/snake_turning.yaml then uses to steer. Needs PyYAML (Debian: python3-yaml).
 """
 import argparse
-import csv
-import json
 import math
 import random
-import subprocess
 import sys
 import tempfile
 from pathlib import Path
 
-import yaml
+from exploration import ROOT, copy_of, load_scene, rule_brain, run_episode
 
-ROOT = Path(__file__).resolve().parent.parent
 BEARINGS_DEG = [-27, -23, -18, -13, -8, 8, 13, 18, 23, 27]
 DISTANCE_M = 1.0
 BIAS_RANGE_DEG = 20  # the brain represents bias / BIAS_RANGE_DEG in [-1, 1]
 
 
-def episode_scene(template, bearing_deg, bias_deg, path):
-    scene = json.loads(json.dumps(template))  # a deep copy
-    for robot in scene["world"]["robots"]:
-        robot["urdf"] = str((ROOT / "scenes" / robot["urdf"]).resolve())
+def episode_scene(template, bearing_deg, bias_deg):
+    scene = copy_of(template)
     b = math.radians(bearing_deg)
     for obj in scene["world"]["objects"]:
         if obj["name"] == "led":
             obj["xyz_m"] = f"{DISTANCE_M * math.cos(b):.4f} {DISTANCE_M * math.sin(b):.4f} 0.05"
     scene["motor"][0]["script"] = [{"at_s": 0, "set": {"bias_deg": round(bias_deg, 2)}}]
-    path.write_text(yaml.safe_dump(scene, sort_keys=False))
-
-
-def run_episode(neuroloop, scene, out):
-    subprocess.run([neuroloop, "run", str(scene), "--no-video", "--out", str(out)], check=True,
-                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    metrics = json.loads((out / "summary.json").read_text())["metrics"]
-    with open(out / "traces.csv") as f:
-        before = [float(r["value"]) for r in csv.DictReader(f)
-                  if r["probe"] == "sense.dvs.centroid_x" and 300 <= float(r["t_ms"]) <= 600]
-    return sum(before) / len(before), metrics["centred.reached_s"]
+    return scene
 
 
 def brain_file(examples, log, episodes):
-    xs = ", ".join(f"{x:.3f}" for x, _ in examples)
-    ys = ", ".join(f"{b / BIAS_RANGE_DEG:.3f}" for _, b in examples)
-    lines = [
-        "# The NeuroSnake's learnt turning rule (seed 001, section V-B1), written by",
-        f"# tools/learn_turning.py from {episodes} exploration episodes of scenes/snake_turn_explore.yaml.",
-        "# `led` represents where the LED's events fall in the DVS field (−1 left … +1 right);",
-        f"# `turn` represents the turning bias / {BIAS_RANGE_DEG}°. The connection between them is fitted",
-        "# from the best (LED position, bias) pair recorded for each placement:",
+    comments = [
+        "The NeuroSnake's learnt turning rule (seed 001, section V-B1), written by",
+        f"tools/learn_turning.py from {episodes} exploration episodes of scenes/snake_turn_explore.yaml.",
+        "`led` represents where the LED's events fall in the DVS field (−1 left … +1 right);",
+        f"`turn` represents the turning bias / {BIAS_RANGE_DEG}°. The connection between them is fitted",
+        "from the best (LED position, bias) pair recorded for each placement:",
     ]
-    lines += [f"#   LED at {x:+.3f} → bias {b:+.1f}°" for x, b in examples]
-    lines += ["# Every recorded pair, in order (bearing, centroid, bias, seconds to centre the LED):"]
-    lines += [f"#   {bearing:+3d}°  {x:+.3f}  {b:+6.1f}°  {t:.2f} s" for bearing, x, b, t in log]
-    lines += [
-        "dt_ms: 1",
-        "ensembles:",
-        "  - {name: led, neurons: 100}",
-        "  - {name: turn, neurons: 100}",
-        "connections:",
-        "  - name: rule",
-        "    from: led",
-        "    to: turn",
-        f"    samples: {{x: [{xs}], y: [{ys}]}}",
-        "stimuli:",
-        "  - {name: led_position, target: led, kind: value}",
-        "record:",
-        "  trace_interval_ms: 10",
-        "  decoded:",
-        "    - {name: led, ensemble: led}",
-        "    - {name: bias, ensemble: turn}",
-    ]
-    return "\n".join(lines) + "\n"
+    comments += [f"  LED at {x:+.3f} → bias {b:+.1f}°" for x, b in examples]
+    comments += ["Every recorded pair, in order (bearing, centroid, bias, seconds to centre the LED):"]
+    comments += [f"  {bearing:+3d}°  {x:+.3f}  {b:+6.1f}°  {t:.2f} s" for bearing, x, b, t in log]
+    return rule_brain(comments, "led", "turn", "led_position", "bias", [(x, b / BIAS_RANGE_DEG) for x, b in examples])
 
 
 def main():
@@ -94,16 +58,15 @@ def main():
     p.add_argument("--out", default=str(ROOT / "brains" / "snake_turning.yaml"))
     a = p.parse_args()
     rng = random.Random(a.seed)
-    template = yaml.safe_load((ROOT / "scenes" / "snake_turn_explore.yaml").read_text())
+    template = load_scene("snake_turn_explore.yaml")
     best, log = {}, []
     total = len(a.bearings) * a.episodes
     with tempfile.TemporaryDirectory() as tmp:
-        tmp = Path(tmp)
         for k in range(a.episodes):
             for i, bearing in enumerate(a.bearings):
                 bias = rng.uniform(-BIAS_RANGE_DEG, BIAS_RANGE_DEG)
-                episode_scene(template, bearing, bias, tmp / "episode.yaml")
-                x, t = run_episode(a.neuroloop, tmp / "episode.yaml", tmp / "run")
+                x, metrics = run_episode(a.neuroloop, episode_scene(template, bearing, bias), tmp, "sense.dvs.centroid_x", 300, 600)
+                t = metrics["centred.reached_s"]
                 improved = t >= 0 and (bearing not in best or t < best[bearing][2])
                 if improved:
                     best[bearing] = (x, bias, t)

@@ -1,0 +1,69 @@
+// Seed 001's second learnt behaviour through the CLI: the slithering amplitude learnt from clean
+// passes (brains/snake_passing.yaml) takes the snake between two poles at gaps no episode used,
+// choosing a larger amplitude for the wider gap; a large fixed amplitude touches a pole at the
+// narrow one. The exploration tool records only episodes that passed without touching.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "../test_util.hpp"
+
+namespace neuroloop::test {
+
+namespace {
+
+struct outcome {
+    double passed_s, touched_s, amplitude;
+};
+
+outcome run_passing(const std::string& scene, const std::string& dir, const std::string& more = "") {
+    const auto r = run_neuroloop("run " + scene + " --no-video --out " + dir + more);
+    EXPECT_EQ(r.status, 0) << r.output;
+    const auto m = nlohmann::json::parse(read_file(dir + "/summary.json"))["metrics"];
+    return {m["past.reached_s"].get<double>(), m["touch.reached_s"].get<double>(),
+            read_traces(dir, "motor.gait.amplitude_scale").at("motor.gait.amplitude_scale").at(5000)};
+}
+
+// the scene with its poles and LEDs at y = ±(gap/2 + the poles' radius 0.03) instead of ±0.15
+std::string gap_of(const temp_dir& d, const std::string& y) {
+    return scene_variant(d, "snake_passing.yaml", {{"y_m: 0.15,", "y_m: " + y + ","}, {"y_m: -0.15,", "y_m: -" + y + ","},
+                                                   {"\"0.255 0.15 0.1\"", "\"0.255 " + y + " 0.1\""}, {"\"0.255 -0.15 0.1\"", "\"0.255 -" + y + " 0.1\""}});
+}
+
+}  // namespace
+
+TEST(SnakePassing, the_learnt_amplitude_passes_gaps_it_was_not_trained_on) {
+    temp_dir d;
+    const auto narrow = run_passing(source("scenes/snake_passing.yaml"), d / "narrow");  // 0.24 m
+    EXPECT_GE(narrow.passed_s, 0);
+    EXPECT_EQ(narrow.touched_s, -1);
+    const auto wide = run_passing(gap_of(d, "0.2175"), d / "wide");  // 0.375 m
+    EXPECT_GE(wide.passed_s, 0);
+    EXPECT_EQ(wide.touched_s, -1);
+    // the wider gap gets the larger, faster amplitude
+    EXPECT_GT(wide.amplitude, narrow.amplitude + 0.15) << "narrow x" << narrow.amplitude << ", wide x" << wide.amplitude;
+    EXPECT_LT(wide.passed_s, narrow.passed_s);
+    // without the rule, a large amplitude sweeps the body into a pole of the narrow gap
+    const auto fixed = run_passing(scene_variant(d, "snake_passing.yaml", {{"motor.gait.amplitude_scale: pass.amplitude", "motor.gait.amplitude_scale: 1.6"}}), d / "fixed", " --duration-s 15");
+    EXPECT_GE(fixed.touched_s, 0);
+}
+
+TEST(SnakePassing, exploration_records_only_clean_passes) {
+    temp_dir d;
+    const auto r = run_command(source("tools/learn_passing.py") + " --gaps 0.25 0.4 --episodes 2 --seed 3 --neuroloop " + NEUROLOOP_BINARY + " --out " + d / "rule.yaml");
+    ASSERT_EQ(r.status, 0) << r.output;
+    // every episode's line says what happened; only clean passes are recorded
+    std::istringstream out(r.output);
+    int episodes = 0, recorded = 0;
+    for (std::string line; std::getline(out, line);) {
+        if (line.find("] gap ") == std::string::npos) continue;
+        ++episodes;
+        const bool rec = line.find("→ recorded") != std::string::npos;
+        recorded += rec;
+        EXPECT_EQ(rec, line.find("passed in") != std::string::npos) << line;
+    }
+    EXPECT_EQ(episodes, 4);
+    EXPECT_GE(recorded, 2);
+    EXPECT_EQ(run_neuroloop("check " + scene_variant(d, "snake_passing.yaml", {{source("brains/snake_passing.yaml"), d / "rule.yaml"}})).status, 0);
+}
+
+}  // namespace neuroloop::test
