@@ -5,10 +5,12 @@
 #             its left rather than hit it (8c);
 #   rescan    at a set distance it stops and scans again (8d);
 #   pass      it slithers on straight at a lower amplitude, clear of the pole (8e);
-#   roll      stopped beside the pole, the body spread over both its sides (8f), it rolls
-#             sideways to it (8g);
+#   stop      beside the pole, the body spread over both its sides (8f), it lies still while
+#             the CPG takes up the rolling gait;
+#   roll      it rolls sideways to the pole (8g);
 #   wrap      Table II's rolling amplitude, 40°, curls the body round the pole;
-#   climb     the amplitude raised to 56° squeezes it, and rolling carries it up (8h).
+#   climb     the amplitude raised to 56° squeezes it, and rolling carries it up (8h);
+#   hold      a metre up, the rolling stops and the squeeze holds it there.
 # Seed 001's experimenter told the robot when to stop, twice, because it could not judge depth;
 # here the scene says it, from the true distances (the `until` of approach and pass). The
 # pass amplitude is set by the scene: the learnt amplitude rule of V-B1 is not built.
@@ -16,7 +18,7 @@
 name: snake_pole
 figure: ../tools/plot_run.py climb  # figure.png in the run directory
 brain: ../brains/snake_turning.yaml
-duration_s: 66
+duration_s: 90
 seed: 1
 step_ms: 1
 trace_interval_ms: 10
@@ -43,6 +45,7 @@ motor:
   - name: gait
     kind: cpg
     robot: snake
+    coupling_per_s: 20   # a tighter chain: the rolling gait's phase lags settle in about a second
     gaits:
       - {gait: slithering, gait_settings: {omega_odd_rad_s: 3, omega_even_rad_s: 6}, head_scan: {amplitude_deg: 90, frequency_hz: 0.2}}
       - {gait: slithering, gait_settings: {omega_odd_rad_s: 3, omega_even_rad_s: 6}, head_scan: {amplitude_deg: 0}}
@@ -60,6 +63,7 @@ transfer_functions:
   # how far ahead of the body's middle the pole is, along the body (head − centre of mass)
   - {name: abeam, type: expression, rate_hz: 100, output: pole.ahead_m,
      expression: "((world.pole.pos.x - world.snake.com.x) * (world.snake.pos.x - world.snake.com.x) + (world.pole.pos.y - world.snake.com.y) * (world.snake.pos.y - world.snake.com.y)) / sqrt((world.snake.pos.x - world.snake.com.x)^2 + (world.snake.pos.y - world.snake.com.y)^2)"}
+  - {name: height_m, type: expression, rate_hz: 100, expression: "world.snake.com.z - 0.031", output: climb.height_m}
   - name: climb
     type: stages
     rate_hz: 100
@@ -69,8 +73,9 @@ transfer_functions:
       - {stage: rescan, until: "stage_s >= 5", motor.gait.gait: 0, motor.gait.amplitude_scale: 0, motor.gait.bias_deg: 0}
       - {stage: pass, until: "pole.ahead_m < 0", motor.gait.gait: 1, motor.gait.amplitude_scale: 0.9,
          motor.gait.bias_deg: "sense.dvs.window_events >= 5 ? turn.bias_deg : 0"}
-      - {stage: roll, until: "pole.com_distance_m < 0.12", motor.gait.gait: 2, motor.gait.amplitude_scale: 0.2}
+      - {stage: stop, until: "stage_s >= 2", motor.gait.gait: 2, motor.gait.amplitude_scale: 0}
+      - {stage: roll, until: "pole.com_distance_m < 0.12", motor.gait.amplitude_scale: 0.2}
       - {stage: wrap, until: "stage_s >= 3", motor.gait.amplitude_scale: 1}
-      - {stage: climb, motor.gait.amplitude_scale: 1.4}
-  - {name: height_m, type: expression, rate_hz: 100, expression: "world.snake.com.z - 0.031", output: climb.height_m}
+      - {stage: climb, until: "climb.height_m >= 1", motor.gait.amplitude_scale: 1.4}
+      - {stage: hold, motor.gait.frequency_scale: 0}
   - {name: height, type: goal, rate_hz: 100, signal: climb.height_m, toward: above, within: 0.3}

@@ -67,7 +67,8 @@ public:
           units_(units_of(s, joints)),
           gaits_(presets(s, units_.size())),
           cpg_(units_.size(), s.a_per_s, s.mu_per_s),
-          base_(gait_cpg_targets(gaits_[0])),
+          bases_(targets_of(gaits_)),
+          base_(bases_[0]),
           now_(base_),
           commands_(command_channels(s, units_, bus)) {
         cpg_.set_targets(base_);
@@ -95,7 +96,7 @@ public:
         // a transfer function may write any number: the nearest gait there is
         const auto gait = static_cast<std::size_t>(std::clamp(std::lround(bus.read(gait_)), 0L, static_cast<long>(gaits_.size()) - 1));
         if (gait != gait_now_) {
-            base_ = gait_cpg_targets(gaits_[gait], t_s);
+            switch_to(bases_[gait], t_s);
             log("gait", fmt::format("{} ({})", choices_[gait].preset, gait));
         }
         if (amplitude != amplitude_now_ || bias != bias_now_ || frequency != frequency_now_ || gait != gait_now_) {
@@ -112,6 +113,21 @@ public:
     }
 
 private:
+    static std::vector<cpg_targets> targets_of(const std::vector<gait_params>& gaits) {
+        std::vector<cpg_targets> out;
+        for (const auto& g : gaits) out.push_back(gait_cpg_targets(g));
+        return out;
+    }
+
+    // the gait's targets at t_s, copied into the buffers the program already has (no allocation)
+    void switch_to(const cpg_targets& b, double t_s) {
+        std::copy(b.amplitude_rad.begin(), b.amplitude_rad.end(), base_.amplitude_rad.begin());
+        std::copy(b.bias_rad.begin(), b.bias_rad.end(), base_.bias_rad.begin());
+        std::copy(b.frequency_rad_s.begin(), b.frequency_rad_s.end(), base_.frequency_rad_s.begin());
+        std::copy(b.phase_lag_rate_rad_s.begin(), b.phase_lag_rate_rad_s.end(), base_.phase_lag_rate_rad_s.begin());
+        for (std::size_t i = 0; i < b.phase_lag_rad.size(); ++i) base_.phase_lag_rad[i] = b.phase_lag_rad[i] + b.phase_lag_rate_rad_s[i] * t_s;
+    }
+
     // unit i is module i + 1: even i are the odd, lateral modules, which the bias turns
     void retarget(double amplitude, double bias, double frequency, bool new_gait) {
         // a new gait brings its own phase lags, each taken as its representative (mod 2π) nearest
@@ -139,6 +155,7 @@ private:
     std::vector<std::string> units_;
     std::vector<gait_params> gaits_;
     chain_cpg cpg_;
+    std::vector<cpg_targets> bases_;  ///< each gait's targets at t = 0
     cpg_targets base_, now_;
     std::vector<std::size_t> commands_;
     std::size_t amplitude_, bias_, frequency_, gait_;
