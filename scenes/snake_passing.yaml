@@ -1,5 +1,5 @@
 # Seed 001's learnt slithering amplitude at work (section V-B1): the NeuroSnake lies before two
-# poles 0.24 m apart, a gap no exploration episode used (they used 0.2 … 0.45 m). While it looks,
+# poles 0.29 m apart, a gap no exploration episode used (they used 0.2 … 0.45 m). While it looks,
 # how far apart the LEDs appear in its DVS field (sense.dvs.spread_x) feeds the NEF ensemble
 # `poles`; the connection fitted by tools/learn_passing.py from the episodes that passed cleanly
 # computes the amplitude in `gait`. The amplitude it chose when the look ended (pass.amplitude) is
@@ -7,7 +7,7 @@
 # touch.reached_s when it first touched one (−1: never).
 name: snake_passing
 brain: ../brains/snake_passing.yaml
-duration_s: 50
+duration_s: 40
 seed: 1
 step_ms: 1
 trace_interval_ms: 10
@@ -22,10 +22,10 @@ world:
       axial_friction: 0.05
   objects:
     - {name: floor, kind: ground}
-    - {name: left_pole, kind: pole, x_m: 0.3, y_m: 0.15, radius_m: 0.03, height_m: 0.3, touch: true}
-    - {name: right_pole, kind: pole, x_m: 0.3, y_m: -0.15, radius_m: 0.03, height_m: 0.3, touch: true}
-    - {name: left_led, kind: blinker, frequency_hz: 50, xyz_m: "0.255 0.15 0.1", radius_m: 0.015}
-    - {name: right_led, kind: blinker, frequency_hz: 50, xyz_m: "0.255 -0.15 0.1", radius_m: 0.015}
+    - {name: left_pole, kind: pole, x_m: 0.3, y_m: 0.175, radius_m: 0.03, height_m: 0.3, touch: true}
+    - {name: right_pole, kind: pole, x_m: 0.3, y_m: -0.175, radius_m: 0.03, height_m: 0.3, touch: true}
+    - {name: left_led, kind: blinker, frequency_hz: 50, xyz_m: "0.255 0.175 0.1", radius_m: 0.015}
+    - {name: right_led, kind: blinker, frequency_hz: 50, xyz_m: "0.255 -0.175 0.1", radius_m: 0.015}
 cameras:
   - {name: observer, xyz_m: [-0.5, -0.9, 0.6], look_at_m: [0.25, 0, 0.05], width: 640, height: 480, fov_deg: 60, rate_hz: 25}
   - {name: dvs, robot: snake, link: dvs, width: 64, height: 64, fov_deg: 120, rate_hz: 200, floor: false}

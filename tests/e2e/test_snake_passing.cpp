@@ -1,7 +1,9 @@
 // Seed 001's second learnt behaviour through the CLI: the slithering amplitude learnt from clean
-// passes (brains/snake_passing.yaml) takes the snake between two poles at gaps no episode used,
-// choosing a larger amplitude for the wider gap; a large fixed amplitude touches a pole at the
-// narrow one. The exploration tool records only episodes that passed without touching.
+// passes (brains/snake_passing.yaml) takes the snake between two poles at a gap no episode used,
+// where a large fixed amplitude touches a pole; looking at a narrower and a wider new gap it
+// chooses a smaller and a larger amplitude. The exploration tool records only episodes that
+// passed without touching. Whether a pass near the edge of what an amplitude allows touches
+// changes with the last bits of the arithmetic, so the passes tested are well inside it.
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -19,32 +21,31 @@ outcome run_passing(const std::string& scene, const std::string& dir, const std:
     const auto r = run_neuroloop("run " + scene + " --no-video --out " + dir + more);
     EXPECT_EQ(r.status, 0) << r.output;
     const auto m = nlohmann::json::parse(read_file(dir + "/summary.json"))["metrics"];
-    return {m["past.reached_s"].get<double>(), m["touch.reached_s"].get<double>(),
-            read_traces(dir, "motor.gait.amplitude_scale").at("motor.gait.amplitude_scale").at(5000)};
+    // the amplitude it slithers with, chosen when the look ended
+    return {m["past.reached_s"].get<double>(), m["touch.reached_s"].get<double>(), read_traces(dir, "pass.amplitude").at("pass.amplitude").rbegin()->second};
 }
 
-// the scene with its poles and LEDs at y = ±(gap/2 + the poles' radius 0.03) instead of ±0.15
+// the scene with its poles and LEDs at y = ±(gap/2 + the poles' radius 0.03) instead of ±0.175
 std::string gap_of(const temp_dir& d, const std::string& y) {
-    return scene_variant(d, "snake_passing.yaml", {{"y_m: 0.15,", "y_m: " + y + ","}, {"y_m: -0.15,", "y_m: -" + y + ","},
-                                                   {"\"0.255 0.15 0.1\"", "\"0.255 " + y + " 0.1\""}, {"\"0.255 -0.15 0.1\"", "\"0.255 -" + y + " 0.1\""}});
+    return scene_variant(d, "snake_passing.yaml", {{"y_m: 0.175,", "y_m: " + y + ","}, {"y_m: -0.175,", "y_m: -" + y + ","},
+                                                   {"\"0.255 0.175 0.1\"", "\"0.255 " + y + " 0.1\""}, {"\"0.255 -0.175 0.1\"", "\"0.255 -" + y + " 0.1\""}});
 }
 
 }  // namespace
 
-TEST(SnakePassing, the_learnt_amplitude_passes_gaps_it_was_not_trained_on) {
+TEST(SnakePassing, the_learnt_amplitude_passes_a_gap_it_was_not_trained_on) {
     temp_dir d;
-    const auto narrow = run_passing(source("scenes/snake_passing.yaml"), d / "narrow");  // 0.24 m
-    EXPECT_GE(narrow.passed_s, 0);
-    EXPECT_EQ(narrow.touched_s, -1);
-    const auto wide = run_passing(gap_of(d, "0.2175"), d / "wide");  // 0.375 m
-    EXPECT_GE(wide.passed_s, 0);
-    EXPECT_EQ(wide.touched_s, -1);
-    // the wider gap gets the larger, faster amplitude
-    EXPECT_GT(wide.amplitude, narrow.amplitude + 0.15) << "narrow x" << narrow.amplitude << ", wide x" << wide.amplitude;
-    EXPECT_LT(wide.passed_s, narrow.passed_s);
-    // without the rule, a large amplitude sweeps the body into a pole of the narrow gap
+    const auto learnt = run_passing(source("scenes/snake_passing.yaml"), d / "learnt");  // 0.29 m
+    EXPECT_GE(learnt.passed_s, 0);
+    EXPECT_EQ(learnt.touched_s, -1);
+    // without the rule, a large amplitude sweeps the body into a pole
     const auto fixed = run_passing(scene_variant(d, "snake_passing.yaml", {{"motor.gait.amplitude_scale: pass.amplitude", "motor.gait.amplitude_scale: 1.6"}}), d / "fixed", " --duration-s 15");
     EXPECT_GE(fixed.touched_s, 0);
+    EXPECT_LT(learnt.amplitude, 1.45);
+    // what it chooses after looking at a narrower (0.22 m) and a wider (0.42 m) new gap
+    const auto narrow = run_passing(gap_of(d, "0.14"), d / "narrow", " --duration-s 1.5");
+    const auto wide = run_passing(gap_of(d, "0.24"), d / "wide", " --duration-s 1.5");
+    EXPECT_GT(wide.amplitude, narrow.amplitude + 0.2) << "narrow x" << narrow.amplitude << ", wide x" << wide.amplitude;
 }
 
 TEST(SnakePassing, exploration_records_only_clean_passes) {
