@@ -30,7 +30,7 @@ def run_episode(neuroloop, scene, tmp, probe, from_ms, to_ms):
     summary.json's metrics."""
     path, out = Path(tmp) / "episode.yaml", Path(tmp) / "run"
     path.write_text(yaml.safe_dump(scene, sort_keys=False))
-    subprocess.run([neuroloop, "run", str(path), "--no-video", "--out", str(out)], check=True,
+    subprocess.run([neuroloop, "run", str(path), "--no-video", "--out", str(out), "--overwrite"], check=True,
                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     metrics = json.loads((out / "summary.json").read_text())["metrics"]
     with open(out / "traces.csv") as f:

@@ -60,3 +60,5 @@ int main(int argc, char** argv) {
 }
 
 }  // namespace neuroloop::app
+    r.argv.assign(argv, argv + argc);
+    run->add_flag("--overwrite", r.overwrite, "--out may hold an earlier run: delete what it wrote first (nothing else)");

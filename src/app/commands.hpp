@@ -13,6 +13,8 @@ struct run_args {
     std::optional<unsigned long long> seed;
     std::size_t threads = 1;
     bool realtime = false, no_video = false;
+    bool overwrite = false;         ///< --out may hold an earlier run, deleted first
+    std::vector<std::string> argv;  ///< the whole command line, for summary.json
     std::string camera;  ///< "SOURCE" or "CAMERA=SOURCE": live input in place of a rendered camera
 };
 

@@ -65,6 +65,8 @@ int run_command(const run_args& a, const std::atomic<bool>& interrupt) {
         o.video = !a.no_video && spec.video;
         o.progress = isatty(STDERR_FILENO);
         o.interrupt = &interrupt;
+        o.overwrite = a.overwrite;
+        o.command_line = a.argv;
         loop::trial t(spec, o);
         const auto r = t.run();
         if (r.exit_code == core::exit_numerical)

@@ -2,6 +2,10 @@
 
 #include <cmath>
 
+#include <fmt/format.h>
+
+#include "neuroloop/io/csv.hpp"
+
 namespace neuroloop::loop {
 
 namespace {
@@ -24,8 +28,15 @@ recorder::recorder(const std::string& dir, const brain::brain_model& m, const co
       last_spike_ms_(m.n_neurons, -1),
       isi_sum_(m.n_neurons, 0),
       isi_sq_(m.n_neurons, 0),
-      isi_n_(m.n_neurons, 0),
-      signal_names_(bus.names()) {
+      isi_n_(m.n_neurons, 0) {
+    for (const auto& p : m.populations) population_fields_.push_back(io::csv_field(p.name));
+    for (const auto& p : m.probes) probe_fields_.push_back(io::csv_field(p.name));
+    for (const auto& p : m.synapse_probes) synapse_probe_fields_.push_back(io::csv_field(p.name));
+    for (const auto& r : m.decoded) {
+        decoded_fields_.emplace_back();
+        for (std::size_t k = 0; k < r.dimensions; ++k) decoded_fields_.back().push_back(io::csv_field(fmt::format("brain.{}.decoded[{}]", r.name, k)));
+    }
+    for (const auto& n : bus.names()) signal_fields_.push_back(io::csv_field(n));
     spikes_.write("t_ms,population,neuron\n");
     traces_.write("t_ms,probe,value\n");
     events_.write("t_ms,source,event,detail\n");
@@ -52,7 +63,7 @@ void recorder::spikes(const brain::brain_state& s, std::uint64_t first_step, std
         spikes_.put('.');
         spikes_.put_uint(static_cast<std::uint64_t>(t_us % core::ticks_per_ms), 3);
         spikes_.put(',');
-        spikes_.put(pop.name);
+        spikes_.put(population_fields_[p]);
         spikes_.put(',');
         spikes_.put_uint(sp.neuron - pop.first);
         spikes_.end_row();
@@ -61,23 +72,25 @@ void recorder::spikes(const brain::brain_state& s, std::uint64_t first_step, std
 }
 
 void recorder::traces(double t_ms, const brain::brain_state& s, const core::signal_bus& bus) {
-    for (const auto& p : m_.probes) traces_.print("{:.3f},{},{:.9g}\n", t_ms, p.name, brain::read_probe(m_, s, p));
-    for (const auto& p : m_.synapse_probes) traces_.print("{:.3f},{},{:.9g}\n", t_ms, p.name, brain::read_probe(m_, s, p));
+    const auto row = [&](const std::string& field, double value) {
+        traces_.print("{:.3f},{},{:.9g}", t_ms, field, value);
+        traces_.end_row();
+    };
+    for (std::size_t i = 0; i < m_.probes.size(); ++i) row(probe_fields_[i], brain::read_probe(m_, s, m_.probes[i]));
+    for (std::size_t i = 0; i < m_.synapse_probes.size(); ++i) row(synapse_probe_fields_[i], brain::read_probe(m_, s, m_.synapse_probes[i]));
     for (std::size_t r = 0; r < m_.decoded.size(); ++r)
-        for (std::size_t k = 0; k < s.decoded[r].size(); ++k)
-            traces_.print("{:.3f},brain.{}.decoded[{}],{:.9g}\n", t_ms, m_.decoded[r].name, k, s.decoded[r][k]);
-    for (std::size_t i = 0; i < signal_names_.size(); ++i) traces_.print("{:.3f},{},{:.9g}\n", t_ms, signal_names_[i], bus.read(i));
+        for (std::size_t k = 0; k < s.decoded[r].size(); ++k) row(decoded_fields_[r][k], s.decoded[r][k]);
+    for (std::size_t i = 0; i < signal_fields_.size(); ++i) row(signal_fields_[i], bus.read(i));
 }
 
-void recorder::event(double t_ms, const std::string& source, const std::string& what, const std::string& detail) {
-    const bool quote = detail.find_first_of(",\"") != std::string::npos;
-    std::string d = detail;
-    if (quote) {
-        d.clear();
-        for (char c : detail) d += c == '"' ? std::string("\"\"") : std::string(1, c);
-        d = "\"" + d + "\"";
-    }
-    events_.print("{:.3f},{},{},{}\n", t_ms, source, what, d);
+void recorder::event(double t_ms, std::string_view source, std::string_view what, std::string_view detail) {
+    events_.print("{:.3f},", t_ms);
+    events_.put_field(source);
+    events_.put(',');
+    events_.put_field(what);
+    events_.put(',');
+    events_.put_field(detail);
+    events_.end_row();
 }
 
 double recorder::isi_cv() const {
@@ -94,6 +107,12 @@ double recorder::isi_cv() const {
         }
     }
     return n ? sum / static_cast<double>(n) : 0.0;
+}
+
+void recorder::flush() {
+    spikes_.flush();
+    traces_.flush();
+    events_.flush();
 }
 
 void recorder::finish(double end_ms) {

@@ -3,6 +3,7 @@
 // plus the per-population counts and ISI statistics that summary.json reports.
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "neuroloop/brain/brain.hpp"
@@ -21,7 +22,8 @@ public:
     void spikes(const brain::brain_state& s, std::uint64_t first_step, std::uint64_t n_steps);
     /// One row per probe and signal at time t.
     void traces(double t_ms, const brain::brain_state& s, const core::signal_bus& bus);
-    void event(double t_ms, const std::string& source, const std::string& what, const std::string& detail = {});
+    /// One row of events.csv; each field is quoted if it holds a comma, quote or line break.
+    void event(double t_ms, std::string_view source, std::string_view what, std::string_view detail = {});
     /// Also feeds every spike to the video's raster strip.
     void feed(io::raster_strip* strip) { strip_ = strip; }
 
@@ -29,6 +31,8 @@ public:
     /// Mean over neurons with at least two intervals of CV = sd(ISI)/mean(ISI), for populations
     /// that are not spike sources; 0 when no neuron qualifies.
     double isi_cv() const;
+    /// Writes out the whole rows recorded so far, so a killed run keeps them; throws io::write_error.
+    void flush();
     /// Flushes and closes every file and writes raster.png up to end_ms.
     void finish(double end_ms);
 
@@ -40,7 +44,9 @@ private:
     std::vector<std::uint64_t> counts_;
     std::vector<double> last_spike_ms_, isi_sum_, isi_sq_;
     std::vector<std::uint32_t> isi_n_;
-    std::vector<std::string> signal_names_;
+    // CSV fields quoted once here, not per row
+    std::vector<std::string> population_fields_, probe_fields_, synapse_probe_fields_, signal_fields_;
+    std::vector<std::vector<std::string>> decoded_fields_;  ///< per readout, per dimension
     io::raster_strip* strip_ = nullptr;
 };
 

@@ -7,6 +7,12 @@
 
 namespace neuroloop::loop {
 
+std::string run_status(const run_profile& p) {
+    if (!p.error.empty()) return "failed";
+    if (!p.failure.empty()) return "numerical_failure";
+    return p.interrupted ? "interrupted" : "completed";
+}
+
 void write_summary(const std::string& path, const scenario::scenario_spec& spec, const brain::brain_model& brain,
                    const brain::brain_state& state, const recorder& rec, const run_profile& p) {
     const double sim_s = static_cast<double>(p.steps) * core::to_s(spec.step);
@@ -28,6 +34,7 @@ void write_summary(const std::string& path, const scenario::scenario_spec& spec,
     nlohmann::json metrics = {{"mean_rate_hz", mean_rate}, {"isi_cv", rec.isi_cv()}, {"total_spikes", spikes_all}};
     for (const auto& [name, value] : p.metrics) metrics[name] = value;
     const nlohmann::json j = {
+        {"status", run_status(p)},
         {"scenario", spec.file},
         {"name", spec.name},
         {"seed", p.seed},
@@ -58,8 +65,10 @@ void write_summary(const std::string& path, const scenario::scenario_spec& spec,
         {"interrupted", p.interrupted},
         {"failure", p.failure},
         {"metrics", metrics},
+        {"error", p.error},
     };
-    io::write_file(path, j.dump(2) + "\n");
+    // a byte that is not UTF-8 (in a path, or a URDF's robot name) must not cost the whole summary
+    io::write_file(path, j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
 }
 
 }  // namespace neuroloop::loop

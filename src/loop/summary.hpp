@@ -25,10 +25,16 @@ struct run_profile {
         std::size_t frames = 0, dropped = 0;
     } video;
     bool realtime = false, interrupted = false;
-    std::string failure;
+    std::string failure;  ///< the numerical failure that ended the run (its outputs are complete up to it)
+    std::string error;    ///< the write or internal error that broke the run off (its outputs stay .part)
     std::vector<std::pair<std::string, double>> metrics;  ///< the scenario's own measures, by name
 };
 
+/// "completed", "interrupted", "numerical_failure" (both with complete outputs up to their end)
+/// or "failed" (an error broke the run off; its CSV files are left as .part).
+std::string run_status(const run_profile& p);
+
+/// Writes summary.json; names and strings that are not valid UTF-8 are written with U+FFFD.
 void write_summary(const std::string& path, const scenario::scenario_spec& spec, const brain::brain_model& brain,
                    const brain::brain_state& state, const recorder& rec, const run_profile& p);
 

@@ -28,6 +28,7 @@
 #include "camera_rig.hpp"
 #include "progress.hpp"
 #include "recorder.hpp"
+#include "run_directory.hpp"
 #include "summary.hpp"
 #include "trial_video.hpp"
 
@@ -64,6 +65,13 @@ struct trial::impl {
     std::optional<std::size_t> observer, inset;
     std::vector<std::pair<std::size_t, std::unique_ptr<sensor>>> sensors;  ///< with the camera each reads
     std::uint64_t brain_steps_per_step;
+    // kept here rather than in run(), so that a run ending in an exception can still say so
+    // in summary.json before its outputs are closed as .part files
+    std::string out_dir;
+    std::optional<brain::brain_state> state_;
+    std::optional<recorder> rec_;
+    run_profile prof_;
+    std::uint64_t done_steps_ = 0;
 
     impl(const scenario::scenario_spec& s, const run_options& o)
         : spec(s),
@@ -121,7 +129,24 @@ struct trial::impl {
 
 trial::trial(const scenario::scenario_spec& spec, const run_options& options) : impl_(std::make_unique<impl>(spec, options)) {}
 trial::~trial() = default;
-run_result trial::run() { return impl_->run(); }
+run_result trial::run() {
+    try {
+        return impl_->run();
+    } catch (const std::exception& e) {
+        // the outputs stay <name>.part; summary.json says why, if it can still be written
+        auto& m = *impl_;
+        if (m.rec_) {
+            m.prof_.steps = m.done_steps_;
+            m.prof_.error = e.what();
+            try {
+                write_summary(m.out_dir + "/summary.json", m.spec, m.brain, *m.state_, *m.rec_, m.prof_);
+            } catch (const std::exception&) {
+            }
+            m.rec_.reset();
+        }
+        throw;
+    }
+}
 
 std::string trial::describe() const {
     const auto& b = impl_->brain;
@@ -138,26 +163,28 @@ run_result trial::impl::run() {
     const auto t_setup = clock_type::now();
     run_result result;
     result.out_dir = opt.out_dir.empty() ? default_out_dir(spec.name) : opt.out_dir;
-    std::filesystem::create_directories(result.out_dir);
+    prepare_run_directory(result.out_dir, opt.overwrite);
 
     const core::tick step = spec.step;
     const auto n_steps = static_cast<std::uint64_t>(std::llround(duration_s * core::ticks_per_s / static_cast<double>(step)));
     const double duration_ms = static_cast<double>(n_steps) * core::to_ms(step);
     core::thread_team team(opt.threads);
-    brain::brain_state state(brain, team.size(), brain_steps_per_step);
-    recorder rec(result.out_dir, brain, bus, duration_ms);
+    auto& state = state_.emplace(brain, team.size(), brain_steps_per_step);
+    out_dir = result.out_dir;
+    auto& rec = rec_.emplace(result.out_dir, brain, bus, duration_ms);
     progress_line progress(opt.progress);
     const core::tick trace_interval = spec.trace_interval.value_or(brain.trace_interval);
     const core::tick trace_period = std::max(step, (trace_interval + step - 1) / step * step);
 
-    rec.event(0, "loop", "start", fmt::format("seed={} threads={} steps={}", seed, team.size(), n_steps));
+    rec.event(0, "loop", "start", fmt::format("seed={} steps={}", seed, n_steps));
     rec.traces(0, state, bus);
-    run_profile prof;
+    auto& prof = prof_;
     prof.seed = seed;
     prof.threads = team.size();
     prof.brain_steps_per_step = brain_steps_per_step;
     prof.realtime = opt.realtime;
     for (auto& [camera, sensor] : sensors) sensor->start(result.out_dir);
+    auto& done_steps = done_steps_;
     std::optional<trial_video> video;
     if (observer) {
         video.emplace(result.out_dir, *rig, *observer, inset, brain, opt.realtime);
@@ -167,7 +194,6 @@ run_result trial::impl::run() {
         rec.event(t_ms, source, what, detail);
         if (video) video->note(source, what, detail);
     };
-    std::uint64_t done_steps = 0;
     const std::function<void()> world_step = [&] {
         const auto t0 = clock_type::now();
         world.advance(static_cast<core::tick>(done_steps + 1) * step, bus);
@@ -234,6 +260,8 @@ run_result trial::impl::run() {
         if (video) video->frame(t_end, *rig);
         prof.record_s += seconds_since(t3);
         if (opt.realtime) {
+        // whole rows reach the disk every simulated second: a killed run keeps what it had
+        if (t_end / core::ticks_per_s != (t_end - step) / core::ticks_per_s) rec.flush();
             const auto deadline = t_run + std::chrono::microseconds(t_end);
             const auto now = clock_type::now();
             prof.max_lag_ms = std::max(prof.max_lag_ms, std::chrono::duration<double, std::milli>(now - deadline).count());

@@ -11,6 +11,7 @@
 
 namespace neuroloop::scenario {
 
+#include "neuroloop/core/text.hpp"
 namespace fs = std::filesystem;
 
 yaml_value::yaml_value(YAML::Node node, std::string file, std::string path)
@@ -92,6 +93,9 @@ bool yaml_value::has(const std::string& key) const {
 std::optional<yaml_value> yaml_value::get(const std::string& key) const {
     if (!has(key)) return std::nullopt;
     return yaml_value(std::as_const(node_)[key], file_, path_.empty() ? key : path_ + "." + key);
+    // YAML is UTF-8: a stray byte would otherwise reach names in every output and summary.json
+    if (const auto bad = core::first_invalid_utf8(node_.Scalar()))
+        fail(fmt::format("byte {} is not UTF-8 (0x{:02X})", *bad + 1, static_cast<unsigned char>(node_.Scalar()[*bad])), "UTF-8 text");
 }
 
 yaml_value yaml_value::at(const std::string& key) const {

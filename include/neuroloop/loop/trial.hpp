@@ -6,13 +6,16 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "neuroloop/scenario/scenario.hpp"
 
 namespace neuroloop::loop {
 
 struct run_options {
-    std::string out_dir;                 ///< empty: runs/<scene>-<UTC time>
+    std::string out_dir;                 ///< empty: runs/<scene>-<UTC time>; must be new or empty
+    bool overwrite = false;              ///< out_dir may hold an earlier run, which is deleted first
+    std::vector<std::string> command_line;  ///< recorded in summary.json
     std::optional<double> duration_s;    ///< overrides the scenario's
     std::optional<std::uint64_t> seed;   ///< overrides the scenario's
     std::size_t threads = 1;

@@ -1,0 +1,207 @@
+// The run directory through the real executable: write errors fail the run, nothing partial is
+// published, a killed run keeps whole rows, CSV fields survive commas and quotes, one directory
+// holds one run, and the outputs do not depend on the thread count.
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "../test_util.hpp"
+
+using namespace neuroloop::test;
+namespace fs = std::filesystem;
+
+namespace {
+using rows = std::vector<std::vector<std::string>>;
+
+/// The file's rows as Python's csv module (RFC 4180) reads them.
+rows csv_rows(const temp_dir& d, const std::string& file) {
+    const auto script = d.file("read_csv.py",
+                               "import csv, json, sys\n"
+                               "print(json.dumps(list(csv.reader(open(sys.argv[1], newline='', encoding='utf-8')))))\n");
+    const auto r = run_command("python3 " + script + " '" + file + "'");
+    EXPECT_EQ(r.status, 0) << r.output;
+    return nlohmann::json::parse(r.output).get<rows>();
+}
+
+nlohmann::json summary_of(const std::string& dir) { return nlohmann::json::parse(read_file(dir + "/summary.json")); }
+
+const std::string coba = source("scenes/coba.yaml");
+}  // namespace
+
+TEST(run_directory, a_write_error_fails_the_run_and_publishes_nothing_partial) {
+    temp_dir d;
+    // a file-size limit makes write() fail with EFBIG, as a full disk fails with ENOSPC;
+    // 64 blocks hold summary.json but not two seconds of COBA's spikes
+    const auto r = run_command("trap '' XFSZ; ulimit -f 64; exec " + std::string(NEUROLOOP_BINARY) + " run " + coba +
+                               " --duration-s 2 --no-video --out " + d / "r");
+    EXPECT_NE(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find(".csv.part"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("File too large"), std::string::npos) << r.output;
+    for (const char* f : {"spikes.csv", "traces.csv", "events.csv", "raster.png"}) EXPECT_FALSE(fs::exists(d / "r/" + f)) << f;
+    EXPECT_TRUE(fs::exists(d / "r/spikes.csv.part"));
+    const auto s = summary_of(d / "r");
+    EXPECT_EQ(s["status"], "failed");
+    EXPECT_NE(s["error"].get<std::string>().find("File too large"), std::string::npos) << s["error"];
+}
+
+TEST(run_directory, a_killed_run_keeps_whole_rows_up_to_its_last_simulated_second) {
+    temp_dir d;
+    const std::string out = d / "r";
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+        ::execl(NEUROLOOP_BINARY, NEUROLOOP_BINARY, "run", coba.c_str(), "--duration-s", "300", "--no-video", "--out", out.c_str(), nullptr);
+        ::_exit(127);
+    }
+    // kill it once traces reach 2 s of simulated time
+    bool reached = false;
+    for (int i = 0; i < 1200 && !reached; ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        reached = read_file(out + "/traces.csv.part").find("\n2000.000,") != std::string::npos;
+    }
+    ::kill(pid, SIGKILL);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    ASSERT_TRUE(reached) << "traces never reached 2 s";
+    ASSERT_TRUE(WIFSIGNALED(status));
+    const std::pair<const char*, std::size_t> files[] = {{"spikes.csv", 3}, {"traces.csv", 3}, {"events.csv", 4}};
+    for (const auto& [name, fields] : files) {
+        const std::string part = out + "/" + name + ".part";
+        const std::string text = read_file(part);
+        ASSERT_FALSE(text.empty()) << name << " is empty";
+        EXPECT_EQ(text.back(), '\n') << name << " ends inside a row";
+        const auto table = csv_rows(d, part);
+        ASSERT_GE(table.size(), 2u) << name;
+        for (const auto& row : table) ASSERT_EQ(row.size(), fields) << name;
+        EXPECT_FALSE(fs::exists(out + "/" + name)) << name << " published by a killed run";
+    }
+    const auto events = csv_rows(d, out + "/events.csv.part");
+    EXPECT_EQ(events[1][1], "loop");
+    EXPECT_EQ(events[1][2], "start");
+    // spikes were flushed at least through the first simulated second
+    const auto spikes = csv_rows(d, out + "/spikes.csv.part");
+    EXPECT_GE(std::stod(spikes.back()[0]), 1000.0);
+}
+
+TEST(run_directory, commas_quotes_and_line_breaks_in_names_survive_every_csv) {
+    temp_dir d;
+    d.file("brain.yaml",
+           "dt_ms: 0.1\n"
+           "populations:\n"
+           "  - {name: 'a,b\"c', size: 20, model: poisson, params: {rate_hz: 80}}\n"
+           "record:\n"
+           "  trace_interval_ms: 10\n"
+           "  traces: [{population: 'a,b\"c', neurons: [0], variable: rate_hz}]\n");
+    const auto scene = d.file("scene.yaml",
+                              "name: csv_fields\n"
+                              "brain: brain.yaml\n"
+                              "duration_s: 0.3\n"
+                              "video: false\n"
+                              "world:\n"
+                              "  objects:\n"
+                              "    - name: actor\n"
+                              "      kind: actor\n"
+                              "      script:\n"
+                              "        - {at_s: 0.1, do: say, text: \"sit, dog\\n\\\"now\\\"\"}\n"
+                              "transfer_functions:\n"
+                              "  - {name: rate, type: population_rate, rate_hz: 100, population: 'a,b\"c', output: 'motor.x,\"y\"'}\n");
+    const auto r = run_neuroloop("run " + scene + " --out " + d / "r");
+    ASSERT_EQ(r.status, 0) << r.output;
+    const auto spikes = csv_rows(d, d / "r/spikes.csv");
+    ASSERT_GT(spikes.size(), 10u);
+    for (std::size_t i = 1; i < spikes.size(); ++i) {
+        ASSERT_EQ(spikes[i].size(), 3u);
+        EXPECT_EQ(spikes[i][1], "a,b\"c");
+    }
+    bool probe = false, signal = false;
+    for (const auto& row : csv_rows(d, d / "r/traces.csv")) {
+        ASSERT_EQ(row.size(), 3u);
+        probe |= row[1] == "brain.a,b\"c[0].rate_hz";
+        signal |= row[1] == "motor.x,\"y\"";
+    }
+    EXPECT_TRUE(probe);
+    EXPECT_TRUE(signal);
+    bool said = false;
+    for (const auto& row : csv_rows(d, d / "r/events.csv")) {
+        ASSERT_EQ(row.size(), 4u);
+        said |= row[2] == "say" && row[3] == "sit, dog\n\"now\"";
+    }
+    EXPECT_TRUE(said) << read_file(d / "r/events.csv");
+}
+
+TEST(run_directory, spikes_and_events_are_the_same_bytes_for_any_thread_count) {
+    temp_dir d;
+    for (const char* threads : {"1", "2"}) {
+        const auto r = run_neuroloop("run " + coba + " --duration-s 0.3 --no-video --threads " + threads + " --out " + d / threads);
+        ASSERT_EQ(r.status, 0) << r.output;
+    }
+    EXPECT_EQ(read_file(d / "1/events.csv"), read_file(d / "2/events.csv"));
+    EXPECT_EQ(read_file(d / "1/spikes.csv"), read_file(d / "2/spikes.csv"));
+    EXPECT_EQ(summary_of(d / "2")["threads"], 2);
+}
+
+TEST(run_directory, an_earlier_run_is_replaced_only_with_overwrite) {
+    temp_dir d;
+    const std::string out = d / "r";
+    const std::string run = "run " + coba + " --duration-s 0.1 --no-video --out " + out;
+    // an earlier run's video and figure, and a link planted where a .part file will be made
+    d.file("r/video.mp4", "old film");
+    d.file("r/figure.png", "old figure");
+    const auto victim = d.file("victim.txt", "precious\n");
+    fs::create_symlink(victim, out + "/spikes.csv.part");
+    auto r = run_neuroloop(run);
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("--out: " + out + " is not empty"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("--overwrite"), std::string::npos) << r.output;
+    EXPECT_EQ(read_file(out + "/video.mp4"), "old film");
+
+    r = run_neuroloop(run + " --overwrite");
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_FALSE(fs::exists(out + "/video.mp4"));
+    EXPECT_FALSE(fs::exists(out + "/figure.png"));
+    EXPECT_FALSE(fs::is_symlink(out + "/spikes.csv"));
+    EXPECT_EQ(read_file(victim), "precious\n");
+    EXPECT_EQ(summary_of(out)["status"], "completed");
+
+    // a file neuroloop did not write: nothing is deleted
+    d.file("r/notes.txt", "mine");
+    r = run_neuroloop(run + " --overwrite");
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("notes.txt, which neuroloop did not write"), std::string::npos) << r.output;
+    EXPECT_TRUE(fs::exists(out + "/summary.json"));
+    EXPECT_EQ(read_file(out + "/notes.txt"), "mine");
+}
+
+TEST(run_directory, a_scene_name_cannot_leave_runs_or_carry_bytes_that_are_not_utf8) {
+    temp_dir d;
+    d.file("brain.yaml", "dt_ms: 0.1\npopulations:\n  - {name: a, size: 2, model: lif_cond}\n");
+    const std::pair<std::string, std::string> bad[] = {
+        {"name: ../../x\nbrain: brain.yaml\n", "scene.yaml:1:7: name: '../../x' cannot name a run directory"},
+        {"name: a/b\nbrain: brain.yaml\n", "scene.yaml:1:7: name: 'a/b' cannot name a run directory"},
+        {"name: dog\xff\nbrain: brain.yaml\n", "scene.yaml:1:7: name: byte 4 is not UTF-8 (0xFF)"},
+    };
+    for (const auto& [yaml, message] : bad) {
+        const auto scene = d.file("scene.yaml", yaml);
+        for (const std::string cmd : {"check ", "run "}) {
+            const auto r = run_neuroloop(cmd + scene);
+            EXPECT_EQ(r.status, 2) << cmd << yaml << r.output;
+            EXPECT_NE(r.output.find(message), std::string::npos) << r.output;
+        }
+    }
+    EXPECT_FALSE(fs::exists(d.path.parent_path().parent_path() / "x"));
+    // a population name is read the same way
+    d.file("brain.yaml", "dt_ms: 0.1\npopulations:\n  - {name: \"a\xc3\", size: 2, model: lif_cond}\n");
+    const auto r = run_neuroloop("check " + d.file("scene.yaml", "brain: brain.yaml\n"));
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("brain.yaml:3:"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("is not UTF-8"), std::string::npos) << r.output;
+}
