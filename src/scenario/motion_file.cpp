@@ -28,7 +28,7 @@ joint_values read_joints(const yaml_value& v) {
 // overrides replace the pose's value of a joint, or add the joint
 void apply_overrides(joint_values& to, const joint_values& overrides) {
     for (const auto& [joint, value] : overrides) {
-        const auto it = std::find_if(to.begin(), to.end(), [&](const auto& e) { return e.first == joint; });
+        const auto it = std::find_if(to.begin(), to.end(), [&joint = joint](const auto& e) { return e.first == joint; });
         if (it != to.end())
             it->second = value;
         else

@@ -51,7 +51,7 @@ public:
             const auto [g_syn, ge_syn] = step_conductances(receptors_, b.g, b.g_aux, b.input, i);
             const double v0 = v[i], u0 = u[i];
             // pA → the model's units (1 nA = 1)
-            const auto current = [&](double vv) { return (ge_syn - g_syn * vv + b.i_ext[i]) * 1e-3; };
+            const auto current = [&, g_syn = g_syn, ge_syn = ge_syn](double vv) { return (ge_syn - g_syn * vv + b.i_ext[i]) * 1e-3; };
             const double k1v = dv(v0, u0) + current(v0), k1u = du(v0, u0);
             const double v1 = v0 + dt_ * k1v, u1 = u0 + dt_ * k1u;
             if (method_ == integrator::euler || v1 >= v_peak_) {
