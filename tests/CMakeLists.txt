@@ -1,5 +1,6 @@
 find_package(GTest REQUIRED)
 file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS *.cpp)
+list(FILTER test_sources EXCLUDE REGEX "/fuzz/")  # libFuzzer targets, built by NEUROLOOP_FUZZ
 add_executable(neuroloop_tests ${test_sources})
 target_include_directories(neuroloop_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(neuroloop_tests PRIVATE neuroloop_engine GTest::gtest GTest::gtest_main

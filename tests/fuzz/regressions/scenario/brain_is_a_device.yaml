@@ -1,0 +1,3 @@
+name: zero_brain
+brain: /dev/zero
+duration_s: 1

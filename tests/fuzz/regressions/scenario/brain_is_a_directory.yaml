@@ -1,0 +1,3 @@
+name: folder_brain
+brain: /
+duration_s: 1

@@ -1,0 +1,2 @@
+name: badÿþname
+duration_s: 1
