@@ -2,6 +2,10 @@
 
 #include <algorithm>
 
+#include <fmt/format.h>
+
+#include "neuroloop/core/suggest.hpp"
+
 namespace neuroloop::core {
 
 std::size_t signal_bus::declare(const std::string& name, double initial) {
@@ -9,6 +13,7 @@ std::size_t signal_bus::declare(const std::string& name, double initial) {
     names_.push_back(name);
     front_.push_back(initial);
     back_.push_back(initial);
+    writers_.emplace_back();
     return names_.size() - 1;
 }
 
@@ -16,6 +21,35 @@ std::optional<std::size_t> signal_bus::find(const std::string& name) const {
     const auto it = std::find(names_.begin(), names_.end(), name);
     if (it == names_.end()) return std::nullopt;
     return static_cast<std::size_t>(it - names_.begin());
+}
+
+signal_bus::component signal_bus::declare_component(const std::string& who, const source_loc& loc) {
+    for (const auto& c : components_)
+        if (c.who == who) throw input_error(loc, fmt::format("a second {} (the first at {})", who, c.loc.str()), "a name of its own");
+    components_.push_back({who, loc});
+    return components_.size() - 1;
+}
+
+std::size_t signal_bus::declare_output(const std::string& name, component who, double initial, const source_loc& where) {
+    const auto& me = components_[who];
+    const source_loc& at = where.file.empty() ? me.loc : where;
+    const auto existing = find(name);
+    if (!existing && name.rfind("cmd.", 0) == 0) {
+        // a command is read by a robot's joint (or a motor program's): one nobody reads is a typo
+        std::vector<std::string> commands;
+        for (const auto& n : names_)
+            if (n.rfind("cmd.", 0) == 0) commands.push_back(n);
+        throw input_error(at, fmt::format("{}: no robot or motor program reads '{}'{}", me.who, name, did_you_mean(name, commands)),
+                          "cmd.<robot>.<joint> of a movable joint");
+    }
+    const std::size_t i = declare(name, initial);
+    if (writers_[i] && *writers_[i] != who) {
+        const auto& first = components_[*writers_[i]];
+        throw input_error(at, fmt::format("{} writes '{}', which {} (at {}) writes already", me.who, name, first.who, first.loc.str()),
+                          "one writer per signal: a name of its own");
+    }
+    writers_[i] = who;
+    return i;
 }
 
 }  // namespace neuroloop::core

@@ -222,6 +222,7 @@ run_result trial::impl::run() {
         prof.advance_s += std::chrono::duration<double>(t1 - t0).count();
         try {
             brain::check_finite(brain, state);
+            if (const auto c = bus.not_finite()) throw core::numerical_error(bus.names()[*c], bus.not_finite_t_ms(), "a command or motor input is not finite");
             if (const auto& f = world.failure(); !f.empty()) {
                 const auto colon = f.find(": ");
                 throw core::numerical_error(f.substr(0, colon), core::to_ms(t_end), f.substr(colon + 2));

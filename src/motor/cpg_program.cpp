@@ -92,9 +92,12 @@ public:
         const bool scripted = script_wrote_;
         script_->run(t_s, bus);
         script_wrote_ = script_->wrote();
-        const double amplitude = bus.read(amplitude_), bias = bus.read(bias_) * M_PI / 180, frequency = bus.read(frequency_);
+        const double amplitude = finite_input(bus, amplitude_, t_s, amplitude_now_);
+        const double bias = finite_input(bus, bias_, t_s, bias_now_ * 180 / M_PI) * M_PI / 180;
+        const double frequency = finite_input(bus, frequency_, t_s, frequency_now_);
         // a transfer function may write any number: the nearest gait there is
-        const auto gait = static_cast<std::size_t>(std::clamp(std::lround(bus.read(gait_)), 0L, static_cast<long>(gaits_.size()) - 1));
+        const double gait_input = finite_input(bus, gait_, t_s, static_cast<double>(gait_now_));
+        const auto gait = static_cast<std::size_t>(std::clamp(std::lround(gait_input), 0L, static_cast<long>(gaits_.size()) - 1));
         if (gait != gait_now_) {
             switch_to(bases_[gait], t_s);
             log("gait", fmt::format("{} ({})", choices_[gait].preset, gait));

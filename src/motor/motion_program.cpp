@@ -25,7 +25,7 @@ public:
     }
 
     void run(double t_s, core::signal_bus& bus, const event_sink& log) override {
-        int wanted = static_cast<int>(std::lround(bus.read(input_)));
+        int wanted = static_cast<int>(std::lround(finite_input(bus, input_, t_s, playing_)));
         for (std::size_t i = 0; i < play_.size(); ++i)
             if (bus.read(play_[i]) > 0.5) {
                 wanted = static_cast<int>(i);

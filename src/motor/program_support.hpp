@@ -1,6 +1,8 @@
 #pragma once
 // What motion and cpg programs share: the command channels of a robot's joints, and a script
 // that writes the program's inputs at given times.
+#include <cmath>
+
 #include <fmt/format.h>
 
 #include "neuroloop/core/suggest.hpp"
@@ -8,11 +10,22 @@
 
 namespace neuroloop::motor {
 
-/// The command channel of each named joint of the robot.
+/// The command channel of each named joint of the robot, claimed by the program as their one
+/// writer (its inputs motor.<name>.… are declared, not claimed: transfer functions write them).
 inline std::vector<std::size_t> command_channels(const program_spec& s, const std::vector<std::string>& joints, core::signal_bus& bus) {
+    const auto me = bus.declare_component(fmt::format("motor program '{}'", s.name), s.loc);
     std::vector<std::size_t> out;
-    for (const auto& j : joints) out.push_back(bus.declare(fmt::format("cmd.{}.{}", s.robot, j)));
+    for (const auto& j : joints) out.push_back(bus.declare_output(fmt::format("cmd.{}.{}", s.robot, j), me));
     return out;
+}
+
+/// The published input on `channel` at t_s, or `held` when it is not finite: a transfer
+/// function's 0/0 is noted on the bus, which the loop turns into a numerical failure.
+inline double finite_input(core::signal_bus& bus, std::size_t channel, double t_s, double held) {
+    const double v = bus.read(channel);
+    if (std::isfinite(v)) return v;
+    bus.note_not_finite(channel, t_s * 1000);
+    return held;
 }
 
 /// Plays a program's script: each entry once, when the step's time passes it.

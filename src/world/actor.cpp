@@ -53,7 +53,7 @@ transform at(const Eigen::Vector3d& p, double pitch = 0, const Eigen::Vector3d& 
 
 class actor final : public scene_object {
 public:
-    actor(const object_spec& s, core::signal_bus& bus) : name_(s.name) {
+    actor(const object_spec& s, core::signal_bus& bus, core::signal_bus::component who) : name_(s.name) {
         core::settings_reader r(s.settings, s.name);
         const Eigen::Vector3d start = vector3_setting(r, "xyz_m", "3 0 0");
         const Eigen::Vector3d look = vector3_setting(r, "look_at_m", "0 0 0");
@@ -67,7 +67,7 @@ public:
         for (const auto& a : s.script) add(a);
         const std::string base = fmt::format("world.{}.", s.name);
         const std::pair<const char*, double> initial[] = {{"pos.x", p.x}, {"pos.y", p.y}, {"bat", 0}, {"bone", 0}, {"squat", 0}, {"reward", 0}};
-        for (const auto& [q, v] : initial) channels_.push_back(bus.declare(base + q, v));
+        for (const auto& [q, v] : initial) channels_.push_back(bus.declare_output(base + q, who, v));
     }
 
     void publish(core::tick t, core::signal_bus& bus, std::vector<world_event>& events) override {
@@ -213,6 +213,6 @@ private:
 
 }  // namespace
 
-std::unique_ptr<scene_object> make_actor(const object_spec& s, object_context& c) { return std::make_unique<actor>(s, c.bus); }
+std::unique_ptr<scene_object> make_actor(const object_spec& s, object_context& c) { return std::make_unique<actor>(s, c.bus, c.who); }
 
 }  // namespace neuroloop::world

@@ -74,6 +74,7 @@ robot::robot(const robot_spec& spec, robot_model model, int index, physics& ph, 
         const auto& jm = model_.joints[j];
         link_world[jm.child] = link_world[jm.parent] * jm.origin * joint_motion(jm, q0[j]);
     }
+    me_ = bus.declare_component(fmt::format("robot '{}'", spec_.name), spec_.loc);
     build_bodies(ph, link_world, index);
     build_joints(ph, link_world, q0, bus);
     declare_virtual_joints(bus);
@@ -232,7 +233,7 @@ void robot::build_joints(physics& ph, const std::vector<transform>& link_world, 
         const std::string base = fmt::format("world.{}.{}", spec_.name, jm.name);
         // commands start at the initial angles, so a robot with no motor program holds its pose
         actuators_.push_back({j, id, hinge, q0[j], ctl, bus.declare(fmt::format("cmd.{}.{}", spec_.name, jm.name), q0[j]),
-                              bus.declare(base + ".angle", q0[j]), bus.declare(base + ".velocity"), 0, 0, {}});
+                              bus.declare_output(base + ".angle", me_, q0[j]), bus.declare_output(base + ".velocity", me_), 0, 0, {}});
     }
     for (const auto& [name, c] : spec_.joint_controls) {
         const int j = model_.joint_index(name);
@@ -254,17 +255,18 @@ void robot::declare_sensors(physics& ph, core::signal_bus& bus) {
         const int slot = ph.add_touch_slot();
         for (std::size_t g = 0; g < geoms_.size(); ++g)
             if (body_of_link_[geom_link_[g]] == body_of_link_[l]) static_cast<geom_tag*>(dGeomGetData(geoms_[g]))->touch_slot = slot;
-        touch_.push_back({slot, bus.declare(fmt::format("world.{}.{}.touch", spec_.name, name))});
+        touch_.push_back({slot, bus.declare_output(fmt::format("world.{}.{}.touch", spec_.name, name), me_)});
     }
     const std::string base = fmt::format("world.{}.", spec_.name);
-    pose_out_ = bus.declare(base + "pos.x");
-    bus.declare(base + "pos.y");
-    bus.declare(base + "pos.z");
-    com_out_ = bus.declare(base + "com.x");
-    bus.declare(base + "com.y");
-    bus.declare(base + "com.z");
-    imu_out_ = bus.declare(base + "imu.roll");
-    for (const char* q : {"imu.pitch", "imu.yaw", "imu.wx", "imu.wy", "imu.wz", "imu.ax", "imu.ay", "imu.az"}) bus.declare(base + q);
+    // consecutive channels: sense() writes pose_out_ + k, com_out_ + k, imu_out_ + k
+    pose_out_ = bus.declare_output(base + "pos.x", me_);
+    bus.declare_output(base + "pos.y", me_);
+    bus.declare_output(base + "pos.z", me_);
+    com_out_ = bus.declare_output(base + "com.x", me_);
+    bus.declare_output(base + "com.y", me_);
+    bus.declare_output(base + "com.z", me_);
+    imu_out_ = bus.declare_output(base + "imu.roll", me_);
+    for (const char* q : {"imu.pitch", "imu.yaw", "imu.wx", "imu.wy", "imu.wz", "imu.ax", "imu.ay", "imu.az"}) bus.declare_output(base + q, me_);
 }
 
 void robot::declare_virtual_joints(core::signal_bus& bus) {
@@ -289,7 +291,7 @@ void robot::declare_virtual_joints(core::signal_bus& bus) {
     for (std::size_t v = 0; v < spec_.virtual_joints.size(); ++v) {
         const auto& name = spec_.virtual_joints[v].name;
         const std::size_t cmd = bus.declare(fmt::format("cmd.{}.{}", spec_.name, name), v0(static_cast<Eigen::Index>(v)));
-        virtual_readout r{bus.declare(fmt::format("world.{}.{}.angle", spec_.name, name), v0(static_cast<Eigen::Index>(v))), {}};
+        virtual_readout r{bus.declare_output(fmt::format("world.{}.{}.angle", spec_.name, name), me_, v0(static_cast<Eigen::Index>(v))), {}};
         for (std::size_t a = 0; a < actuators_.size(); ++a) {
             const double c = m(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(v)), w = pinv(static_cast<Eigen::Index>(v), static_cast<Eigen::Index>(a));
             if (c != 0) actuators_[a].composed.emplace_back(cmd, c);
@@ -309,17 +311,26 @@ double robot::joint_velocity(std::size_t i) const {
     return a.hinge ? dJointGetHingeAngleRate(a.id) : dJointGetSliderPositionRate(a.id);
 }
 
-void robot::control(const core::signal_bus& bus, double dt) {
+void robot::control(core::signal_bus& bus, double dt, double t_ms) {
+    // a command that is not finite would reach ODE, which aborts on it: note it for the loop's
+    // numerical failure and hold the joint meanwhile
+    const auto command = [&](std::size_t channel) {
+        const double v = bus.read(channel);
+        if (!std::isfinite(v)) bus.note_not_finite(channel, t_ms);
+        return v;
+    };
     for (std::size_t i = 0; i < actuators_.size(); ++i) {
         auto& a = actuators_[i];
         const auto& jm = model_.joints[a.joint];
-        double target = bus.read(a.command);
+        double target = command(a.command);
         if (!a.composed.empty()) {
             target = 0;
-            for (const auto& [cmd, c] : a.composed) target += c * bus.read(cmd);
+            for (const auto& [cmd, c] : a.composed) target += c * command(cmd);
         }
         double v;
-        if (a.control.kind == control_kind::velocity) {
+        if (!std::isfinite(target)) {
+            v = 0;
+        } else if (a.control.kind == control_kind::velocity) {
             v = target;
         } else {
             const double e = target - joint_angle(i);

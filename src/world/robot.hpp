@@ -27,8 +27,9 @@ public:
     /// Joint names in command order (the actuated joints, parent before child).
     std::vector<std::string> joint_names() const;
 
-    /// Reads the published commands and sets each joint motor for the next substep of dt.
-    void control(const core::signal_bus& bus, double dt);
+    /// Reads the published commands and sets each joint motor for the next substep of dt; a
+    /// command that is not finite holds its joint and is noted on the bus, at t_ms.
+    void control(core::signal_bus& bus, double dt, double t_ms);
     /// Publishes encoders, IMU, touch and the base pose, if due at t.
     void sense(core::tick t, const physics& ph, core::signal_bus& bus);
     /// An empty string, or the first body that is not finite or faster than max_speed.
@@ -81,6 +82,7 @@ private:
     std::vector<std::vector<float>> trimesh_vertices_;
     std::vector<std::vector<dTriIndex>> trimesh_indices_;
     core::tick sense_period_;
+    core::signal_bus::component me_;  ///< the writer of the robot's world.<name>.… signals
     std::size_t pose_out_, com_out_, imu_out_;
     Eigen::Vector3d last_velocity_{0, 0, 0};
     core::tick last_sense_ = 0;

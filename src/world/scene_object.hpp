@@ -24,7 +24,8 @@ public:
 struct object_context {
     core::signal_bus& bus;
     physics& ph;
-    std::uint64_t seed;  ///< the scenario's, for objects that behave at random
+    std::uint64_t seed;                ///< the scenario's, for objects that behave at random
+    core::signal_bus::component who;   ///< the writer of the object's signals
 };
 
 using object_factory = std::function<std::unique_ptr<scene_object>(const object_spec&, object_context&)>;

@@ -33,7 +33,7 @@ shape ball(core::settings_reader& r, const char* colour, std::array<float, 4>& r
 
 class oscillator final : public scene_object {
 public:
-    oscillator(const object_spec& s, core::signal_bus& bus) {
+    oscillator(const object_spec& s, core::signal_bus& bus, core::signal_bus::component who) {
         core::settings_reader r(s.settings, s.name);
         amplitude_ = r.number("amplitude_m", 0.1, -1e6, 1e6);
         const double f = r.number("frequency_hz", 0.2, 0, 1e6);
@@ -57,8 +57,8 @@ public:
         centre_ = vector3_setting(r, "xyz_m", "0 0 0");
         shape_ = ball(r, "0.1 0.8 0.1", rgba_);
         r.finish();
-        channel_ = bus.declare(fmt::format("world.{}.pos.{}", s.name, axis), position(0));
-        frequency_channel_ = bus.declare(fmt::format("world.{}.frequency_hz", s.name), segments_.front().frequency_hz);
+        channel_ = bus.declare_output(fmt::format("world.{}.pos.{}", s.name, axis), who, position(0));
+        frequency_channel_ = bus.declare_output(fmt::format("world.{}.frequency_hz", s.name), who, segments_.front().frequency_hz);
     }
     void publish(core::tick t, core::signal_bus& bus, std::vector<world_event>&) override {
         bus.write(channel_, position(t));
@@ -96,7 +96,7 @@ private:
 
 class blinker final : public scene_object {
 public:
-    blinker(const object_spec& s, core::signal_bus& bus, std::uint64_t seed) : name_(s.name), key_(core::stream_key(seed, "world." + s.name)) {
+    blinker(const object_spec& s, core::signal_bus& bus, core::signal_bus::component who, std::uint64_t seed) : name_(s.name), key_(core::stream_key(seed, "world." + s.name)) {
         core::settings_reader r(s.settings, s.name);
         const double f = r.number("frequency_hz", 1e-6, 1e6);
         const double duty = r.number("duty", 0.5, 0, 1);
@@ -106,9 +106,9 @@ public:
         r.finish();
         period_ = std::max<core::tick>(1, static_cast<core::tick>(std::llround(core::ticks_per_s / f)));
         on_ = static_cast<core::tick>(std::llround(static_cast<double>(period_) * duty));
-        channel_ = bus.declare(fmt::format("world.{}.on", s.name), lit(0) ? 1 : 0);
-        enabled_channel_ = bus.declare(fmt::format("world.{}.enabled", s.name), enabled(0) ? 1 : 0);
-        for (int k = 0; k < 3; ++k) bus.declare(fmt::format("world.{}.pos.{}", s.name, "xyz"[k]), at_[k]);  // constant
+        channel_ = bus.declare_output(fmt::format("world.{}.on", s.name), who, lit(0) ? 1 : 0);
+        enabled_channel_ = bus.declare_output(fmt::format("world.{}.enabled", s.name), who, enabled(0) ? 1 : 0);
+        for (int k = 0; k < 3; ++k) bus.declare_output(fmt::format("world.{}.pos.{}", s.name, "xyz"[k]), who, at_[k]);  // constant
     }
     void publish(core::tick t, core::signal_bus& bus, std::vector<world_event>& events) override {
         bus.write(channel_, lit(t) ? 1.0 : 0.0);
@@ -141,7 +141,7 @@ private:
 
 }  // namespace
 
-std::unique_ptr<scene_object> make_oscillator(const object_spec& s, object_context& c) { return std::make_unique<oscillator>(s, c.bus); }
-std::unique_ptr<scene_object> make_blinker(const object_spec& s, object_context& c) { return std::make_unique<blinker>(s, c.bus, c.seed); }
+std::unique_ptr<scene_object> make_oscillator(const object_spec& s, object_context& c) { return std::make_unique<oscillator>(s, c.bus, c.who); }
+std::unique_ptr<scene_object> make_blinker(const object_spec& s, object_context& c) { return std::make_unique<blinker>(s, c.bus, c.who, c.seed); }
 
 }  // namespace neuroloop::world

@@ -96,8 +96,8 @@ std::unique_ptr<scene_object> make_pole(const object_spec& s, object_context& c)
     r.finish();
     const dGeomID g = dCreateCylinder(c.ph.space(), radius, height);
     dGeomSetPosition(g, x, y, height / 2);
-    c.bus.declare(fmt::format("world.{}.pos.x", s.name), x);
-    c.bus.declare(fmt::format("world.{}.pos.y", s.name), y);
+    c.bus.declare_output(fmt::format("world.{}.pos.x", s.name), c.who, x);
+    c.bus.declare_output(fmt::format("world.{}.pos.y", s.name), c.who, y);
     geom_tag tag;
     if (touch == "true") tag.touch_slot = c.ph.add_touch_slot();
     c.ph.tag(g, tag);
@@ -106,7 +106,7 @@ std::unique_ptr<scene_object> make_pole(const object_spec& s, object_context& c)
     cyl.size = {radius, height, 0};
     auto drawn = std::make_unique<drawn_shape>(cyl, pose_of({x, y, height / 2}, 0), rgba);
     if (tag.touch_slot < 0) return drawn;
-    return std::make_unique<touched_shape>(std::move(drawn), c.ph, tag.touch_slot, c.bus.declare(fmt::format("world.{}.touch", s.name)));
+    return std::make_unique<touched_shape>(std::move(drawn), c.ph, tag.touch_slot, c.bus.declare_output(fmt::format("world.{}.touch", s.name), c.who));
 }
 
 std::unique_ptr<scene_object> make_image(const object_spec& s, object_context&) {

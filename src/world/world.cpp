@@ -35,12 +35,13 @@ world::world(const world_spec& spec, core::tick loop_step, std::uint64_t seed, c
         throw core::input_error(spec.physics.step_loc,
                                 fmt::format("physics step {} ms does not divide the loop step {} ms", core::to_ms(spec.physics.step), core::to_ms(loop_step)),
                                 "a physics step_ms that divides the loop's step_ms");
-    object_context ctx{bus, impl_->ph, seed};
+    object_context ctx{bus, impl_->ph, seed, 0};
     for (const auto& o : spec.objects) {
         const object_factory* make = find_object_kind(o.kind);
         if (!make)
             throw core::input_error(o.kind_loc, fmt::format("unknown object kind '{}'{}", o.kind, core::did_you_mean(o.kind, object_kinds())),
                                     core::one_of(object_kinds()));
+        ctx.who = bus.declare_component(fmt::format("object '{}'", o.name), o.loc);
         impl_->objects.push_back((*make)(o, ctx));
     }
     for (const auto& r : spec.robots) {
@@ -58,7 +59,7 @@ void world::advance(core::tick t, core::signal_bus& bus) {
     if (!w.robots.empty()) {
         const core::tick sub = w.physics_settings.step;
         for (; w.now + sub <= t; w.now += sub) {
-            for (auto& r : w.robots) r->control(bus, w.ph.dt());
+            for (auto& r : w.robots) r->control(bus, w.ph.dt(), core::to_ms(w.now));
             w.ph.step();
         }
         for (const auto& r : w.robots)

@@ -42,6 +42,8 @@ struct sensor_args {
     const render::camera_spec& camera;
     core::signal_bus& bus;
     std::uint64_t seed;
+    /// the writer of the sensor's signals, registered by make_sensor
+    core::signal_bus::component who = 0;
 };
 
 std::vector<std::string> sensor_kinds();

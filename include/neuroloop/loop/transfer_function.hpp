@@ -61,6 +61,8 @@ struct tf_args {
     const brain::brain_model& brain;
     core::signal_bus& signals;
     core::tick period;
+    /// the writer of what the function writes, registered by make_transfer_function
+    core::signal_bus::component who = 0;
 };
 
 std::vector<std::string> transfer_function_types();

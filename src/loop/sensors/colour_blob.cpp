@@ -14,10 +14,10 @@ class colour_blob final : public sensor {
 public:
     explicit colour_blob(const sensor_args& a) : blob_(spec_of(a)) {
         const std::string base = fmt::format("sense.{}.", a.spec.name);
-        found_ = a.bus.declare(base + "found");
-        x_ = a.bus.declare(base + "angle_x_deg");
-        y_ = a.bus.declare(base + "angle_y_deg");
-        pixels_ = a.bus.declare(base + "pixels");
+        found_ = a.bus.declare_output(base + "found", a.who);
+        x_ = a.bus.declare_output(base + "angle_x_deg", a.who);
+        y_ = a.bus.declare_output(base + "angle_y_deg", a.who);
+        pixels_ = a.bus.declare_output(base + "pixels", a.who);
     }
     void process(core::tick, const cv::Mat& frame, core::signal_bus& bus) override {
         const auto b = blob_.detect(frame);

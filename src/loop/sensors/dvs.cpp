@@ -16,12 +16,12 @@ class dvs final : public sensor {
 public:
     explicit dvs(const sensor_args& a) : name_(a.spec.name), emulator_(spec_of(a, record_)) {
         const std::string base = fmt::format("sense.{}.", a.spec.name);
-        events_ = a.bus.declare(base + "events");
-        left_ = a.bus.declare(base + "alpha_left");
-        right_ = a.bus.declare(base + "alpha_right");
-        centroid_ = a.bus.declare(base + "centroid_x");
-        spread_ = a.bus.declare(base + "spread_x");
-        window_events_ = a.bus.declare(base + "window_events");
+        events_ = a.bus.declare_output(base + "events", a.who);
+        left_ = a.bus.declare_output(base + "alpha_left", a.who);
+        right_ = a.bus.declare_output(base + "alpha_right", a.who);
+        centroid_ = a.bus.declare_output(base + "centroid_x", a.who);
+        spread_ = a.bus.declare_output(base + "spread_x", a.who);
+        window_events_ = a.bus.declare_output(base + "window_events", a.who);
         buffer_.reserve(1 << 16);
     }
     void start(const std::string& out_dir) override {

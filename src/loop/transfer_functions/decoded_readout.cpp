@@ -28,7 +28,7 @@ public:
         dimension_ = static_cast<std::size_t>(r.number("dimension", 0, 0, static_cast<double>(d.dimensions) - 1));
         gain_ = r.number("gain", 1, -1e9, 1e9);
         offset_ = r.number("offset", 0, -1e9, 1e9);
-        out_ = a.signals.declare(r.text("output", fmt::format("brain.{}.{}", d.name, dimension_)));
+        out_ = output_setting(a, r, fmt::format("brain.{}.{}", d.name, dimension_));
         r.finish();
     }
     void run(tf_context& c) override { c.signals.write(out_, offset_ + gain_ * c.state.decoded[readout_][dimension_]); }

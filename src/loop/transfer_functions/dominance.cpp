@@ -49,7 +49,7 @@ public:
             if (!ch)
                 throw core::input_error(r.loc(key), fmt::format("{}: motion program '{}' has no sequence '{}'", a.spec.name, program, behaviour),
                                         "a motion program's name and sequences of its motor file");
-            return *ch;
+            return a.signals.declare_output(fmt::format("motor.{}.play.{}", program, behaviour), a.who, 0, r.loc(key));
         };
         for (const auto& b : behaviours) plays_.push_back(play(b, "behaviours"));
         plays_.push_back(play(r.text("otherwise"), "otherwise"));

@@ -14,7 +14,7 @@ public:
     explicit expression(const tf_args& a) {
         core::settings_reader r(a.spec.settings, a.spec.name);
         expression_.emplace(r.text("expression"), r.loc("expression"), a.spec.name, a.signals);
-        out_ = a.signals.declare(r.text("output"));
+        out_ = output_setting(a, r, "");
         r.finish();
     }
     void run(tf_context& c) override { c.signals.write(out_, expression_->evaluate(c.signals)); }

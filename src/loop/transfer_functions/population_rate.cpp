@@ -19,7 +19,7 @@ public:
         core::settings_reader r(a.spec.settings, a.spec.name);
         pop_ = population_setting(a, r);
         const auto& pop = a.brain.populations[pop_];
-        out_ = a.signals.declare(r.text("output", fmt::format("brain.{}.rate_hz", pop.name)));
+        out_ = output_setting(a, r, fmt::format("brain.{}.rate_hz", pop.name));
         r.finish();
         scale_ = 1.0 / (static_cast<double>(pop.size) * core::to_s(a.period));
     }

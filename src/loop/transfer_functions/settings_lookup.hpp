@@ -37,6 +37,13 @@ std::size_t stimulus_setting(const tf_args& a, core::settings_reader& r, const c
     return static_cast<std::size_t>(k);
 }
 
+/// The signal named in setting `output` (`fallback` if it is not given), claimed as what this
+/// transfer function writes.
+inline std::size_t output_setting(const tf_args& a, core::settings_reader& r, const std::string& fallback) {
+    const std::string name = fallback.empty() ? r.text("output") : r.text("output", fallback);
+    return a.signals.declare_output(name, a.who, 0, r.loc("output"));
+}
+
 /// The index of the signal named in setting `key`.
 inline std::size_t signal_setting(const tf_args& a, core::settings_reader& r, const std::string& key = "signal") {
     const std::string signal = r.text(key);

@@ -31,7 +31,7 @@ public:
         neuron_ = neuron < 0 ? -1 : static_cast<std::int64_t>(neuron);
         gain_ = r.number("gain", 1, -1e9, 1e9);
         offset_ = r.number("offset", 0, -1e9, 1e9);
-        out_ = a.signals.declare(r.text("output", fmt::format("brain.{}.{}", pop.name, variable_)));
+        out_ = output_setting(a, r, fmt::format("brain.{}.{}", pop.name, variable_));
         r.finish();
     }
     void run(tf_context& c) override {
