@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <unordered_map>
 #include <utility>
 
 #include <fmt/format.h>
@@ -15,7 +16,22 @@ namespace neuroloop::scenario {
 namespace fs = std::filesystem;
 
 yaml_value::yaml_value(YAML::Node node, std::string file, std::string path)
-    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
+    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {
+    // yaml-cpp keeps both of a key written twice and finds the first: refuse the second, which
+    // someone wrote expecting it to count
+    if (!node_.IsMap()) return;
+    std::unordered_map<std::string, YAML::Mark> seen;
+    for (auto it = node_.begin(); it != node_.end(); ++it) {
+        if (!it->first.IsScalar()) continue;
+        const auto [first, fresh] = seen.emplace(it->first.Scalar(), it->first.Mark());
+        if (fresh) continue;
+        const YAML::Mark m = it->first.Mark();
+        throw core::input_error({file_, m.line + 1, m.column + 1},
+                                fmt::format("{}key '{}' given a second time (first at line {})", path_.empty() ? "" : path_ + ": ", it->first.Scalar(),
+                                            first->second.line + 1),
+                                "each key once in a map");
+    }
+}
 
 yaml_value yaml_value::load_file(const std::string& file) {
     if (!fs::exists(file)) throw core::input_error({file}, "file not found", "an existing YAML file");
