@@ -1,9 +1,15 @@
 // URDF (urdfdom) → robot_model. urdfdom reports parse errors only through its console, so a
 // file it rejects is reported with the reason it printed when that can be recovered, and every
 // semantic problem (a floating joint, a mesh that does not load) names the URDF and the element.
+#include <algorithm>
+#include <charconv>
+#include <cmath>
 #include <deque>
 #include <filesystem>
+#include <fstream>
 #include <map>
+#include <regex>
+#include <sstream>
 
 #include <fmt/format.h>
 #include <urdf_parser/urdf_parser.h>
@@ -79,6 +85,60 @@ struct loader {
         return true;
     }
 
+    // urdfdom refuses "nan" in most places but only logs it in an <inertial>, <visual> or
+    // <collision>, which it then drops (a link silently massless): every number of the file must
+    // be finite before it is parsed, and the message names the URDF's line and element
+    void require_finite_numbers(const std::string& text) const {
+        static const std::regex numeric(R"re(\b(value|ixx|ixy|ixz|iyy|iyz|izz|xyz|rpy|size|scale|radius|length|lower|upper|effort|velocity)\s*=\s*"([^"]*)")re");
+        static const std::regex opened(R"re(<(link|joint)\s[^>]*?name\s*=\s*"([^"]*)")re");
+        static const std::regex tag(R"re(<(\w+)[^<]*$)re");
+        for (auto it = std::sregex_iterator(text.begin(), text.end(), numeric); it != std::sregex_iterator(); ++it) {
+            std::istringstream tokens((*it)[2].str());
+            for (std::string token; tokens >> token;) {
+                double x = 0;
+                const auto [end, error] = std::from_chars(token.data(), token.data() + token.size(), x);
+                if (end != token.data() + token.size()) continue;  // not a number: urdfdom refuses it itself
+                if (error == std::errc() && std::isfinite(x)) continue;
+                // where: the line, the element, and the link or joint opened last before it
+                const auto before = text.begin() + it->position(0);
+                std::string owner;
+                for (auto o = std::sregex_iterator(text.begin(), before, opened); o != std::sregex_iterator(); ++o)
+                    owner = fmt::format("{} '{}': ", (*o)[1].str(), (*o)[2].str());
+                std::smatch element;
+                std::regex_search(text.cbegin(), before, element, tag);
+                fail(fmt::format("line {}: {}<{} {}=\"{}\"> is not finite", std::count(text.begin(), before, '\n') + 1, owner, element[1].str(), (*it)[1].str(), token),
+                     "finite numbers (no nan or inf)");
+            }
+        }
+    }
+
+    // a mass, inertia, origin, size or scaled mesh that is not finite (a finite number that
+    // overflows once scaled or combined) would reach ODE, which aborts on it or diverges
+    void require_finite(const robot_model& r) const {
+        const std::string expected = "finite numbers of a sensible size";
+        const auto finite_shapes = [](const std::vector<shape>& shapes) {
+            for (const auto& s : shapes) {
+                if (!s.size.allFinite() || !s.origin.matrix().allFinite()) return false;
+                if (s.mesh)
+                    for (const auto& p : s.mesh->positions)
+                        if (!p.allFinite()) return false;
+            }
+            return true;
+        };
+        for (const auto& l : r.links) {
+            if (!std::isfinite(l.mass)) fail(fmt::format("link '{}': mass {} is not finite", l.name, l.mass), expected);
+            if (!l.inertia.allFinite() || !l.inertial.matrix().allFinite())
+                fail(fmt::format("link '{}': <inertia> or the <inertial> origin is not finite", l.name), expected);
+            if (!finite_shapes(l.visuals) || !finite_shapes(l.collisions))
+                fail(fmt::format("link '{}': a <visual> or <collision> origin, size or mesh scale is not finite", l.name), expected);
+        }
+        for (const auto& j : r.joints) {
+            if (!j.origin.matrix().allFinite() || !j.axis.allFinite()) fail(fmt::format("joint '{}': <origin> or <axis> is not finite", j.name), expected);
+            for (const double x : {j.lower, j.upper, j.effort, j.velocity})
+                if (!std::isfinite(x)) fail(fmt::format("joint '{}': <limit> {} is not finite", j.name, x), expected);
+        }
+    }
+
     link_model read_link(const urdf::Link& l) {
         link_model out;
         out.name = l.name;
@@ -152,7 +212,10 @@ int robot_model::joint_index(const std::string& n) const {
 robot_model load_urdf(const std::string& file, const core::source_loc& referenced_at) {
     loader ld{file, referenced_at, {}};
     if (!std::filesystem::exists(file)) ld.fail("URDF file not found", "a path, relative to the scenario, of an existing .urdf file");
-    const urdf::ModelInterfaceSharedPtr m = urdf::parseURDFFile(file);
+    std::ifstream in(file);
+    const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    ld.require_finite_numbers(text);
+    const urdf::ModelInterfaceSharedPtr m = urdf::parseURDF(text);
     if (!m) ld.fail("not a valid URDF (urdfdom rejected it; its message is above)", "a URDF that check_urdf accepts");
     robot_model r;
     r.name = m->getName();
@@ -173,6 +236,7 @@ robot_model load_urdf(const std::string& file, const core::source_loc& reference
         for (const auto& j : l->child_joints) r.joints.push_back(ld.read_joint(*j, r));
         for (const auto& c : l->child_links) todo.push_back(c);
     }
+    ld.require_finite(r);
     return r;
 }
 
