@@ -60,6 +60,8 @@ add_library(neuroloop_engine STATIC ${engine_sources})
 # the Hodgkin–Huxley membranes spend their time in exp: fast math lets the compiler call the
 # vector exp of glibc's libmvec (contraction stays off, as everywhere)
 set_source_files_properties(src/brain/neurons/hh.cpp PROPERTIES COMPILE_OPTIONS "-ffast-math;-ffp-contract=off")
+# a scene's figure is drawn by the project's own script, wherever the build is
+set_source_files_properties(src/app/run_check_info.cpp PROPERTIES COMPILE_DEFINITIONS NEUROLOOP_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
 target_include_directories(neuroloop_engine PUBLIC include PRIVATE src)
 target_compile_definitions(neuroloop_engine PUBLIC NEUROLOOP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(neuroloop_engine

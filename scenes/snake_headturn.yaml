@@ -3,7 +3,7 @@
 # NEF model of brains/snake_headturn.yaml; its decoded motor command turns the head left (M = 1),
 # right (M = −1) or keeps it centred (M = 0) through the first lateral joint.
 name: snake_headturn
-figure: ../tools/plot_run.py headturn   # figure.png in the run directory
+figure: headturn   # tools/plot_run.py draws figure.png in the run directory
 brain: ../brains/snake_headturn.yaml
 duration_s: 12
 seed: 5

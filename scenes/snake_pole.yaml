@@ -16,7 +16,7 @@
 # pass amplitude is set by the scene: the learnt amplitude rule of V-B1 is not built.
 # summary.json: climb.stage.<stage>_s when each stage began, height.max the height gained.
 name: snake_pole
-figure: ../tools/plot_run.py climb  # figure.png in the run directory
+figure: climb   # tools/plot_run.py draws figure.png in the run directory
 brain: ../brains/snake_turning.yaml
 duration_s: 90
 seed: 1

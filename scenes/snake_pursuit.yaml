@@ -6,7 +6,7 @@
 # of the two leaky integrators' membrane potentials. summary.json reports gain, phase lag and
 # RMS error per frequency; tools/plot_pursuit.py draws Fig. 7c.
 name: snake_pursuit
-figure: ../tools/plot_run.py pursuit   # figure.png in the run directory
+figure: pursuit   # tools/plot_run.py draws figure.png in the run directory
 brain: ../brains/snake_pursuit.yaml
 duration_s: 36.6
 seed: 1

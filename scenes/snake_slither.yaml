@@ -4,7 +4,7 @@
 # LED's events fall steers it: bias = 30° · the events' mean column (−1 left … +1 right).
 # Table II's ω = 1 rad/s is tripled: on this floor it slithers 4 cm/s instead of 1.
 name: snake_slither
-figure: ../tools/plot_run.py path   # figure.png in the run directory
+figure: path   # tools/plot_run.py draws figure.png in the run directory
 duration_s: 30
 seed: 1
 step_ms: 1

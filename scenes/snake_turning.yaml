@@ -5,7 +5,7 @@
 # turning bias in `turn`, whose decoded value sets the CPG's bias. reach.reached_s in
 # summary.json says when the head came within 15 cm of the LED.
 name: snake_turning
-figure: ../tools/plot_run.py path   # figure.png in the run directory
+figure: path   # tools/plot_run.py draws figure.png in the run directory
 brain: ../brains/snake_turning.yaml
 duration_s: 35
 seed: 1

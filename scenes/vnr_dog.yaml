@@ -7,7 +7,7 @@
 # Still being tuned: the bat and the bone switch the behaviour within 100 ms, but the walk-in
 # does not yet, and a waved bone holds the dog standing for only half of its waving.
 name: vnr_dog
-figure: ../tools/plot_run.py vnr_dog   # figure.png in the run directory
+figure: vnr_dog   # tools/plot_run.py draws figure.png in the run directory
 brain: ../brains/vnr_dog.yaml
 duration_s: 16
 seed: 3

@@ -6,7 +6,7 @@
 # growling at the bone to standing and wagging. figure.png is the learning curve: the response
 # to the bone per trial, and the mean weight of the learned synapses.
 name: vnr_dog_learning
-figure: ../tools/plot_run.py learning   # figure.png in the run directory
+figure: learning   # tools/plot_run.py draws figure.png in the run directory
 brain: ../brains/vnr_dog_learning.yaml
 duration_s: 43
 seed: 3

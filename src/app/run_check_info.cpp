@@ -36,16 +36,15 @@ void use_live_camera(const std::string& arg, scenario::scenario_spec& spec) {
                             name.empty() || names.empty() ? "a scene whose cameras: list has one with robot: and link:" : core::one_of(names));
 }
 
-// the scene's plotting script; a figure that cannot be drawn is a warning, the run stands
-void draw_figure(const std::vector<std::string>& command, const std::string& out_dir) {
-    std::string line;
+// the scene's figure, a kind the project's own tools/plot_run.py draws (never a program the scene
+// names); a figure that cannot be drawn is a warning, the run stands
+void draw_figure(const std::string& kind, const std::string& out_dir) {
     const auto quoted = [](const std::string& w) {
         std::string q = "'";
         for (char c : w) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
         return q + "'";
     };
-    for (const auto& w : command) line += quoted(w) + " ";
-    line += quoted(out_dir);
+    const std::string line = fmt::format("python3 {} {} {}", quoted(NEUROLOOP_TOOLS_DIR "/plot_run.py"), quoted(kind), quoted(out_dir));
     std::fflush(stdout);  // the run's line before the script's
     if (std::system(line.c_str()) != 0) fmt::print(stderr, "neuroloop: warning: the figure script failed: {}\n", line);
 }

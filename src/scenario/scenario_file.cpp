@@ -1,9 +1,12 @@
 // scenes/<name>.yaml → scenario_spec. Paths resolve relative to the file that names them.
+#include <algorithm>
 #include <filesystem>
 #include <sstream>
 
 #include <fmt/format.h>
 
+#include "neuroloop/core/suggest.hpp"
+#include "neuroloop/scenario/figures.hpp"
 #include "neuroloop/scenario/scenario.hpp"
 #include "sections.hpp"
 
@@ -85,11 +88,11 @@ scenario_spec read_scenario(const std::string& file) {
         s.trace_interval = core::ticks_from_ms(interval->as_number(0.001, 1e6), s.trace_interval_loc, "trace_interval_ms");
     }
     if (const auto figure = root.get("figure")) {
-        std::istringstream words(figure->as_string());
-        for (std::string w; words >> w;) s.figure.push_back(w);
-        if (s.figure.empty()) figure->fail("no script given", "a script path and its arguments");
-        s.figure[0] = resolve_path(s.figure[0], file);
-        if (!std::filesystem::exists(s.figure[0])) figure->fail(fmt::format("no script at {}", s.figure[0]), "the path of a plotting script, relative to the scene");
+        // a kind by name, drawn by the project's own script: a scene never names a program to run
+        s.figure = figure->as_string();
+        const auto kinds = figure_kinds();
+        if (std::find(kinds.begin(), kinds.end(), s.figure) == kinds.end())
+            figure->fail(fmt::format("not a figure kind{}", core::did_you_mean(s.figure, kinds)), "a figure of tools/plot_run.py: " + core::one_of(kinds));
     }
     if (auto world = root.get("world")) s.world = read_world(*world, file);
     if (auto tfs = root.get("transfer_functions"))

@@ -30,9 +30,9 @@ struct scenario_spec {
     std::vector<render::camera_spec> cameras;
     std::vector<loop::sensor_spec> sensors;
     bool video = true;
-    /// the scene's figure: a script (resolved against the scene file) and its arguments, run
-    /// after the trial with the run directory appended; empty: none
-    std::vector<std::string> figure;
+    /// the scene's figure: a figure_kinds() name, drawn by tools/plot_run.py into the run
+    /// directory after the trial; empty: none
+    std::string figure;
     std::string video_camera, video_inset;  ///< the observer filmed, the robot eye inset ("" : defaults)
     core::source_loc video_loc;
     std::optional<core::tick> trace_interval;  ///< overrides the brain file's trace_interval_ms
