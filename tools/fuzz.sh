@@ -4,23 +4,27 @@
 #   tools/fuzz.sh                    15 s per loader (what CI runs)
 #   tools/fuzz.sh --seconds 3600     a longer run; the corpus grows in build-fuzz/corpus/
 #   tools/fuzz.sh --only urdf        one loader
+#   tools/fuzz.sh --no-build         fuzz what build-fuzz/ holds
 # A crash stops the run with the input in build-fuzz/crashes/; once fixed, keep the input as a
 # regression case in tests/fuzz/regressions/<loader>/ (the unit tests load each of them too).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-seconds=15 only=""
+seconds=15 only="" build=1
 while (($#)); do
   case "$1" in
     --seconds) seconds="$2"; shift 2 ;;
     --only) only="$2"; shift 2 ;;
-    *) echo "usage: tools/fuzz.sh [--seconds S] [--only scenario|brain|motion|urdf]" >&2; exit 2 ;;
+    --no-build) build=0; shift ;;
+    *) echo "usage: tools/fuzz.sh [--seconds S] [--only scenario|brain|motion|urdf] [--no-build]" >&2; exit 2 ;;
   esac
 done
 
-cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
-  -DNEUROLOOP_FUZZ=ON -DNEUROLOOP_TESTS=OFF -DNEUROLOOP_BENCH=OFF -DNEUROLOOP_NATIVE=OFF >/dev/null
-cmake --build build-fuzz -j"$(nproc)" --target fuzz_scenario fuzz_brain fuzz_motion fuzz_urdf
+if ((build)); then
+  cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+    -DNEUROLOOP_FUZZ=ON -DNEUROLOOP_TESTS=OFF -DNEUROLOOP_BENCH=OFF -DNEUROLOOP_NATIVE=OFF >/dev/null
+  cmake --build build-fuzz -j"$(nproc)" --target fuzz_scenario fuzz_brain fuzz_motion fuzz_urdf
+fi
 
 seeds_of() {
   case "$1" in
