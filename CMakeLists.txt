@@ -31,6 +31,15 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+
+# the revision summary.json records, taken when the build is configured
+execute_process(COMMAND git describe --always --dirty WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  OUTPUT_VARIABLE NEUROLOOP_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE git_status)
+if(NOT git_status EQUAL 0 OR NEUROLOOP_GIT_REVISION STREQUAL "")
+  set(NEUROLOOP_GIT_REVISION unknown)
+endif()
+configure_file(src/loop/revision.cpp.in ${PROJECT_BINARY_DIR}/generated/revision.cpp @ONLY)
 
 add_library(neuroloop_warnings INTERFACE)
 target_compile_options(neuroloop_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
@@ -56,7 +65,7 @@ add_compile_options(-ffp-contract=off)
 
 file(GLOB_RECURSE engine_sources CONFIGURE_DEPENDS src/*.cpp)
 list(FILTER engine_sources EXCLUDE REGEX "src/app/main\\.cpp$")
-add_library(neuroloop_engine STATIC ${engine_sources})
+add_library(neuroloop_engine STATIC ${engine_sources} ${PROJECT_BINARY_DIR}/generated/revision.cpp)
 # the Hodgkin–Huxley membranes spend their time in exp: fast math lets the compiler call the
 # vector exp of glibc's libmvec (contraction stays off, as everywhere)
 set_source_files_properties(src/brain/neurons/hh.cpp PROPERTIES COMPILE_OPTIONS "-ffast-math;-ffp-contract=off")
@@ -66,7 +75,7 @@ target_include_directories(neuroloop_engine PUBLIC include PRIVATE src)
 target_compile_definitions(neuroloop_engine PUBLIC NEUROLOOP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(neuroloop_engine
   PUBLIC fmt::fmt Threads::Threads Eigen3::Eigen PkgConfig::ODE ${OpenCV_LIBS}
-  PRIVATE neuroloop_warnings yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11 muparser::muparser PkgConfig::URDFDOM PkgConfig::OSMESA assimp::assimp)
+  PRIVATE neuroloop_warnings yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11 muparser::muparser PkgConfig::URDFDOM PkgConfig::OSMESA assimp::assimp OpenSSL::Crypto)
 target_include_directories(neuroloop_engine SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 
 add_executable(neuroloop src/app/main.cpp)

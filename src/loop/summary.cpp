@@ -33,6 +33,11 @@ void write_summary(const std::string& path, const scenario::scenario_spec& spec,
                                  : 0.0;
     nlohmann::json metrics = {{"mean_rate_hz", mean_rate}, {"isi_cv", rec.isi_cv()}, {"total_spikes", spikes_all}};
     for (const auto& [name, value] : p.metrics) metrics[name] = value;
+    nlohmann::json inputs = nlohmann::json::array();
+    for (const auto& i : p.provenance.inputs) {
+        inputs.push_back({{"role", i.role}, {"path", i.path}, {"sha256", i.sha256}});
+        if (!i.copy.empty()) inputs.back()["copy"] = i.copy;
+    }
     const nlohmann::json j = {
         {"status", run_status(p)},
         {"scenario", spec.file},
@@ -40,6 +45,9 @@ void write_summary(const std::string& path, const scenario::scenario_spec& spec,
         {"seed", p.seed},
         {"threads", p.threads},
         {"version", NEUROLOOP_VERSION},
+        {"revision", git_revision},
+        {"command_line", p.provenance.command_line},
+        {"inputs", inputs},
         {"simulated_s", sim_s},
         {"setup_wall_s", p.setup_s},
         {"run_wall_s", p.run_s},

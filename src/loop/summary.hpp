@@ -7,6 +7,7 @@
 
 #include "neuroloop/brain/brain_state.hpp"
 #include "neuroloop/scenario/scenario.hpp"
+#include "provenance.hpp"
 #include "recorder.hpp"
 
 namespace neuroloop::loop {
@@ -28,6 +29,7 @@ struct run_profile {
     std::string failure;  ///< the numerical failure that ended the run (its outputs are complete up to it)
     std::string error;    ///< the write or internal error that broke the run off (its outputs stay .part)
     std::vector<std::pair<std::string, double>> metrics;  ///< the scenario's own measures, by name
+    struct provenance provenance;
 };
 
 /// "completed", "interrupted", "numerical_failure" (both with complete outputs up to their end)

@@ -27,6 +27,7 @@
 #include "neuroloop/world/world.hpp"
 #include "camera_rig.hpp"
 #include "progress.hpp"
+#include "provenance.hpp"
 #include "recorder.hpp"
 #include "run_directory.hpp"
 #include "summary.hpp"
@@ -164,6 +165,7 @@ run_result trial::impl::run() {
     run_result result;
     result.out_dir = opt.out_dir.empty() ? default_out_dir(spec.name) : opt.out_dir;
     prepare_run_directory(result.out_dir, opt.overwrite);
+    auto inputs = record_provenance(spec, opt.command_line, result.out_dir);
 
     const core::tick step = spec.step;
     const auto n_steps = static_cast<std::uint64_t>(std::llround(duration_s * core::ticks_per_s / static_cast<double>(step)));
@@ -183,6 +185,7 @@ run_result trial::impl::run() {
     prof.threads = team.size();
     prof.brain_steps_per_step = brain_steps_per_step;
     prof.realtime = opt.realtime;
+    prof.provenance = std::move(inputs);
     for (auto& [camera, sensor] : sensors) sensor->start(result.out_dir);
     auto& done_steps = done_steps_;
     std::optional<trial_video> video;

@@ -358,6 +358,7 @@ brain_spec read_brain_file(const std::string& file) {
             const auto path = (std::filesystem::path(file).parent_path() / f.as_string()).string();
             if (!std::filesystem::exists(path)) f.fail(fmt::format("no file '{}'", path), "a YAML file with a `channels:` list, relative to this brain file");
             const auto library = yaml_value::load_file(path);
+            b.channel_files.push_back(library.file());
             for (const auto& c : library.at("channels").items()) b.channels.push_back(read_channel(c));
             library.finish();
         }

@@ -67,7 +67,8 @@ motor::program_spec read_motor_program(const yaml_value& v, const std::string& f
         const auto f = v.at("file");
         const std::string path = resolve_path(f.as_string(), file);
         if (!std::filesystem::exists(path)) f.fail(fmt::format("motor file '{}' not found", path), "a path, relative to this file, of a motor file");
-        p.motions = read_motion_file(path);
+        p.motions_file = path;
+        p.motions = read_motion_file(p.motions_file);
         p.initial = v.string("initial", "");
     } else if (p.kind == "cpg") {
         if (auto gaits = v.get("gaits")) {

@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <thread>
 #include <vector>
@@ -204,4 +205,30 @@ TEST(run_directory, a_scene_name_cannot_leave_runs_or_carry_bytes_that_are_not_u
     EXPECT_EQ(r.status, 2) << r.output;
     EXPECT_NE(r.output.find("brain.yaml:3:"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("is not UTF-8"), std::string::npos) << r.output;
+}
+
+TEST(run_directory, summary_records_the_command_line_revision_and_a_sha256_of_every_input) {
+    temp_dir d;
+    const std::string scene = source("scenes/vnr_dog.yaml");
+    const auto r = run_neuroloop("run " + scene + " --duration-s 0.05 --no-video --out " + d / "r");
+    ASSERT_EQ(r.status, 0) << r.output;
+    const auto s = summary_of(d / "r");
+    EXPECT_EQ(s["command_line"], nlohmann::json({NEUROLOOP_BINARY, "run", scene, "--duration-s", "0.05", "--no-video", "--out", d / "r"}));
+    EXPECT_FALSE(s["revision"].get<std::string>().empty());
+    std::map<std::string, nlohmann::json> by_role;
+    for (const auto& i : s["inputs"]) by_role.emplace(i["role"].get<std::string>(), i);
+    for (const char* role : {"scene", "brain", "urdf", "mesh", "motor_file", "image"}) ASSERT_TRUE(by_role.count(role)) << role << s["inputs"];
+    for (const auto& i : s["inputs"]) {
+        const std::string path = i["path"];
+        const auto sum = run_command("sha256sum '" + path + "'");
+        ASSERT_EQ(sum.status, 0) << sum.output;
+        EXPECT_EQ(sum.output.substr(0, 64), i["sha256"].get<std::string>()) << path;
+    }
+    // the scene and brain are kept beside the outputs, byte for byte
+    for (const char* role : {"scene", "brain"}) {
+        const auto& i = by_role.at(role);
+        ASSERT_TRUE(i.contains("copy")) << i;
+        EXPECT_EQ(read_file(d / "r/" + i["copy"].get<std::string>()), read_file(i["path"])) << role;
+    }
+    EXPECT_EQ(by_role.at("scene")["path"], scene);
 }

@@ -234,6 +234,7 @@ struct record_spec {
 
 struct brain_spec {
     std::string file;
+    std::vector<std::string> channel_files;  ///< the channel libraries it loaded (channel_files)
     double dt_ms = 0.1;
     source_loc dt_loc;
     std::vector<channel_spec> channels;

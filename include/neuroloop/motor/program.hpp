@@ -46,6 +46,7 @@ struct program_spec {
     std::vector<script_entry> script;
     // motion
     motion_file motions;
+    std::string motions_file;  ///< where they were read (for summary.json's provenance)
     std::string initial;  ///< sequence started at t = 0, or ""
     // cpg
     std::vector<gait_choice> gaits;  ///< input `gait` picks one by index (the first at t = 0)
