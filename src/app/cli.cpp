@@ -1,16 +1,63 @@
 #include "neuroloop/app/cli.hpp"
 
+#include <cmath>
 #include <csignal>
+#include <thread>
 
 #include <CLI/CLI.hpp>
+#include <fmt/format.h>
 
 #include "commands.hpp"
+#include "neuroloop/core/error.hpp"
+#include "neuroloop/core/interrupt.hpp"
 
 namespace neuroloop::app {
 
 namespace {
 std::atomic<bool> interrupted{false};
-extern "C" void on_signal(int) { interrupted.store(true); }
+// remembers which signal came, so that SIGTERM can end with its own status (143, not 130)
+extern "C" void on_signal(int sig) {
+    core::pending_signal().store(sig);
+    interrupted.store(true);
+}
+
+// what the scene file also allows for duration_s (scenes/README.md)
+constexpr double max_duration_s = 1e7;
+
+// NaN passes CLI11's PositiveNumber (NaN <= 0 is false), and its range text prints 1.8e308 whole
+const CLI::Validator duration_check(
+    [](std::string& s) -> std::string {
+        double v = 0;
+        if (!CLI::detail::lexical_cast(s, v) || !std::isfinite(v) || v <= 0 || v > max_duration_s)
+            return fmt::format("{}: expected a number of seconds in (0, 1e7], as the scene's duration_s", core::echo(s));
+        return {};
+    },
+    "SECONDS");
+
+// a seed is a whole number as the scene's seed: key is (0 to 2^53); "-1" would wrap to 2^64 - 1
+const CLI::Validator seed_check(
+    [](std::string& s) -> std::string {
+        const bool digits = !s.empty() && s.size() <= 16 && s.find_first_not_of("0123456789") == std::string::npos;
+        if (!digits || std::stoull(s) > 9007199254740992ULL)
+            return fmt::format("{}: expected a whole number in [0, 2^53]", core::echo(s));
+        return {};
+    },
+    "N");
+
+// more workers than cores only take turns on them (1000x slower at 256 on 2 cores); results do
+// not depend on the count, so it is clamped, with a word
+std::size_t usable_threads(std::size_t asked) {
+    const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
+    if (asked <= cores) return asked;
+    fmt::print(stderr, "neuroloop: warning: --threads {} is more than the {} hardware threads; using {}\n", asked, cores, cores);
+    return cores;
+}
+
+// the status of a command that stopped on a signal: 130 after Ctrl-C, 143 after SIGTERM
+int status_after(int code) {
+    if (code == core::exit_interrupted && core::pending_signal().load() == SIGTERM) return core::exit_terminated;
+    return code;
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -19,14 +66,16 @@ int main(int argc, char** argv) {
     cli.require_subcommand(1);
 
     run_args r;
+    r.argv.assign(argv, argv + argc);
     auto* run = cli.add_subcommand("run", "run a scenario and write its run directory");
     run->add_option("scene", r.scene, "scenario file (YAML)")->required();
     run->add_option("--out", r.out, "run directory (default runs/<scene>-<UTC time>)");
-    run->add_option("--duration-s", r.duration_s, "simulated seconds (overrides the scenario)")->check(CLI::PositiveNumber);
-    run->add_option("--seed", r.seed, "random seed (overrides the scenario)");
+    run->add_option("--duration-s", r.duration_s, "simulated seconds (overrides the scenario)")->check(duration_check);
+    run->add_option("--seed", r.seed, "random seed (overrides the scenario)")->check(seed_check);
     run->add_option("--threads", r.threads, "worker threads")->check(CLI::Range(1, 256));
     run->add_flag("--realtime", r.realtime, "pace steps to the wall clock and count deadline misses");
     run->add_flag("--no-video", r.no_video, "do not render video.mp4");
+    run->add_flag("--overwrite", r.overwrite, "--out may hold an earlier run: delete what it wrote first (nothing else)");
     run->add_option("--camera", r.camera,
                     "feed a video file or camera device (a number) to the robot's camera instead of rendering it; NAME=SOURCE picks the camera");
 
@@ -53,12 +102,11 @@ int main(int argc, char** argv) {
     }
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
-    if (*run) return run_command(r, interrupted);
-    if (*check) return check_command(scenes);
-    if (*bench) return bench_command(b, interrupted);
+    r.threads = usable_threads(r.threads);
+    if (*run) return status_after(run_command(r, interrupted));
+    if (*check) return status_after(check_command(scenes, interrupted));
+    if (*bench) return status_after(bench_command(b, interrupted));
     return info_command();
 }
 
 }  // namespace neuroloop::app
-    r.argv.assign(argv, argv + argc);
-    run->add_flag("--overwrite", r.overwrite, "--out may hold an earlier run: delete what it wrote first (nothing else)");

@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "neuroloop/brain/neuron_model.hpp"
 #include "neuroloop/core/error.hpp"
+#include "neuroloop/core/interrupt.hpp"
 #include "neuroloop/core/suggest.hpp"
 #include "neuroloop/loop/trial.hpp"
 #include "neuroloop/scenario/scenario.hpp"
@@ -19,6 +20,9 @@
 namespace neuroloop::app {
 
 namespace {
+constexpr const char* out_of_memory_hint =
+    "the scene needs more memory than this machine has; make its populations, projections or ensembles smaller";
+
 /// --camera [NAME=]SOURCE: the named camera, or the first on a robot, reads SOURCE instead.
 void use_live_camera(const std::string& arg, scenario::scenario_spec& spec) {
     const auto eq = arg.find('=');
@@ -44,7 +48,8 @@ void draw_figure(const std::string& kind, const std::string& out_dir) {
         for (char c : w) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
         return q + "'";
     };
-    const std::string line = fmt::format("python3 {} {} {}", quoted(NEUROLOOP_TOOLS_DIR "/plot_run.py"), quoted(kind), quoted(out_dir));
+    // the script itself, so its #! picks the system Python that has matplotlib (not a python3 on PATH)
+    const std::string line = fmt::format("{} {} {}", quoted(NEUROLOOP_TOOLS_DIR "/plot_run.py"), quoted(kind), quoted(out_dir));
     std::fflush(stdout);  // the run's line before the script's
     if (std::system(line.c_str()) != 0) fmt::print(stderr, "neuroloop: warning: the figure script failed: {}\n", line);
 }
@@ -61,11 +66,11 @@ int run_command(const run_args& a, const std::atomic<bool>& interrupt) {
         if (a.seed) o.seed = *a.seed;
         o.threads = a.threads;
         o.realtime = a.realtime;
+        o.overwrite = a.overwrite;
+        o.command_line = a.argv;
         o.video = !a.no_video && spec.video;
         o.progress = isatty(STDERR_FILENO);
         o.interrupt = &interrupt;
-        o.overwrite = a.overwrite;
-        o.command_line = a.argv;
         loop::trial t(spec, o);
         const auto r = t.run();
         if (r.exit_code == core::exit_numerical)
@@ -79,15 +84,23 @@ int run_command(const run_args& a, const std::atomic<bool>& interrupt) {
     } catch (const core::input_error& e) {
         fmt::print(stderr, "{}\n", e.what());
         return core::exit_bad_input;
+    } catch (const core::interrupted_error&) {
+        fmt::print(stderr, "neuroloop: interrupted before the run began; no outputs\n");
+        return core::exit_interrupted;
+    } catch (const std::bad_alloc&) {
+        fmt::print(stderr, "neuroloop: out of memory: {}\n", out_of_memory_hint);
+        return 1;
     } catch (const std::exception& e) {
         fmt::print(stderr, "neuroloop: {}\n", e.what());
         return 1;
     }
 }
 
-int check_command(const std::vector<std::string>& scenes) {
+int check_command(const std::vector<std::string>& scenes, const std::atomic<bool>& interrupt) {
     int status = 0;
     for (const auto& scene : scenes) {
+        if (interrupt.load()) return core::exit_interrupted;
+        // each scene is judged on its own: one that cannot be read does not hide the others
         try {
             const auto spec = scenario::read_scenario(scene);
             loop::trial t(spec, {});
@@ -95,6 +108,14 @@ int check_command(const std::vector<std::string>& scenes) {
         } catch (const core::input_error& e) {
             fmt::print(stderr, "{}\n", e.what());
             status = core::exit_bad_input;
+        } catch (const core::interrupted_error&) {
+            return core::exit_interrupted;
+        } catch (const std::bad_alloc&) {
+            fmt::print(stderr, "neuroloop: {}: out of memory: {}\n", core::echo(scene), out_of_memory_hint);
+            if (status == 0) status = 1;
+        } catch (const std::exception& e) {
+            fmt::print(stderr, "neuroloop: {}: {}\n", core::echo(scene), e.what());
+            if (status == 0) status = 1;
         }
     }
     return status;

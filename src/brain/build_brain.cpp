@@ -8,6 +8,7 @@
 #include "placement.hpp"
 #include "neuroloop/brain/brain_model.hpp"
 #include "neuroloop/brain/nef.hpp"
+#include "neuroloop/core/memory_budget.hpp"
 #include "neuroloop/core/rng.hpp"
 #include "neuroloop/core/suggest.hpp"
 
@@ -170,6 +171,41 @@ void check_projections(const brain_spec& spec, const brain_model& m) {
     }
 }
 
+// Rough peak bytes, counted before anything is allocated. A neuron: state variables (a typical
+// membrane has up to 16), per receptor its conductance, auxiliary state and delay ring, bookkeeping
+// (input current, refractory count, spike flags, position). A synapse while connect() draws and
+// sorts it: the 32-byte draft in a vector that may hold twice its size while growing, the stable
+// sort's buffer of half of them, then the table's target, weight and origin.
+constexpr double bytes_per_neuron = 8.0 * (16 + 8), bytes_per_receptor = 8.0 * 4, bytes_per_synapse = 2 * 32 + 16 + 12 + 4;
+
+double expected_synapses(const projection_spec& p, double n_pre, double n_post) {
+    switch (p.rule) {
+        case connect_rule::all_to_all: return n_pre * n_post;
+        case connect_rule::one_to_one: return n_pre;
+        case connect_rule::fixed_probability:
+        case connect_rule::distance_dependent: return std::min(p.probability, 1.0) * n_pre * n_post;
+        case connect_rule::fixed_indegree: return static_cast<double>(p.indegree) * n_post;
+        case connect_rule::explicit_list: return static_cast<double>(p.pairs.size());
+    }
+    return 0;
+}
+
+// refuses a brain too large to build, naming the population or projection that makes it so
+void check_memory(const brain_spec& spec, double& total) {
+    std::map<std::string, double> sizes;
+    for (const auto& ps : spec.populations) {
+        sizes[ps.name] = static_cast<double>(ps.size);
+        const double bytes = static_cast<double>(ps.size) * (bytes_per_neuron + bytes_per_receptor * static_cast<double>(ps.receptors.size()));
+        core::reserve_memory(total, bytes, ps.loc, fmt::format("population '{}' of {} neurons", core::echo(ps.name), ps.size));
+    }
+    for (const auto& p : spec.projections) {
+        const auto pre = sizes.find(p.pre), post = sizes.find(p.post);
+        if (pre == sizes.end() || post == sizes.end()) continue;  // check_projections names it
+        const double n = expected_synapses(p, pre->second, post->second);
+        core::reserve_memory(total, n * bytes_per_synapse, p.loc, fmt::format("projection '{}' with about {:.3g} synapses", core::echo(p.name), n));
+    }
+}
+
 void build_stimuli(const brain_spec& spec, brain_model& m) {
     for (const auto& st : spec.stimuli) {
         stimulus s;
@@ -265,7 +301,9 @@ brain_model build_brain(const brain_spec& spec, std::uint64_t seed) {
             if (other->name == c.name) throw input_error(c.loc, fmt::format("channel '{}' is declared twice", c.name), "unique channel names");
         m.channels.push_back(compile_channel(c));
     }
-    const expanded_spec x = expand_ensembles(spec, seed);
+    double memory = 0;
+    const expanded_spec x = expand_ensembles(spec, seed, memory);
+    check_memory(x.spec, memory);
     build_populations(x.spec, m, x.ensembles);
     check_projections(x.spec, m);
     if (m.n_neurons >= UINT32_MAX || m.n_inputs >= UINT32_MAX)

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "draw.hpp"
+#include "neuroloop/core/interrupt.hpp"
 
 namespace neuroloop::brain {
 
@@ -154,6 +155,7 @@ synapse_origin connect(const brain_spec& spec, brain_model& m) {
         origin.stdp_rule.push_back(stdp_rule);
         core::rng_stream rng(m.seed, "projection." + p.name);
         for_each_pair(p, pre, post, p.pre == p.post, rng, [&](std::size_t i, std::size_t j) {
+            if ((all.size() & 0xFFFF) == 0) core::throw_if_interrupted();  // Ctrl-C during a long build
             const double raw = p.weight_matrix.empty() ? draw(p.weight, rng) : p.weight_matrix[i * post.size + j];
             const double w = p.weight_in_pA ? raw : std::max(0.0, raw);  // a conductance cannot be negative
             const double d_steps = std::round(draw(p.delay_ms, rng) / m.dt_ms);

@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "neuroloop/brain/brain_state.hpp"
+#include "neuroloop/core/memory_budget.hpp"
 #include "neuroloop/core/rng.hpp"
 #include "neuroloop/core/suggest.hpp"
 #include "neuroloop/brain/nef.hpp"
@@ -57,11 +58,18 @@ Eigen::MatrixXd dimension_map(const connection_spec& c, std::size_t outputs, std
 // zero-order-hold low-pass of spikes of height 1/dt)
 double synapse_jump(double synapse_ms, double dt_ms) { return -std::expm1(-dt_ms / synapse_ms) / (dt_ms / 1000); }
 
+// peak bytes of solving an ensemble's decoders: about 2n evaluation points × n rates, held twice
+// (currents, then rates), and the n × n Gram matrix with its Cholesky factor, in doubles
+double decoder_solve_bytes(std::size_t n) { return 48.0 * static_cast<double>(n) * static_cast<double>(n); }
+
 }  // namespace
 
-expanded_spec expand_ensembles(const brain_spec& spec, std::uint64_t seed) {
+expanded_spec expand_ensembles(const brain_spec& spec, std::uint64_t seed, double& memory) {
     expanded_spec x{spec, {}};
     for (const auto& es : spec.ensembles) {
+        double peak = memory;  // the decoder solve's matrices are freed once solved
+        core::reserve_memory(peak, decoder_solve_bytes(es.neurons), es.loc,
+                             fmt::format("ensemble '{}' of {} neurons (its decoder solve)", core::echo(es.name), es.neurons));
         const bool taken = x.ensembles.count(es.name) ||
                            std::any_of(spec.populations.begin(), spec.populations.end(), [&](const auto& p) { return p.name == es.name; });
         if (taken) throw input_error(es.loc, fmt::format("the name '{}' is taken", es.name), "ensemble names distinct from every population");
@@ -84,6 +92,11 @@ expanded_spec expand_ensembles(const brain_spec& spec, std::uint64_t seed) {
             throw input_error(c.loc, fmt::format("connection '{}' is defined twice", c.name), "unique connection names (key `name:`)");
         const auto& pre = require_ensemble(x, c.pre, c.pre_loc);
         const auto& post = require_ensemble(x, c.post, c.post_loc);
+        // the weight matrix, solved in doubles and kept in floats until connect() draws it
+        const double pairs = static_cast<double>(pre.size()) * static_cast<double>(post.size());
+        double peak = memory;
+        core::reserve_memory(peak, 12 * pairs, c.loc, fmt::format("connection '{}' ({} × {} weights)", core::echo(c.name), pre.size(), post.size()));
+        memory += 4 * pairs;
         const Eigen::MatrixXd d = function_decoders(c.function, pre, ensemble_key(seed, c.pre));
         const Eigen::MatrixXd map = dimension_map(c, static_cast<std::size_t>(d.cols()), post.dimensions);
         const Eigen::MatrixXd w = d * map.transpose() * post.scaled_encoders.transpose() * synapse_jump(c.synapse_ms, spec.dt_ms);

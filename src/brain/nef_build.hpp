@@ -19,8 +19,9 @@ struct expanded_spec {
 };
 
 /// Draws every ensemble and solves every connection's decoders; throws input_error pointing
-/// into the brain file.
-expanded_spec expand_ensembles(const brain_spec& spec, std::uint64_t seed);
+/// into the brain file, also before an ensemble or connection would take more memory than a brain
+/// may (`memory`: the running estimate, in bytes, which the kept weight matrices add to).
+expanded_spec expand_ensembles(const brain_spec& spec, std::uint64_t seed, double& memory);
 
 /// m.decoded from the record section's decoded readouts; m.populations must be built.
 void build_decoded(const brain_spec& spec, brain_model& m);

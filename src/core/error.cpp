@@ -5,8 +5,16 @@
 namespace neuroloop::core {
 
 std::string source_loc::str() const {
-    if (line <= 0) return file.empty() ? std::string("<input>") : file;
-    return fmt::format("{}:{}:{}", file, line, col);
+    // a path is echoed like any value: a 5000-character name must not hide the message
+    if (line <= 0) return file.empty() ? std::string("<input>") : echo(file, 240);
+    return fmt::format("{}:{}:{}", echo(file, 240), line, col);
+}
+
+std::string echo(const std::string& value, std::size_t max_chars) {
+    if (value.size() <= max_chars) return value;
+    std::size_t cut = max_chars;
+    while (cut > 0 && (static_cast<unsigned char>(value[cut]) & 0xC0) == 0x80) --cut;  // not inside a character
+    return value.substr(0, cut) + "…";
 }
 
 namespace {

@@ -14,7 +14,7 @@ const setting& settings_reader::require(const std::string& key) {
     known_.push_back(key);
     const auto it = s_.find(key);
     if (it == s_.end()) {
-        source_loc where = s_.empty() ? source_loc{} : s_.begin()->second.loc;
+        source_loc where = s_.loc.file.empty() && !s_.empty() ? s_.begin()->second.loc : s_.loc;
         throw input_error(where, fmt::format("{}: missing key '{}'", owner_, key), "'" + key + "'");
     }
     return it->second;
@@ -49,7 +49,7 @@ double settings_reader::number(const std::string& key, double fallback, double l
 
 source_loc settings_reader::loc(const std::string& key) const {
     const auto it = s_.find(key);
-    return it == s_.end() ? source_loc{} : it->second.loc;
+    return it == s_.end() ? s_.loc : it->second.loc;
 }
 
 void settings_reader::finish() const {

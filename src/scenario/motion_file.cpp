@@ -95,7 +95,7 @@ motor::motion_sequence read_sequence(const std::string& name, const yaml_value& 
 }  // namespace
 
 motor::motion_file read_motion_file(const std::string& file) {
-    const auto root = yaml_value::load_file(file);
+    const auto root = yaml_value::load_file(file, {file}, "motor file");
     if (!root.is_map()) root.fail("not a motor file", "a map with 'robot', 'poses' and 'sequences'");
     motor::motion_file m;
     m.robot = root.at("robot").as_string();

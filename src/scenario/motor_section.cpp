@@ -1,5 +1,4 @@
 // The `motor:` section of a scenario → motor program specs. Format: scenes/README.md.
-#include <filesystem>
 
 #include <fmt/format.h>
 
@@ -65,9 +64,7 @@ motor::program_spec read_motor_program(const yaml_value& v, const std::string& f
     if (auto script = v.get("script")) p.script = read_script(*script);
     if (p.kind == "motion") {
         const auto f = v.at("file");
-        const std::string path = resolve_path(f.as_string(), file);
-        if (!std::filesystem::exists(path)) f.fail(fmt::format("motor file '{}' not found", path), "a path, relative to this file, of a motor file");
-        p.motions_file = path;
+        p.motions_file = f.as_input_file(file, "motor file", core::max_text_bytes);
         p.motions = read_motion_file(p.motions_file);
         p.initial = v.string("initial", "");
     } else if (p.kind == "cpg") {

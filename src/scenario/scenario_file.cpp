@@ -14,6 +14,7 @@ namespace neuroloop::scenario {
 
 core::settings read_settings(const yaml_value& v, std::initializer_list<const char*> reserved) {
     core::settings s;
+    s.loc = v.loc();
     for (const auto& [key, value] : v.entries()) {
         bool skip = false;
         for (const char* r : reserved) skip |= key == r;
@@ -50,20 +51,32 @@ loop::transfer_function_spec read_transfer_function(const yaml_value& v) {
     return t;
 }
 
+// traces are sampled once a loop step at most: an interval that is not a whole number of steps
+// would be stretched to one without a word (0.01 ms recorded every 1 ms). The brain file's
+// default (1 ms, not written) stands for "every step" when the step is longer.
+void check_trace_interval(const scenario_spec& s) {
+    const bool from_scene = s.trace_interval.has_value();
+    const auto& record = s.brain.record;
+    if (!from_scene && (s.brain.file.empty() || record.trace_interval_ms == brain::record_spec{}.trace_interval_ms)) return;
+    const source_loc& loc = from_scene ? s.trace_interval_loc : record.loc;
+    const core::tick interval = from_scene ? *s.trace_interval : core::ticks_from_ms(record.trace_interval_ms, loc, "trace_interval_ms");
+    if (interval % s.step == 0) return;
+    throw core::input_error(loc,
+                            fmt::format("trace interval {} ms is {} the loop step {} ms", core::to_ms(interval),
+                                        interval < s.step ? "finer than" : "not a multiple of", core::to_ms(s.step)),
+                            "a multiple of step_ms");
+}
+
 }  // namespace
 
 scenario_spec read_scenario(const std::string& file) {
-    const auto root = yaml_value::load_file(file);
+    const auto root = yaml_value::load_file(file, {file}, "scene file");
     scenario_spec s;
     s.file = file;
     s.name = root.string("name", std::filesystem::path(file).stem().string());
     // a scene without a brain runs the world alone (robot tests, motor programs, benchmarks)
     std::string brain_file;
-    if (const auto brain = root.get("brain")) {
-        brain_file = resolve_path(brain->as_string(), file);
-        if (!std::filesystem::exists(brain_file))
-            brain->fail(fmt::format("brain file '{}' not found", brain_file), "a path, relative to this file, of an existing brain file");
-    }
+    if (const auto brain = root.get("brain")) brain_file = brain->as_input_file(file, "brain file", core::max_text_bytes);
     s.duration_s = root.number("duration_s", 1, 1e-6, 1e7);
     s.seed = static_cast<std::uint64_t>(root.number("seed", 1, 0, 9.007199254740992e15));
     const auto step = root.get("step_ms");
@@ -94,13 +107,17 @@ scenario_spec read_scenario(const std::string& file) {
         if (std::find(kinds.begin(), kinds.end(), s.figure) == kinds.end())
             figure->fail(fmt::format("not a figure kind{}", core::did_you_mean(s.figure, kinds)), "a figure of tools/plot_run.py: " + core::one_of(kinds));
     }
-    if (auto world = root.get("world")) s.world = read_world(*world, file);
+    if (auto world = root.get("world"))
+        s.world = read_world(*world, file, s.step);
+    else
+        s.world.physics.step = s.step;  // an empty world integrates nothing (see read_world)
     if (auto tfs = root.get("transfer_functions"))
         for (const auto& t : tfs->items()) s.transfer_functions.push_back(read_transfer_function(t));
     if (auto motor = root.get("motor"))
         for (const auto& m : motor->items()) s.motor.push_back(read_motor_program(m, file));
     root.finish();
     if (!brain_file.empty()) s.brain = read_brain_file(brain_file);
+    check_trace_interval(s);
     return s;
 }
 

@@ -18,7 +18,9 @@ core::settings read_settings(const yaml_value& v, std::initializer_list<const ch
 /// A script entry's at_s, which must not come before the previous entry's (`last`, updated).
 double read_script_time(const yaml_value& entry, double& last);
 
-world::world_spec read_world(const yaml_value& v, const std::string& file);
+/// The `world:` section; `loop_step` is the scene's step_ms, which a world without robots and
+/// without a physics step_ms of its own takes as its physics step.
+world::world_spec read_world(const yaml_value& v, const std::string& file, core::tick loop_step);
 
 motor::program_spec read_motor_program(const yaml_value& v, const std::string& file);
 

@@ -83,9 +83,10 @@ world::robot_spec read_robot(const yaml_value& v, const std::string& file) {
 
 }  // namespace
 
-world::world_spec read_world(const yaml_value& v, const std::string& file) {
+world::world_spec read_world(const yaml_value& v, const std::string& file, core::tick loop_step) {
     world::world_spec w;
-    if (auto p = v.get("physics")) w.physics = read_physics(*p);
+    const auto physics = v.get("physics");
+    if (physics) w.physics = read_physics(*physics);
     if (auto robots = v.get("robots"))
         for (const auto& r : robots->items()) w.robots.push_back(read_robot(r, file));
     if (auto objects = v.get("objects"))
@@ -114,6 +115,9 @@ world::world_spec read_world(const yaml_value& v, const std::string& file) {
             w.objects.push_back(os);
         }
     v.finish();
+    // without robots nothing is integrated: a physics step the scene did not write must not
+    // clash with its loop step (a brain-only scene at step_ms 0.01 and the default 0.5 ms)
+    if (w.robots.empty() && !(physics && physics->has("step_ms"))) w.physics.step = loop_step;
     return w;
 }
 

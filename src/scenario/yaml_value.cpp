@@ -7,12 +7,14 @@
 #include <utility>
 
 #include <fmt/format.h>
+#include <yaml-cpp/depthguard.h>
 
+#include "neuroloop/core/input_file.hpp"
 #include "neuroloop/core/suggest.hpp"
+#include "neuroloop/core/text.hpp"
 
 namespace neuroloop::scenario {
 
-#include "neuroloop/core/text.hpp"
 namespace fs = std::filesystem;
 
 yaml_value::yaml_value(YAML::Node node, std::string file, std::string path)
@@ -33,10 +35,14 @@ yaml_value::yaml_value(YAML::Node node, std::string file, std::string path)
     }
 }
 
-yaml_value yaml_value::load_file(const std::string& file) {
-    if (!fs::exists(file)) throw core::input_error({file}, "file not found", "an existing YAML file");
+yaml_value yaml_value::load_file(const std::string& file, const source_loc& named_at, const std::string& what) {
+    const std::string text = core::read_input_file(file, named_at, what);
     try {
-        return yaml_value(YAML::LoadFile(file), file, "");
+        return yaml_value(YAML::Load(text), file, "");
+    } catch (const YAML::DeepRecursion& e) {
+        // yaml-cpp stops deep nesting rather than overflow the stack, but its message says "bad file"
+        throw core::input_error({file, e.mark.line + 1, e.mark.column + 1}, "nested too deeply for the YAML reader",
+                                "lists and maps nested a few levels deep");
     } catch (const YAML::Exception& e) {
         throw core::input_error({file, e.mark.line + 1, e.mark.column + 1}, "invalid YAML: " + e.msg, "well-formed YAML");
     }
@@ -87,6 +93,9 @@ std::size_t yaml_value::as_count(std::size_t lo, std::size_t hi) const {
 
 std::string yaml_value::as_string() const {
     if (!node_.IsScalar()) fail(fmt::format("got {}", describe(node_)), "a string");
+    // YAML is UTF-8: a stray byte would otherwise reach names in every output and summary.json
+    if (const auto bad = core::first_invalid_utf8(node_.Scalar()))
+        fail(fmt::format("byte {} is not UTF-8 (0x{:02X})", *bad + 1, static_cast<unsigned char>(node_.Scalar()[*bad])), "UTF-8 text");
     return node_.Scalar();
 }
 
@@ -109,9 +118,6 @@ bool yaml_value::has(const std::string& key) const {
 std::optional<yaml_value> yaml_value::get(const std::string& key) const {
     if (!has(key)) return std::nullopt;
     return yaml_value(std::as_const(node_)[key], file_, path_.empty() ? key : path_ + "." + key);
-    // YAML is UTF-8: a stray byte would otherwise reach names in every output and summary.json
-    if (const auto bad = core::first_invalid_utf8(node_.Scalar()))
-        fail(fmt::format("byte {} is not UTF-8 (0x{:02X})", *bad + 1, static_cast<unsigned char>(node_.Scalar()[*bad])), "UTF-8 text");
 }
 
 yaml_value yaml_value::at(const std::string& key) const {
@@ -160,6 +166,12 @@ void yaml_value::finish() const {
                                 fmt::format("{}unknown key '{}'{}", path_.empty() ? "" : path_ + ": ", key, core::did_you_mean(key, known)),
                                 "one of " + core::one_of(known));
     }
+}
+
+std::string yaml_value::as_input_file(const std::string& relative_to_file, const std::string& what, std::uintmax_t max_bytes) const {
+    const std::string file = resolve_path(as_string(), relative_to_file);
+    core::require_regular_file(file, loc(), path_.empty() ? what : path_ + ": " + what, max_bytes);
+    return file;
 }
 
 std::string resolve_path(const std::string& path, const std::string& relative_to_file) {

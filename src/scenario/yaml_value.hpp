@@ -9,6 +9,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "neuroloop/core/error.hpp"
+#include "neuroloop/core/input_file.hpp"
 
 namespace neuroloop::scenario {
 
@@ -17,8 +18,9 @@ using core::source_loc;
 class yaml_value {
 public:
     yaml_value(YAML::Node node, std::string file, std::string path);
-    /// Parses `file`; throws input_error if it is missing or not valid YAML.
-    static yaml_value load_file(const std::string& file);
+    /// Parses `file` (a `what`, named at `named_at`); throws input_error if it is not a readable
+    /// regular file or not valid YAML.
+    static yaml_value load_file(const std::string& file, const source_loc& named_at, const std::string& what);
 
     source_loc loc() const;
     const std::string& path() const { return path_; }
@@ -33,6 +35,9 @@ public:
     std::size_t as_count(std::size_t lo = 0, std::size_t hi = SIZE_MAX) const;
     std::string as_string() const;
     bool as_bool() const;
+    /// The path this scalar names, resolved against the folder of `relative_to_file`, after checking
+    /// that it is a regular file of at most `max_bytes` (a `what`: "brain file", "motor file").
+    std::string as_input_file(const std::string& relative_to_file, const std::string& what, std::uintmax_t max_bytes) const;
     /// A list of three numbers, such as a position [x, y, z].
     std::array<double, 3> as_triple(double lo = -1e300, double hi = 1e300) const;
 

@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cctype>
-#include <filesystem>
 
 #include <fmt/format.h>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 #include <opencv2/videoio/registry.hpp>
+#include "neuroloop/core/input_file.hpp"
 
 namespace neuroloop::sense {
 
@@ -35,8 +35,7 @@ struct video_input::impl {
         if (s.width < 0 || s.height < 0 || (s.width == 0) != (s.height == 0))
             throw core::input_error(where(s), fmt::format("video '{}': size {} x {}", s.source, s.width, s.height), "both sizes positive, or both 0 for the source's own");
         if (s.source.empty()) throw core::input_error(where(s), "video: no source given", expected_source);
-        if (!camera && !std::filesystem::exists(s.source))
-            throw core::input_error(where(s), fmt::format("video source '{}': no such file", s.source), expected_source);
+        if (!camera) core::require_regular_file(s.source, where(s), "video source");
         open();
         size = s.width > 0 ? cv::Size(s.width, s.height)
                            : cv::Size(static_cast<int>(cap.get(cv::CAP_PROP_FRAME_WIDTH)), static_cast<int>(cap.get(cv::CAP_PROP_FRAME_HEIGHT)));

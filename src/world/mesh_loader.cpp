@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "neuroloop/world/robot_model.hpp"
+#include "neuroloop/core/input_file.hpp"
 
 namespace neuroloop::world {
 
@@ -33,6 +34,7 @@ void append(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent,
 }  // namespace
 
 std::shared_ptr<const triangle_mesh> load_mesh(const std::string& file, const Eigen::Vector3d& scale, const core::source_loc& loc) {
+    core::require_regular_file(file, loc, "mesh");
     Assimp::Importer importer;
     const aiScene* scene = importer.ReadFile(file, aiProcess_Triangulate | aiProcess_GenSmoothNormals | aiProcess_JoinIdenticalVertices);
     if (!scene || !scene->mRootNode)

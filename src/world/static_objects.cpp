@@ -12,6 +12,7 @@
 
 #include "object_settings.hpp"
 #include "scene_object.hpp"
+#include "neuroloop/core/input_file.hpp"
 
 namespace neuroloop::world {
 
@@ -116,8 +117,7 @@ std::unique_ptr<scene_object> make_image(const object_spec& s, object_context&) 
     const Eigen::Vector3d at = vector3_setting(r, "xyz_m", "3 0 1.5");
     const double yaw = r.number("yaw_deg", 180, -360, 360) * M_PI / 180;
     r.finish();
-    if (!std::filesystem::exists(file))
-        throw core::input_error(r.loc("file"), fmt::format("{}.file: image '{}' not found", s.name, file), "a PNG or JPEG file, relative to the scenario");
+    core::require_regular_file(file, r.loc("file"), s.name + ".file: image");
     shape board;
     board.size = {0.01, w, h};
     return std::make_unique<drawn_shape>(board, pose_of(at, yaw), std::array<float, 4>{1, 1, 1, 1}, file);

@@ -6,13 +6,14 @@
 #include <cmath>
 #include <deque>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <regex>
 #include <sstream>
 
 #include <fmt/format.h>
 #include <urdf_parser/urdf_parser.h>
+
+#include "neuroloop/core/input_file.hpp"
 
 #include "neuroloop/world/robot_model.hpp"
 
@@ -211,9 +212,7 @@ int robot_model::joint_index(const std::string& n) const {
 
 robot_model load_urdf(const std::string& file, const core::source_loc& referenced_at) {
     loader ld{file, referenced_at, {}};
-    if (!std::filesystem::exists(file)) ld.fail("URDF file not found", "a path, relative to the scenario, of an existing .urdf file");
-    std::ifstream in(file);
-    const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    const std::string text = core::read_input_file(file, referenced_at, "URDF file");
     ld.require_finite_numbers(text);
     const urdf::ModelInterfaceSharedPtr m = urdf::parseURDF(text);
     if (!m) ld.fail("not a valid URDF (urdfdom rejected it; its message is above)", "a URDF that check_urdf accepts");

@@ -25,7 +25,7 @@ TEST(world_errors, a_missing_urdf) {
     temp_dir d;
     const auto e = error_of(d, "world:\n  robots:\n    - {name: r, urdf: nowhere.urdf}\n");
     EXPECT_NE(e.find("scene.yaml:3:23:"), std::string::npos) << e;
-    EXPECT_NE(e.find("URDF file not found"), std::string::npos) << e;
+    EXPECT_NE(e.find("URDF file '" + d / "nowhere.urdf' not found"), std::string::npos) << e;
 }
 
 TEST(world_errors, an_unknown_gait_with_a_suggestion) {

@@ -31,7 +31,11 @@ public:
     numerical_error(const std::string& element, double t_ms, const std::string& what);
 };
 
-/// Exit codes of the run-directory contract.
-enum exit_code : int { exit_ok = 0, exit_bad_input = 2, exit_numerical = 3, exit_interrupted = 130 };
+/// Exit codes of the run-directory contract: 130 after SIGINT (Ctrl-C), 143 after SIGTERM.
+enum exit_code : int { exit_ok = 0, exit_bad_input = 2, exit_numerical = 3, exit_interrupted = 130, exit_terminated = 143 };
+
+/// A value as echoed in a message: whole up to `max_chars` bytes, else its start and "…"
+/// (cut on a UTF-8 character boundary), so a 100 kB name does not flood the terminal.
+std::string echo(const std::string& value, std::size_t max_chars = 80);
 
 }  // namespace neuroloop::core

@@ -13,7 +13,12 @@ struct setting {
     std::string text;
     source_loc loc;
 };
-using settings = std::map<std::string, setting>;
+/// The settings by key, and where their map was written: a missing key is reported there, even
+/// when no other key gives a place.
+struct settings : std::map<std::string, setting> {
+    using std::map<std::string, setting>::map;
+    source_loc loc;
+};
 
 class settings_reader {
 public:

@@ -33,7 +33,11 @@ public:
             for (const auto& other : stages_)
                 if (other.name == s.name) throw core::input_error(named->second.loc, fmt::format("{}: a second stage '{}'", name_, s.name), "a name of its own");
             const std::string owner = fmt::format("{}.{}", name_, s.name);
-            if (const auto until = st.find("until"); until != st.end())
+            const auto until = st.find("until");
+            if (until != st.end() && k + 1 == a.spec.stages.size())
+                throw core::input_error(until->second.loc, fmt::format("{}: the last stage '{}' has an until, but no stage follows it", owner, s.name),
+                                        "no until on the last stage, which lasts to the end of the trial");
+            if (until != st.end())
                 s.until = std::make_unique<signal_expression>(until->second.text, until->second.loc, owner, a.signals, locals);
             else if (k + 1 < a.spec.stages.size())
                 throw core::input_error(named->second.loc, fmt::format("{}: stage '{}' never ends", owner, s.name), "until: <condition>, on every stage but the last");

@@ -1,0 +1,158 @@
+// Bad input through the real executable never crashes or hangs: a directory, FIFO, device or
+// over-long name where a file belongs, sizes no machine can build, command-line values out of
+// range; each is a located error and exit 2. The hang cases run under `timeout 20`, so a
+// regression fails (status 124) instead of blocking the suite.
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "../test_util.hpp"
+
+using namespace neuroloop::test;
+
+namespace {
+
+const char* brain_yaml = "dt_ms: 0.1\npopulations:\n  - {name: a, size: 2, model: lif_cond}\n";
+
+command_result check(const std::string& args) { return run_command("timeout 20 " + std::string(NEUROLOOP_BINARY) + " check " + args); }
+
+void expect_error(const command_result& r, const std::string& message) {
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find(message), std::string::npos) << r.output;
+}
+
+}  // namespace
+
+TEST(cli_limits, a_directory_as_scene_is_reported_and_check_goes_on) {
+    temp_dir d;
+    d.file("brain.yaml", brain_yaml);
+    const auto ok = d.file("ok.yaml", "brain: brain.yaml\n");
+    std::filesystem::create_directory(d / "folder");
+    const auto r = check(d / "folder/" + " " + ok);
+    expect_error(r, d / "folder/" + ": scene file '" + d / "folder/" + "' is a directory (expected a readable regular file)");
+    EXPECT_NE(r.output.find(ok + ": ok"), std::string::npos) << r.output;
+}
+
+TEST(cli_limits, a_fifo_as_scene_does_not_block) {
+    temp_dir d;
+    ASSERT_EQ(::mkfifo((d / "fifo").c_str(), 0600), 0);
+    expect_error(check(d / "fifo"), "scene file '" + d / "fifo" + "' is a FIFO");
+}
+
+TEST(cli_limits, a_device_as_brain_file_is_not_read_forever) {
+    temp_dir d;
+    expect_error(check(d.file("scene.yaml", "brain: /dev/zero\n")), "scene.yaml:1:8: brain: brain file '/dev/zero' is a device");
+}
+
+TEST(cli_limits, directories_where_motor_channel_and_urdf_files_belong) {
+    temp_dir d;
+    std::filesystem::create_directory(d / "dir");
+    expect_error(check(d.file("brain_scene.yaml", "brain: b.yaml\n")), "brain: brain file");
+    d.file("b.yaml", "dt_ms: 0.1\nchannel_files: [dir]\npopulations:\n  - {name: a, size: 2, model: lif_cond}\n");
+    expect_error(check(d / "brain_scene.yaml"), "b.yaml:2:17: channel_files[0]: channel library '" + d / "dir" + "' is a directory");
+    expect_error(check(d.file("urdf.yaml", "world:\n  robots:\n    - {name: r, urdf: dir}\n")),
+                 "urdf.yaml:3:23: URDF file '" + d / "dir" + "' is a directory");
+    const std::string snake = source("models/neurosnake/neurosnake.urdf");
+    expect_error(check(d.file("motor.yaml", "world:\n  robots:\n    - {name: snake, urdf: " + snake + "}\nmotor:\n  - {name: m, kind: motion, robot: snake, file: dir}\n")),
+                 "motor.yaml:5:49: motor[0].file: motor file '" + d / "dir" + "' is a directory");
+}
+
+TEST(cli_limits, an_image_or_a_camera_file_that_is_a_fifo) {
+    temp_dir d;
+    ASSERT_EQ(::mkfifo((d / "fifo").c_str(), 0600), 0);
+    expect_error(check(d.file("image.yaml", "world:\n  objects:\n    - {name: board, kind: image, file: fifo}\n")),
+                 "image.yaml:3:40: board.file: image '" + d / "fifo" + "' is a FIFO");
+    const auto r = run_command("timeout 20 " + std::string(NEUROLOOP_BINARY) + " run " + source("scenes/vnr_dog.yaml") + " --duration-s 0.01 --no-video --camera nose=" +
+                               d / "fifo" + " --out " + d / "run");
+    expect_error(r, "--camera: video source '" + d / "fifo" + "' is a FIFO");
+}
+
+TEST(cli_limits, an_over_long_name_is_refused_and_echoed_short) {
+    temp_dir d;
+    const std::string name(5000, 'a');
+    const auto r = check(d.file("scene.yaml", "brain: " + name + "\n"));
+    expect_error(r, "scene.yaml:1:8: brain: brain file '" + d / std::string(80 - d.path.string().size() - 1, 'a') + "…' has a name too long");
+    EXPECT_LT(r.output.size(), 500u) << "the name is echoed whole";
+    expect_error(check(name), "scene file '" + name.substr(0, 80) + "…' has a name too long");
+}
+
+TEST(cli_limits, deep_nesting_is_a_located_error_not_a_stack_overflow) {
+    temp_dir d;
+    expect_error(check(d.file("scene.yaml", "brain: " + std::string(100000, '[') + "\n")), "nested too deeply");
+}
+
+TEST(cli_limits, command_line_values_out_of_range) {
+    temp_dir d;
+    const auto scene = d.file("scene.yaml", "brain: brain.yaml\n");
+    d.file("brain.yaml", brain_yaml);
+    const auto run = [&](const std::string& args) {
+        return run_command("timeout 20 " + std::string(NEUROLOOP_BINARY) + " run " + scene + " --no-video --out " + d / "run " + args);
+    };
+    expect_error(run("--duration-s nan"), "nan: expected a number of seconds in (0, 1e7]");
+    expect_error(run("--duration-s 1e12"), "1e12: expected a number of seconds in (0, 1e7]");
+    const auto inf = run("--duration-s inf");
+    expect_error(inf, "inf: expected a number of seconds");
+    EXPECT_LT(inf.output.size(), 300u) << "a 310-digit bound";
+    expect_error(run("--seed -1"), "-1: expected a whole number in [0, 2^53]");
+    const auto many = run("--duration-s 0.01 --threads 256");
+    EXPECT_EQ(many.status, 0) << many.output;
+    EXPECT_NE(many.output.find("warning: --threads 256 is more than the " + std::to_string(std::thread::hardware_concurrency()) + " hardware threads"),
+              std::string::npos)
+        << many.output;
+}
+
+TEST(cli_limits, sizes_that_cannot_be_built_are_refused_with_an_estimate) {
+    temp_dir d;
+    d.file("huge.yaml", "dt_ms: 0.1\npopulations:\n  - {name: a, size: 100000000, model: lif_cond}\n");
+    expect_error(check(d.file("s1.yaml", "brain: huge.yaml\n")), "huge.yaml:3:5: population 'a' of 100000000 neurons needs about");
+    d.file("dense.yaml", R"(dt_ms: 0.1
+populations:
+  - {name: a, size: 1000000, model: lif_cond, receptors: [{name: e, tau_ms: 5, e_rev_mV: 0}]}
+  - {name: b, size: 1000000, model: lif_cond, receptors: [{name: e, tau_ms: 5, e_rev_mV: 0}]}
+projections:
+  - {name: ab, from: a, to: b, receptor: e, rule: all_to_all, weight_nS: 1, delay_ms: 1}
+)");
+    const auto r = check(d.file("s2.yaml", "brain: dense.yaml\n"));
+    expect_error(r, "dense.yaml:6:5: projection 'ab' with about 1e+12 synapses needs about");
+    EXPECT_NE(r.output.find("more than the"), std::string::npos) << r.output;
+    d.file("nef.yaml", "dt_ms: 1\nensembles:\n  - {name: big, neurons: 30000, dimensions: 1}\n");
+    expect_error(check(d.file("s3.yaml", "brain: nef.yaml\n")), "nef.yaml:3:5: ensemble 'big' of 30000 neurons (its decoder solve) needs about");
+}
+
+TEST(cli_limits, sigterm_during_a_long_brain_build_ends_with_143) {
+    temp_dir d;
+    // about 10^9 synapses: under the memory limit but minutes to draw
+    d.file("slow.yaml", R"(dt_ms: 0.1
+populations:
+  - {name: a, size: 40000, model: lif_cond, receptors: [{name: e, tau_ms: 5, e_rev_mV: 0}]}
+projections:
+  - {name: aa, from: a, to: a, receptor: e, rule: fixed_probability, p: 0.05, weight_nS: 1, delay_ms: 1}
+)");
+    const auto scene = d.file("scene.yaml", "brain: slow.yaml\n");
+    for (const auto& [sig, status] : {std::pair{SIGTERM, 143}, std::pair{SIGINT, 130}}) {
+        const pid_t pid = ::fork();
+        if (pid == 0) {
+            ::execl(NEUROLOOP_BINARY, "neuroloop", "check", scene.c_str(), static_cast<char*>(nullptr));
+            ::_exit(127);
+        }
+        std::this_thread::sleep_for(std::chrono::seconds(2));
+        ::kill(pid, sig);
+        int st = 0;
+        const auto sent = std::chrono::steady_clock::now();
+        while (::waitpid(pid, &st, WNOHANG) == 0 && std::chrono::steady_clock::now() - sent < std::chrono::seconds(20))
+            std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        if (::waitpid(pid, &st, WNOHANG) == 0) {
+            ::kill(pid, SIGKILL);
+            ::waitpid(pid, &st, 0);
+            FAIL() << "signal " << sig << " was ignored during the build";
+        }
+        EXPECT_LT(std::chrono::steady_clock::now() - sent, std::chrono::seconds(5));
+        ASSERT_TRUE(WIFEXITED(st)) << "killed by signal " << WTERMSIG(st);
+        EXPECT_EQ(WEXITSTATUS(st), status) << sig;
+    }
+}
