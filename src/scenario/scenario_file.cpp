@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "neuroloop/core/suggest.hpp"
+#include "neuroloop/core/text.hpp"
 #include "neuroloop/scenario/figures.hpp"
 #include "neuroloop/scenario/scenario.hpp"
 #include "sections.hpp"
@@ -74,6 +75,14 @@ scenario_spec read_scenario(const std::string& file) {
     scenario_spec s;
     s.file = file;
     s.name = root.string("name", std::filesystem::path(file).stem().string());
+    // the name becomes the default run directory runs/<name>-<time>: it must stay one plain word
+    if (!core::is_plain_name(s.name)) {
+        const auto name = root.get("name");
+        const std::string what = fmt::format("'{}' cannot name a run directory", core::echo(s.name));
+        const std::string expected = "a plain name: letters, digits, _ - . (not starting with a dot)";
+        if (name) name->fail(what, expected);
+        throw core::input_error({file}, "the scene's name is its file name: " + what, expected + ", given as name:");
+    }
     // a scene without a brain runs the world alone (robot tests, motor programs, benchmarks)
     std::string brain_file;
     if (const auto brain = root.get("brain")) brain_file = brain->as_input_file(file, "brain file", core::max_text_bytes);
