@@ -10,6 +10,7 @@
 #include <regex>
 #include <sstream>
 
+#include <console_bridge/console.h>
 #include <fmt/format.h>
 #include <urdf_parser/urdf_parser.h>
 
@@ -28,10 +29,47 @@ transform to_transform(const urdf::Pose& p) {
     return t;
 }
 
+// urdfdom says why it rejects a file only through console_bridge, which prints urdfdom's own
+// source file and line: the first error is kept for our message, warnings name the URDF instead
+struct urdfdom_messages final : console_bridge::OutputHandler {
+    std::string file, first_error;
+    explicit urdfdom_messages(std::string f) : file(std::move(f)) { console_bridge::useOutputHandler(this); }
+    ~urdfdom_messages() override { console_bridge::restorePreviousOutputHandler(); }
+    urdfdom_messages(const urdfdom_messages&) = delete;
+    urdfdom_messages& operator=(const urdfdom_messages&) = delete;
+    void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+        if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) {
+            if (first_error.empty()) first_error = text;
+        } else if (level == console_bridge::CONSOLE_BRIDGE_LOG_WARN) {
+            fmt::print(stderr, "neuroloop: warning: {}: {}\n", file, text);
+        }
+    }
+};
+
 struct loader {
     std::string file;
     core::source_loc at;
     std::map<std::string, std::shared_ptr<const triangle_mesh>> meshes;
+    std::string_view text;  ///< the URDF's text, to give places in it
+
+    // file:line:col of the first occurrence of `needle` in the URDF, or the file alone
+    core::source_loc place_of(const std::string& needle) const {
+        const auto pos = text.find(needle);
+        if (pos == std::string_view::npos) return {file};
+        const auto line_start = text.rfind('\n', pos);
+        const auto col = line_start == std::string_view::npos ? pos + 1 : pos - line_start;
+        return {file, static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(pos), '\n')) + 1, static_cast<int>(col)};
+    }
+
+    // urdfdom's reason, placed at the element it names ("joint [j] ..."), where that can be found
+    [[noreturn]] void rejected(const std::string& why) const {
+        core::source_loc where{file};
+        static const std::regex bracketed(R"(\[([^\]]+)\])");
+        for (auto it = std::sregex_iterator(why.begin(), why.end(), bracketed); it != std::sregex_iterator() && where.line == 0; ++it)
+            where = place_of(fmt::format("name=\"{}\"", (*it)[1].str()));
+        throw core::input_error(where, "not a valid URDF: " + (why.empty() ? std::string("urdfdom rejected it") : core::echo(why, 240)),
+                                "a URDF that check_urdf accepts");
+    }
 
     [[noreturn]] void fail(const std::string& what, const std::string& expected = {}) const {
         throw core::input_error(at, fmt::format("{}: {}", file, what), expected);
@@ -71,7 +109,7 @@ struct loader {
                 const std::string path = mesh_path(m.filename);
                 const std::string key = fmt::format("{}|{}|{}|{}", path, scale.x(), scale.y(), scale.z());
                 auto& cached = meshes[key];
-                if (!cached) cached = load_mesh(path, scale, core::source_loc{file});
+                if (!cached) cached = load_mesh(path, scale, place_of(m.filename));
                 s.kind = shape_kind::mesh;
                 s.mesh = cached;
                 const Eigen::Vector3f lo = cached->positions.empty() ? Eigen::Vector3f::Zero() : cached->positions.front();
@@ -213,9 +251,11 @@ int robot_model::joint_index(const std::string& n) const {
 robot_model load_urdf(const std::string& file, const core::source_loc& referenced_at) {
     loader ld{file, referenced_at, {}};
     const std::string text = core::read_input_file(file, referenced_at, "URDF file");
+    ld.text = text;
     ld.require_finite_numbers(text);
+    urdfdom_messages messages(file);
     const urdf::ModelInterfaceSharedPtr m = urdf::parseURDF(text);
-    if (!m) ld.fail("not a valid URDF (urdfdom rejected it; its message is above)", "a URDF that check_urdf accepts");
+    if (!m) ld.rejected(messages.first_error);
     robot_model r;
     r.name = m->getName();
     r.file = file;

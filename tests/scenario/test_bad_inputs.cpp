@@ -47,3 +47,36 @@ TEST(bad_inputs, a_missing_setting_is_located_even_alone) {
     EXPECT_EQ(e.find("<input>"), std::string::npos) << e;
     EXPECT_NE(e.find("scene.yaml:3:7: board: missing key 'file'"), std::string::npos) << e;
 }
+
+namespace {
+const char* urdf_head = R"(<?xml version="1.0"?>
+<robot name="r">
+  <link name="base">
+    <inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial>
+)";
+}  // namespace
+
+TEST(bad_inputs, a_urdf_that_urdfdom_rejects_is_placed_in_the_urdf) {
+    temp_dir d;
+    d.file("r.urdf", std::string(urdf_head) + R"(  </link>
+  <joint name="j" type="revolute">
+    <parent link="base"/><child link="nowhere"/>
+    <axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/>
+  </joint>
+</robot>
+)");
+    const auto e = error_of(d, "world:\n  robots:\n    - {name: r, urdf: r.urdf}\n");
+    EXPECT_NE(e.find(d / "r.urdf:6:"), std::string::npos) << e;
+    EXPECT_NE(e.find("not a valid URDF: "), std::string::npos) << e;
+    EXPECT_EQ(e.find(".cpp"), std::string::npos) << "urdfdom's own source file: " << e;
+}
+
+TEST(bad_inputs, a_missing_mesh_names_its_line_in_the_urdf) {
+    temp_dir d;
+    d.file("r.urdf", std::string(urdf_head) + R"(    <visual><geometry><mesh filename="meshes/gone.stl"/></geometry></visual>
+  </link>
+</robot>
+)");
+    const auto e = error_of(d, "world:\n  robots:\n    - {name: r, urdf: r.urdf}\n");
+    EXPECT_NE(e.find(d / "r.urdf:5:39: mesh '" + d / "meshes/gone.stl' not found"), std::string::npos) << e;
+}
