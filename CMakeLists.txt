@@ -31,6 +31,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# the trial video is written with FFmpeg's own libraries: OpenCV's writer takes no muxer options
+pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libavutil)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 
 # the revision summary.json records, taken when the build is configured
@@ -75,7 +77,7 @@ target_include_directories(neuroloop_engine PUBLIC include PRIVATE src)
 target_compile_definitions(neuroloop_engine PUBLIC NEUROLOOP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(neuroloop_engine
   PUBLIC fmt::fmt Threads::Threads Eigen3::Eigen PkgConfig::ODE ${OpenCV_LIBS}
-  PRIVATE neuroloop_warnings yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11 muparser::muparser PkgConfig::URDFDOM PkgConfig::OSMESA assimp::assimp OpenSSL::Crypto)
+  PRIVATE neuroloop_warnings yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11 muparser::muparser PkgConfig::URDFDOM PkgConfig::OSMESA PkgConfig::LIBAV assimp::assimp OpenSSL::Crypto)
 target_include_directories(neuroloop_engine SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 
 add_executable(neuroloop src/app/main.cpp)

@@ -8,18 +8,41 @@
 #include <thread>
 #include <vector>
 
+#include <fmt/format.h>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "video_file.hpp"
+
 namespace neuroloop::io {
 
+namespace {
+// frames the file really holds, decoded: after a failure the encoder's count may include
+// packets that never reached the disk
+std::size_t decodable_frames(const std::string& file) {
+    cv::VideoCapture in(file, cv::CAP_FFMPEG);
+    std::size_t n = 0;
+    while (in.isOpened() && in.grab()) ++n;
+    return n;
+}
+}  // namespace
+
+std::optional<std::string> video_writer::size_problem(int width, int height) {
+    if (width < 2 || height < 2 || width > max_side_px || height > max_side_px)
+        return fmt::format("a video of {} x {} pixels has a side outside 2 .. {}", width, height, max_side_px);
+    if (static_cast<long>(width) * height > max_area_px)
+        return fmt::format("a video of {} x {} pixels is larger than the {} pixels an H.264 frame may hold", width, height, max_area_px);
+    return std::nullopt;
+}
+
 struct video_writer::impl {
-    std::string part, final_path, codec;
-    cv::VideoWriter writer;
+    std::string part, final_path, codec, error;
+    std::unique_ptr<video_file> file;
+    video_options options;
     cv::Size size;
-    std::vector<cv::Mat> slots;
+    std::vector<cv::Mat> slots;        // each with its own pixels
     std::size_t head = 0, count = 0;  // queue of filled slots: [head, head + count)
-    std::size_t frames = 0, dropped = 0;
+    std::size_t queued = 0, frames = 0, dropped = 0, lost = 0;
     bool closing = false, closed = false;
     mutable std::mutex m;
     std::condition_variable cv;
@@ -30,37 +53,42 @@ struct video_writer::impl {
         for (;;) {
             cv.wait(lock, [this] { return count > 0 || closing; });
             if (count == 0) return;
-            cv::Mat& frame = slots[head];
-            lock.unlock();
-            writer.write(frame);  // the slot stays owned by the encoder until popped below
+            const cv::Mat& frame = slots[head];
+            lock.unlock();  // the slot stays owned by the encoder until popped below
+            if (options.encode_delay_ms > 0) std::this_thread::sleep_for(std::chrono::duration<double, std::milli>(options.encode_delay_ms));
+            file->write(frame);
             lock.lock();
+            frames = file->frames();
             head = (head + 1) % slots.size();
             --count;
-            ++frames;
             cv.notify_all();
         }
     }
 };
 
-video_writer::video_writer(const std::string& stem, int width, int height, double fps, std::size_t queue_frames) : impl_(std::make_unique<impl>()) {
+video_writer::video_writer(const std::string& stem, int width, int height, double fps, video_options options) : impl_(std::make_unique<impl>()) {
     auto& w = *impl_;
-    w.size = {width, height};
-    // H.264 first; OpenCV picks the container from the extension, so the part file keeps it
-    const struct {
-        const char *ext, *name;
-        int fourcc;
-    } choices[] = {{".mp4", "H.264", cv::VideoWriter::fourcc('a', 'v', 'c', '1')}, {".avi", "MJPG", cv::VideoWriter::fourcc('M', 'J', 'P', 'G')}};
-    for (const auto& c : choices) {
+    if (const auto problem = size_problem(width, height)) throw std::runtime_error(*problem);
+    w.options = options;
+    // H.264 and its 4:2:0 chroma want even sides: an odd last row or column is left out
+    w.size = {width & ~1, height & ~1};
+    std::string why;
+    for (const auto& c : video_file::codecs) {
         w.part = stem + ".part" + c.ext;
-        if (w.writer.open(w.part, cv::CAP_FFMPEG, c.fourcc, fps, w.size, true) || w.writer.open(w.part, c.fourcc, fps, w.size, true)) {
+        auto f = std::make_unique<video_file>(w.part, c, w.size.width, w.size.height, fps);
+        if (f->is_open()) {
+            w.file = std::move(f);
             w.final_path = stem + c.ext;
             w.codec = c.name;
             break;
         }
+        why += fmt::format("{}{}: {}", why.empty() ? "" : "; ", c.name, f->error());
+        f.reset();
         std::filesystem::remove(w.part);
     }
-    if (!w.writer.isOpened()) throw std::runtime_error("no video encoder could be opened for " + stem + " (neither H.264 nor MJPG)");
-    w.slots.assign(std::max<std::size_t>(1, queue_frames), cv::Mat(w.size, CV_8UC3));
+    if (!w.file) throw std::runtime_error(fmt::format("no video encoder could be opened for {} ({})", stem, why));
+    w.slots.resize(std::max<std::size_t>(1, options.queue_frames));
+    for (auto& slot : w.slots) slot.create(w.size, CV_8UC3);
     w.encoder = std::thread([&w] { w.run(); });
 }
 
@@ -80,10 +108,13 @@ bool video_writer::push(const cv::Mat& frame, double budget_ms) {
     lock.unlock();  // the encoder never touches a slot beyond the queue
     if (frame.size() == w.size)
         frame.copyTo(slot);
+    else if (frame.cols / 2 * 2 == w.size.width && frame.rows / 2 * 2 == w.size.height)
+        frame(cv::Rect({0, 0}, w.size)).copyTo(slot);
     else
         cv::resize(frame, slot, w.size);
     lock.lock();
     ++w.count;
+    ++w.queued;
     w.cv.notify_all();
     return true;
 }
@@ -97,7 +128,11 @@ void video_writer::close() {
     }
     w.cv.notify_all();
     w.encoder.join();
-    w.writer.release();
+    const bool ok = w.file->finish();
+    w.error = w.file->error();
+    w.frames = ok ? w.file->frames() : decodable_frames(w.part);
+    w.lost = w.queued - std::min(w.queued, w.frames);
+    w.file.reset();
     std::filesystem::rename(w.part, w.final_path);
 }
 
@@ -111,5 +146,10 @@ std::size_t video_writer::dropped() const {
     std::lock_guard lock(impl_->m);
     return impl_->dropped;
 }
+std::size_t video_writer::lost() const {
+    std::lock_guard lock(impl_->m);
+    return impl_->lost;
+}
+const std::string& video_writer::error() const { return impl_->error; }
 
 }  // namespace neuroloop::io

@@ -22,8 +22,8 @@ struct run_profile {
     double max_lag_ms = 0;  ///< --realtime: how far the loop fell behind the wall clock at worst
     std::size_t render_frames = 0;
     struct video_info {
-        std::string path, codec;
-        std::size_t frames = 0, dropped = 0;
+        std::string path, codec, error;  ///< error: the first encoding or writing failure
+        std::size_t frames = 0, dropped = 0, lost = 0;  ///< frames: in the file; lost: queued but not written
     } video;
     bool realtime = false, interrupted = false;
     std::string failure;  ///< the numerical failure that ended the run (its outputs are complete up to it)

@@ -118,6 +118,7 @@ struct trial::impl {
         if (!found && want_video && !world.robot_names().empty()) cameras.push_back(default_observer(world)), found = true;
         rig = std::make_unique<camera_rig>(cameras, world, spec.step);
         if (want_video && found) observer = rig->find(filmed);
+        if (observer) trial_video::check_size(rig->spec(*observer), brain);
         if (!spec.video_inset.empty()) {
             inset = rig->find(spec.video_inset);
             if (!inset) throw core::input_error(spec.video_loc, fmt::format("video.inset: no camera '{}'", spec.video_inset), "the name of a camera in cameras");
@@ -289,7 +290,7 @@ run_result trial::impl::run() {
     for (auto& [camera, sensor] : sensors) sensor->finish();
     if (video) {
         video->close();
-        prof.video = {video->writer().path(), video->writer().codec(), video->writer().frames(), video->writer().dropped()};
+        prof.video = {video->writer().path(), video->writer().codec(), video->writer().error(), video->writer().frames(), video->writer().dropped(), video->writer().lost()};
     }
     prof.render_frames = rig->frames_rendered();
 

@@ -1,8 +1,14 @@
 #include "trial_video.hpp"
 
+#include <fmt/format.h>
+
 namespace neuroloop::loop {
 
 namespace {
+int frame_height(const render::camera_spec& observer, const brain::brain_model& brain) {
+    return observer.height + (brain.n_neurons ? io::strip_height_px : 0);
+}
+
 std::vector<io::raster_group> groups_of(const brain::brain_model& m) {
     std::vector<io::raster_group> g;
     for (const auto& p : m.populations) g.push_back({p.name, p.first, p.size});
@@ -10,14 +16,20 @@ std::vector<io::raster_group> groups_of(const brain::brain_model& m) {
 }
 }  // namespace
 
+void trial_video::check_size(const render::camera_spec& observer, const brain::brain_model& brain) {
+    if (const auto problem = io::video_writer::size_problem(observer.width, frame_height(observer, brain)))
+        throw core::input_error(observer.loc, fmt::format("camera '{}' films the video: {}", observer.name, *problem),
+                                fmt::format("width x height (plus {} px of raster strip with a brain) at most {} pixels, no side above {}", io::strip_height_px,
+                                            io::video_writer::max_area_px, io::video_writer::max_side_px));
+}
+
 trial_video::trial_video(const std::string& dir, const camera_rig& rig, std::size_t observer, std::optional<std::size_t> inset,
                          const brain::brain_model& brain, bool realtime)
     : brain_(brain),
       observer_(observer),
       inset_(inset),
       realtime_(realtime),
-      writer_(dir + "/video", rig.spec(observer).width, rig.spec(observer).height + (brain.n_neurons ? io::strip_height_px : 0),
-              rig.spec(observer).rate_hz),
+      writer_(dir + "/video", rig.spec(observer).width, frame_height(rig.spec(observer), brain), rig.spec(observer).rate_hz),
       strip_(groups_of(brain), 2000) {}
 
 void trial_video::note(const std::string& source, const std::string& event, const std::string& detail) {

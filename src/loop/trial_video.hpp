@@ -17,6 +17,11 @@ class trial_video {
 public:
     static constexpr double realtime_budget_ms = 5;
 
+    /// Throws input_error at the observer camera's entry if its frames, with the raster strip
+    /// when there is a brain, are larger than the encoder takes: refused before the run starts
+    /// rather than filmed into a file that holds no frames.
+    static void check_size(const render::camera_spec& observer, const brain::brain_model& brain);
+
     trial_video(const std::string& dir, const camera_rig& rig, std::size_t observer, std::optional<std::size_t> inset,
                 const brain::brain_model& brain, bool realtime);
     io::raster_strip& strip() { return strip_; }

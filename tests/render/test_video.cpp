@@ -1,5 +1,6 @@
 // video.mp4 through the CLI: it opens with the expected frame count and size, carries the raster
-// strip when there is a brain, and an interrupted run still leaves a playable file.
+// strip when there is a brain, an interrupted run still leaves a playable file, a killed one a
+// part file that plays up to about where it was killed, and a size no encoder takes is refused.
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -85,6 +86,43 @@ TEST(Video, an_interrupted_run_leaves_a_playable_video) {
     EXPECT_EQ(v.frames, s["video"]["frames"].get<int>());
     // one frame per 40 ms of simulated time, up to where it stopped
     EXPECT_NEAR(v.frames, s["simulated_s"].get<double>() * 25, 1.0);
+}
+
+TEST(Video, a_killed_run_leaves_a_part_file_whose_frames_play) {
+    temp_dir d;
+    const std::string scene = source("scenes/dog_motions.yaml"), out = d / "r", part = out + "/video.part.mp4";
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+        std::freopen("/dev/null", "w", stdout);
+        std::freopen("/dev/null", "w", stderr);
+        ::execl(NEUROLOOP_BINARY, "neuroloop", "run", scene.c_str(), "--out", out.c_str(), nullptr);
+        std::_Exit(127);
+    }
+    // kill once a few seconds of film are on disk, however slow the machine is today
+    const auto bytes = [&] { return std::filesystem::exists(part) ? std::filesystem::file_size(part) : 0; };
+    for (int waited = 0; waited < 1200 && bytes() < 120000; ++waited) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    ASSERT_EQ(::kill(pid, SIGKILL), 0);
+    int status = 0;
+    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    ASSERT_TRUE(WIFSIGNALED(status));
+    const video_stats v = decode(part);
+    // fragments of one second each: all but the last are complete, so at least two seconds play
+    EXPECT_GE(v.frames, 50);
+    EXPECT_EQ(v.width, 640);
+}
+
+TEST(Video, a_video_larger_than_the_encoder_takes_is_a_located_input_error) {
+    // at 8192 x 8192 H.264 failed, MJPG wrote every frame in vain, and summary.json counted
+    // frames the file did not hold
+    temp_dir d;
+    const std::string scene = scene_variant(d, "dog_stand.yaml", {{"motor:", "cameras:\n  - {name: observer, width: 8192, height: 8192, rate_hz: 25}\nmotor:"}});
+    for (const std::string command : {"check " + scene, "run " + scene + " --duration-s 0.1 --out " + d / "r"}) {
+        const auto r = run_neuroloop(command);
+        EXPECT_EQ(r.status, 2) << r.output;
+        EXPECT_NE(r.output.find(scene + ":17:5: camera 'observer' films the video: a video of 8192 x 8192 pixels"), std::string::npos) << r.output;
+    }
+    EXPECT_FALSE(std::filesystem::exists(d / "r/video.part.mp4"));
 }
 
 }  // namespace neuroloop::test

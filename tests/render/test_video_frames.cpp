@@ -1,0 +1,117 @@
+// The video writer keeps every frame it accepts, in order, and counts the rest: each frame
+// carries its number as big black and white blocks that survive H.264, the encoder is slowed
+// down so a small push budget drops frames, and the decoded file must hold exactly the frames
+// push() accepted. Sizes the encoder cannot take are refused before anything is written.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <thread>
+#include <vector>
+
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "../test_util.hpp"
+#include "frame_code.hpp"
+#include "neuroloop/io/video_writer.hpp"
+
+namespace neuroloop::test {
+
+namespace {
+// 12 bits in blocks of 64 x 64 pixels: frame numbers up to 4095
+const frame_code code{{0, 0, 256, 192}, 4, 3};
+
+cv::Mat numbered_frame(int k) { return code.frame({256, 192}, k); }
+
+std::vector<int> decoded_numbers(const std::string& file) {
+    cv::VideoCapture in(file, cv::CAP_FFMPEG);
+    std::vector<int> numbers;
+    cv::Mat f;
+    while (in.isOpened() && in.read(f)) numbers.push_back(code.read(f));
+    return numbers;
+}
+}  // namespace
+
+TEST(VideoFrames, the_block_code_reads_back_what_it_wrote) {
+    for (int k : {0, 1, 2, 1000, 4095}) EXPECT_EQ(code.read(numbered_frame(k)), k);
+}
+
+TEST(VideoFrames, a_slow_encoder_loses_no_accepted_frame_and_counts_every_dropped_one) {
+    temp_dir d;
+    constexpr int pushed = 240;
+    std::vector<int> accepted;
+    std::size_t frames = 0, dropped = 0, lost = 0;
+    std::string file;
+    {
+        // 8 ms a frame behind a queue of 4, pushed every 2 ms with 1 ms to spare: most frames are
+        // dropped, and those accepted wait in the queue while the next ones are copied in
+        io::video_writer w(d / "video", 256, 192, 25, {.queue_frames = 4, .encode_delay_ms = 8});
+        cv::Mat frame;
+        for (int k = 0; k < pushed; ++k) {
+            frame = numbered_frame(k);
+            if (w.push(frame, 1)) accepted.push_back(k);
+            std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        }
+        w.close();
+        frames = w.frames(), dropped = w.dropped(), lost = w.lost();
+        file = w.path();
+        EXPECT_EQ(w.codec(), "H.264");
+        EXPECT_EQ(w.error(), "");
+    }
+    ASSERT_GT(accepted.size(), 20u);
+    ASSERT_LT(accepted.size(), static_cast<std::size_t>(pushed) - 20) << "the encoder was not slow enough to drop frames";
+    EXPECT_EQ(frames + dropped, static_cast<std::size_t>(pushed));
+    EXPECT_EQ(frames, accepted.size());
+    EXPECT_EQ(lost, 0u);
+    const std::vector<int> decoded = decoded_numbers(file);
+    // in the file exactly what was accepted, each once, in order: none overwritten in the queue
+    EXPECT_EQ(decoded, accepted);
+    for (std::size_t i = 1; i < decoded.size(); ++i) ASSERT_LT(decoded[i - 1], decoded[i]) << "at frame " << i;
+}
+
+TEST(VideoFrames, every_frame_is_kept_when_the_loop_waits_for_the_encoder) {
+    temp_dir d;
+    std::vector<int> expected;
+    std::string file;
+    {
+        io::video_writer w(d / "video", 256, 192, 25, {.queue_frames = 2, .encode_delay_ms = 3});
+        for (int k = 0; k < 60; ++k) {
+            ASSERT_TRUE(w.push(numbered_frame(k), -1));
+            expected.push_back(k);
+        }
+        w.close();
+        EXPECT_EQ(w.frames(), 60u);
+        EXPECT_EQ(w.dropped(), 0u);
+        file = w.path();
+    }
+    EXPECT_EQ(decoded_numbers(file), expected);
+}
+
+TEST(VideoFrames, a_size_no_encoder_takes_is_refused_before_a_file_is_made) {
+    temp_dir d;
+    EXPECT_FALSE(io::video_writer::size_problem(640, 576));
+    EXPECT_FALSE(io::video_writer::size_problem(8192, 4352));
+    ASSERT_TRUE(io::video_writer::size_problem(8192, 8192));
+    EXPECT_NE(io::video_writer::size_problem(8192, 8192)->find("8192 x 8192"), std::string::npos);
+    EXPECT_TRUE(io::video_writer::size_problem(9000, 16));
+    EXPECT_THROW(io::video_writer(d / "video", 8192, 8192, 25), std::runtime_error);
+    EXPECT_TRUE(std::filesystem::is_empty(d.path));
+}
+
+TEST(VideoFrames, a_file_that_takes_no_bytes_counts_no_frames) {
+    // both part files lead to a device that is always full: the MP4 header already fails, the
+    // AVI's is buffered and every frame then fails; the count is what the file holds, and the
+    // failure is named
+    temp_dir d;
+    std::filesystem::create_symlink("/dev/full", d / "video.part.mp4");
+    std::filesystem::create_symlink("/dev/full", d / "video.part.avi");
+    io::video_writer w(d / "video", 256, 192, 25);
+    for (int k = 0; k < 80; ++k) w.push(numbered_frame(k), -1);
+    w.close();
+    EXPECT_EQ(w.frames(), 0u);
+    EXPECT_EQ(w.lost(), 80u);
+    EXPECT_NE(w.error().find("writing the video"), std::string::npos) << w.error();
+}
+
+}  // namespace neuroloop::test
