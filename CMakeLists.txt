@@ -31,8 +31,6 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-# the trial video is written with FFmpeg's own libraries: OpenCV's writer takes no muxer options
-pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libavutil)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 
 # the revision summary.json records, taken when the build is configured
@@ -42,6 +40,8 @@ if(NOT git_status EQUAL 0 OR NEUROLOOP_GIT_REVISION STREQUAL "")
   set(NEUROLOOP_GIT_REVISION unknown)
 endif()
 configure_file(src/loop/revision.cpp.in ${PROJECT_BINARY_DIR}/generated/revision.cpp @ONLY)
+# the trial video is written with FFmpeg's own libraries: OpenCV's writer takes no muxer options
+pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libavutil)
 
 add_library(neuroloop_warnings INTERFACE)
 target_compile_options(neuroloop_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion

@@ -11,8 +11,8 @@ packages=(
   libeigen3-dev libode-dev libopencv-dev liburdfdom-dev libassimp-dev libosmesa6-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev libmuparser-dev libssl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libavformat-dev libavcodec-dev libswscale-dev libavutil-dev
   clang libclang-rt-14-dev
+  libavformat-dev libavcodec-dev libswscale-dev libavutil-dev
   ffmpeg
   python3-brian python3-numpy python3-matplotlib python3-yaml
 )
