@@ -3,8 +3,10 @@
 // down so a small push budget drops frames, and the decoded file must hold exactly the frames
 // push() accepted. Sizes the encoder cannot take are refused before anything is written.
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 
 #include <chrono>
+#include <csignal>
 #include <filesystem>
 #include <thread>
 #include <vector>
@@ -14,6 +16,7 @@
 
 #include "../test_util.hpp"
 #include "frame_code.hpp"
+#include "neuroloop/io/output_file.hpp"
 #include "neuroloop/io/video_writer.hpp"
 
 namespace neuroloop::test {
@@ -99,19 +102,50 @@ TEST(VideoFrames, a_size_no_encoder_takes_is_refused_before_a_file_is_made) {
     EXPECT_TRUE(std::filesystem::is_empty(d.path));
 }
 
-TEST(VideoFrames, a_file_that_takes_no_bytes_counts_no_frames) {
-    // both part files lead to a device that is always full: the MP4 header already fails, the
-    // AVI's is buffered and every frame then fails; the count is what the file holds, and the
-    // failure is named
+TEST(VideoFrames, when_the_disk_fills_up_the_count_is_what_the_file_holds) {
+    // a file size limit stands for a full disk: writes past 40 kB fail (EFBIG, with SIGXFSZ
+    // ignored) after some fragments made it
     temp_dir d;
-    std::filesystem::create_symlink("/dev/full", d / "video.part.mp4");
-    std::filesystem::create_symlink("/dev/full", d / "video.part.avi");
-    io::video_writer w(d / "video", 256, 192, 25);
-    for (int k = 0; k < 80; ++k) w.push(numbered_frame(k), -1);
-    w.close();
-    EXPECT_EQ(w.frames(), 0u);
-    EXPECT_EQ(w.lost(), 80u);
-    EXPECT_NE(w.error().find("writing the video"), std::string::npos) << w.error();
+    std::vector<int> pushed;
+    std::size_t frames = 0, lost = 0;
+    std::string file, error;
+    {
+        rlimit old{};
+        ::getrlimit(RLIMIT_FSIZE, &old);
+        const auto old_handler = std::signal(SIGXFSZ, SIG_IGN);
+        rlimit small = old;
+        small.rlim_cur = 40000;
+        ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
+        io::video_writer w(d / "video", 256, 192, 25);
+        // noise between the blocks, so that each second's fragment takes some kilobytes
+        cv::Mat frame, noise(192, 256, CV_8UC3);
+        for (int k = 0; k < 250; ++k) {
+            cv::randu(noise, 0, 64);
+            frame = numbered_frame(k) + noise;
+            w.push(frame, -1);
+            pushed.push_back(k);
+        }
+        w.close();
+        ::setrlimit(RLIMIT_FSIZE, &old);
+        std::signal(SIGXFSZ, old_handler);
+        frames = w.frames(), lost = w.lost(), error = w.error(), file = w.path();
+    }
+    EXPECT_NE(error.find("writing the video"), std::string::npos) << error;
+    ASSERT_GT(frames, 0u);
+    ASSERT_LT(frames, pushed.size());
+    EXPECT_EQ(frames + lost, pushed.size());
+    // the frames counted are the file's, from the first on
+    const std::vector<int> decoded = decoded_numbers(file);
+    EXPECT_EQ(decoded.size(), frames);
+    EXPECT_EQ(decoded, std::vector<int>(pushed.begin(), pushed.begin() + static_cast<long>(decoded.size())));
+}
+
+TEST(VideoFrames, a_link_planted_at_the_part_name_is_refused_not_written_through) {
+    temp_dir d;
+    const std::string victim = d.file("victim.txt", "keep me\n");
+    std::filesystem::create_symlink(victim, d / "video.part.mp4");
+    EXPECT_THROW(io::video_writer(d / "video", 256, 192, 25), io::write_error);
+    EXPECT_EQ(read_file(victim), "keep me\n");
 }
 
 }  // namespace neuroloop::test
