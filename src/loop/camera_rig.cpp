@@ -61,7 +61,9 @@ void camera_rig::capture(core::tick t, const world::world& w) {
         c.fresh = t == 0 || frame_at(t) != frame_at(t - c.step);
         if (!c.fresh) continue;
         if (c.live) {
-            c.live->read(c.image);  // at the end of a file the last frame stays
+            // a file plays at its own rate, whatever the camera's: the frame due at t, and at
+            // the end of a file the last frame stays
+            c.live->read_at(core::to_s(t), c.image);
             continue;
         }
         if (!visuals_taken) w.visuals(visuals_), visuals_taken = true;

@@ -27,9 +27,12 @@ struct video_input::impl {
     video_spec spec;
     bool camera;
     cv::VideoCapture cap;
-    cv::Mat raw;
+    cv::Mat raw, converted;
     cv::Size size;
+    double fps = 0;
+    long frames_in_file = 0;  ///< as the container declares it, 0 when unknown
     long read_count = 0, read_since_open = 0;
+    long next = 0;  ///< the frame the next grab() gives, counted across loops: it is stamped next / fps
 
     explicit impl(const video_spec& s) : spec(s), camera(is_device_number(s.source)) {
         if (s.width < 0 || s.height < 0 || (s.width == 0) != (s.height == 0))
@@ -37,6 +40,8 @@ struct video_input::impl {
         if (s.source.empty()) throw core::input_error(where(s), "video: no source given", expected_source);
         if (!camera) core::require_regular_file(s.source, where(s), "video source");
         open();
+        fps = camera ? 0 : std::max(0.0, cap.get(cv::CAP_PROP_FPS));
+        frames_in_file = camera ? 0 : std::max(0L, static_cast<long>(cap.get(cv::CAP_PROP_FRAME_COUNT)));
         size = s.width > 0 ? cv::Size(s.width, s.height)
                            : cv::Size(static_cast<int>(cap.get(cv::CAP_PROP_FRAME_WIDTH)), static_cast<int>(cap.get(cv::CAP_PROP_FRAME_HEIGHT)));
     }
@@ -46,26 +51,50 @@ struct video_input::impl {
         // backend tried (and complaining) on a file that is not a video
         const int api = cv::videoio_registry::hasBackend(cv::CAP_FFMPEG) ? cv::CAP_FFMPEG : cv::CAP_ANY;
         if (camera ? cap.open(std::stoi(spec.source)) : cap.open(spec.source, api)) {
+            // a device holds only its newest frame: a reader at its own rate sees the present
+            if (camera) cap.set(cv::CAP_PROP_BUFFERSIZE, 1);
             read_since_open = 0;
             return;
         }
         throw core::input_error(where(spec), fmt::format("video source '{}' cannot be opened", spec.source), expected_source);
     }
 
-    bool next_raw() {
-        if (cap.read(raw) && !raw.empty()) {
-            ++read_since_open;
-            return true;
+    /// Moves on to the next frame without converting its pixels.
+    bool grab() {
+        // a grab past the end would lose the last frame's pixels, which stay on show
+        if (!spec.loop && frames_in_file > 0 && read_since_open >= frames_in_file) return false;
+        if (!cap.grab()) {
+            // at the end of a looping file start again, unless it gave nothing at all
+            if (camera || !spec.loop || read_since_open == 0) return false;
+            cap.set(cv::CAP_PROP_POS_FRAMES, 0);
+            if (!cap.grab()) {
+                cap.release();
+                open();  // a backend that cannot seek
+                if (!cap.grab()) return false;
+            }
+            read_since_open = 0;
         }
-        // at the end of a looping file start again, unless it gave nothing at all
-        if (camera || !spec.loop || read_since_open == 0) return false;
-        cap.set(cv::CAP_PROP_POS_FRAMES, 0);
-        if (!cap.read(raw) || raw.empty()) {
-            cap.release();
-            open();  // a backend that cannot seek
-            if (!cap.read(raw) || raw.empty()) return false;
+        ++read_since_open;
+        ++next;
+        return true;
+    }
+
+    /// The grabbed frame, BGR at the requested size, into `frame`.
+    bool deliver(cv::Mat& frame) {
+        if (!cap.retrieve(raw) || raw.empty()) return false;
+        if (size.width <= 0) size = raw.size();  // a container that did not declare its size
+        const cv::Mat* bgr = &raw;
+        if (raw.channels() != 3) {
+            cv::cvtColor(raw, converted, raw.channels() == 1 ? cv::COLOR_GRAY2BGR : cv::COLOR_BGRA2BGR);
+            bgr = &converted;
         }
-        read_since_open = 1;
+        if (bgr->size() == size) {
+            bgr->copyTo(frame);
+        } else {
+            const bool shrinking = bgr->cols >= size.width && bgr->rows >= size.height;
+            cv::resize(*bgr, frame, size, 0, 0, shrinking ? cv::INTER_AREA : cv::INTER_LINEAR);
+        }
+        ++read_count;
         return true;
     }
 };
@@ -75,29 +104,20 @@ video_input::~video_input() = default;
 video_input::video_input(video_input&&) noexcept = default;
 video_input& video_input::operator=(video_input&&) noexcept = default;
 
-bool video_input::read(cv::Mat& frame) {
+bool video_input::read(cv::Mat& frame) { return impl_->grab() && impl_->deliver(frame); }
+
+bool video_input::read_at(double t_s, cv::Mat& frame) {
     auto& m = *impl_;
-    if (!m.next_raw()) return false;
-    if (m.size.width <= 0) m.size = m.raw.size();  // a container that did not declare its size
-    const cv::Mat* bgr = &m.raw;
-    cv::Mat converted;
-    if (m.raw.channels() != 3) {
-        cv::cvtColor(m.raw, converted, m.raw.channels() == 1 ? cv::COLOR_GRAY2BGR : cv::COLOR_BGRA2BGR);
-        bgr = &converted;
-    }
-    if (bgr->size() == m.size) {
-        bgr->copyTo(frame);
-    } else {
-        const bool shrinking = bgr->cols >= m.size.width && bgr->rows >= m.size.height;
-        cv::resize(*bgr, frame, m.size, 0, 0, shrinking ? cv::INTER_AREA : cv::INTER_LINEAR);
-    }
-    ++m.read_count;
-    return true;
+    if (m.camera || m.fps <= 0) return read(frame);
+    // frames passed over are only grabbed: nobody sees them, so their pixels are not converted
+    bool moved = false;
+    while (static_cast<double>(m.next) / m.fps <= t_s + 1e-9 && m.grab()) moved = true;
+    return moved && m.deliver(frame);
 }
 
 cv::Size video_input::frame_size() const { return impl_->size; }
-double video_input::fps() const { return std::max(0.0, impl_->cap.get(cv::CAP_PROP_FPS)); }
-int video_input::frame_count() const { return impl_->camera ? 0 : std::max(0, static_cast<int>(impl_->cap.get(cv::CAP_PROP_FRAME_COUNT))); }
+double video_input::fps() const { return impl_->camera ? std::max(0.0, impl_->cap.get(cv::CAP_PROP_FPS)) : impl_->fps; }
+int video_input::frame_count() const { return static_cast<int>(impl_->frames_in_file); }
 long video_input::frames_read() const { return impl_->read_count; }
 bool video_input::is_camera() const { return impl_->camera; }
 const video_spec& video_input::spec() const { return impl_->spec; }

@@ -22,6 +22,13 @@ public:
     /// The next frame, resized to the requested size, into `frame` (reused when it has the right
     /// size and type). False at the end of a file that does not loop, or when a camera stops.
     bool read(cv::Mat& frame);
+    /// The frame a viewer sees at time `t_s` of a file played from time 0: the latest stamped
+    /// at or before t_s (frame k of a file at f frames a second is stamped k / f), so a file
+    /// keeps its own timing whatever the rate it is read at. Frames passed over are skipped
+    /// undecoded into pixels. False, and `frame` untouched, when that is still the frame
+    /// returned last (or the file has ended). A camera device, or a file that declares no
+    /// rate, gives its next frame as read() does.
+    bool read_at(double t_s, cv::Mat& frame);
 
     /// Size of the frames read() returns.
     cv::Size frame_size() const;
@@ -29,7 +36,7 @@ public:
     double fps() const;
     /// Frames in a file as its container declares them (0 for a camera or when unknown).
     int frame_count() const;
-    /// Frames returned so far, across loops.
+    /// Frames returned so far (not those skipped), across loops.
     long frames_read() const;
     bool is_camera() const;
     const video_spec& spec() const;
