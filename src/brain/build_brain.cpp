@@ -173,10 +173,8 @@ void check_projections(const brain_spec& spec, const brain_model& m) {
 
 // Rough peak bytes, counted before anything is allocated. A neuron: state variables (a typical
 // membrane has up to 16), per receptor its conductance, auxiliary state and delay ring, bookkeeping
-// (input current, refractory count, spike flags, position). A synapse while connect() draws and
-// sorts it: the 32-byte draft in a vector that may hold twice its size while growing, the stable
-// sort's buffer of half of them, then the table's target, weight and origin.
-constexpr double bytes_per_neuron = 8.0 * (16 + 8), bytes_per_receptor = 8.0 * 4, bytes_per_synapse = 2 * 32 + 16 + 12 + 4;
+// (input current, refractory count, spike flags, position). A synapse: bytes_per_synapse.
+constexpr double bytes_per_neuron = 8.0 * (16 + 8), bytes_per_receptor = 8.0 * 4;
 
 double expected_synapses(const projection_spec& p, double n_pre, double n_post) {
     switch (p.rule) {

@@ -11,6 +11,11 @@ struct synapse_origin {
     std::vector<std::int32_t> stdp_rule;    ///< per projection, its STDP rule, or −1
 };
 
+/// Peak bytes per synapse while connect() builds the table, for refusing what cannot be built: the
+/// 32-byte draft in a vector that may hold twice its size while growing, the stable sort's buffer
+/// of half of them, then the table's target, weight and origin.
+inline constexpr double bytes_per_synapse = 2 * 32 + 16 + 12 + 4;
+
 /// Fills m.synapses and m.max_delay_steps from the projections; m.populations must be built.
 synapse_origin connect(const brain_spec& spec, brain_model& m);
 

@@ -15,6 +15,7 @@
 #include "neuroloop/core/rng.hpp"
 #include "neuroloop/core/suggest.hpp"
 #include "neuroloop/brain/nef.hpp"
+#include "connect.hpp"
 #include "nef_function.hpp"
 
 namespace neuroloop::brain {
@@ -92,10 +93,12 @@ expanded_spec expand_ensembles(const brain_spec& spec, std::uint64_t seed, doubl
             throw input_error(c.loc, fmt::format("connection '{}' is defined twice", c.name), "unique connection names (key `name:`)");
         const auto& pre = require_ensemble(x, c.pre, c.pre_loc);
         const auto& post = require_ensemble(x, c.post, c.post_loc);
-        // the weight matrix, solved in doubles and kept in floats until connect() draws it
+        // the weight matrix, solved in doubles and kept in floats until connect() draws each pair
+        // as a synapse: refused before the (long) decoder solve if that cannot be built
         const double pairs = static_cast<double>(pre.size()) * static_cast<double>(post.size());
         double peak = memory;
-        core::reserve_memory(peak, 12 * pairs, c.loc, fmt::format("connection '{}' ({} × {} weights)", core::echo(c.name), pre.size(), post.size()));
+        core::reserve_memory(peak, (12 + bytes_per_synapse) * pairs, c.loc,
+                             fmt::format("connection '{}' ({} × {} weights and synapses)", core::echo(c.name), pre.size(), post.size()));
         memory += 4 * pairs;
         const Eigen::MatrixXd d = function_decoders(c.function, pre, ensemble_key(seed, c.pre));
         const Eigen::MatrixXd map = dimension_map(c, static_cast<std::size_t>(d.cols()), post.dimensions);

@@ -26,7 +26,7 @@ void reserve_memory(double& total, double bytes, const source_loc& loc, const st
     throw input_error(loc,
                       fmt::format("{} needs about {} of memory ({} for the brain so far), more than the {} a brain may take here", what,
                                   human_bytes(bytes), human_bytes(total), human_bytes(budget)),
-                      fmt::format("a smaller network (half of this machine's {} of memory)", human_bytes(physical_bytes())));
+                      fmt::format("a smaller network; a brain may take half of this machine's {}", human_bytes(physical_bytes())));
 }
 
 }  // namespace neuroloop::core

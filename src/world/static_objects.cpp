@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include <fmt/format.h>
+#include <opencv2/imgcodecs.hpp>
 
 #include "object_settings.hpp"
 #include "scene_object.hpp"
@@ -118,6 +119,9 @@ std::unique_ptr<scene_object> make_image(const object_spec& s, object_context&) 
     const double yaw = r.number("yaw_deg", 180, -360, 360) * M_PI / 180;
     r.finish();
     core::require_regular_file(file, r.loc("file"), s.name + ".file: image");
+    // its first bytes, so that a file that is no image fails here and not when first drawn
+    if (!cv::haveImageReader(file))
+        throw core::input_error(r.loc("file"), fmt::format("{}.file: '{}' is not an image OpenCV can read", s.name, core::echo(file)), "a PNG or JPEG file");
     shape board;
     board.size = {0.01, w, h};
     return std::make_unique<drawn_shape>(board, pose_of(at, yaw), std::array<float, 4>{1, 1, 1, 1}, file);

@@ -67,6 +67,9 @@ TEST(cli_limits, an_image_or_a_camera_file_that_is_a_fifo) {
     ASSERT_EQ(::mkfifo((d / "fifo").c_str(), 0600), 0);
     expect_error(check(d.file("image.yaml", "world:\n  objects:\n    - {name: board, kind: image, file: fifo}\n")),
                  "image.yaml:3:40: board.file: image '" + d / "fifo" + "' is a FIFO");
+    d.file("text.png", "not an image\n");
+    expect_error(check(d.file("text.yaml", "world:\n  objects:\n    - {name: board, kind: image, file: text.png}\n")),
+                 "text.yaml:3:40: board.file: '" + d / "text.png" + "' is not an image OpenCV can read");
     const auto r = run_command("timeout 20 " + std::string(NEUROLOOP_BINARY) + " run " + source("scenes/vnr_dog.yaml") + " --duration-s 0.01 --no-video --camera nose=" +
                                d / "fifo" + " --out " + d / "run");
     expect_error(r, "--camera: video source '" + d / "fifo" + "' is a FIFO");
@@ -122,6 +125,10 @@ projections:
     EXPECT_NE(r.output.find("more than the"), std::string::npos) << r.output;
     d.file("nef.yaml", "dt_ms: 1\nensembles:\n  - {name: big, neurons: 30000, dimensions: 1}\n");
     expect_error(check(d.file("s3.yaml", "brain: nef.yaml\n")), "nef.yaml:3:5: ensemble 'big' of 30000 neurons (its decoder solve) needs about");
+    // a 12000-neuron ensemble is solved in minutes, but its recurrent all-to-all connection does
+    // not fit: refused before the solve
+    d.file("nef2.yaml", "dt_ms: 1\nensembles:\n  - {name: big, neurons: 12000, dimensions: 1}\nconnections:\n  - {from: big, to: big}\n");
+    expect_error(check(d.file("s4.yaml", "brain: nef2.yaml\n")), "nef2.yaml:5:5: connection");
 }
 
 TEST(cli_limits, sigterm_during_a_long_brain_build_ends_with_143) {
