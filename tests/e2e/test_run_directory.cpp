@@ -232,3 +232,20 @@ TEST(run_directory, summary_records_the_command_line_revision_and_a_sha256_of_ev
     }
     EXPECT_EQ(by_role.at("scene")["path"], scene);
 }
+
+TEST(run_directory, a_numerical_failure_is_a_status_with_complete_outputs_up_to_it) {
+    temp_dir d;
+    // a negative conductance larger than the leak makes v run away: exit 3, outputs published
+    d.file("brain.yaml",
+           "dt_ms: 0.1\npopulations:\n  - name: n\n    size: 3\n    model: lif_cond\n    integrator: euler\n"
+           "    receptors: [{name: e, tau_ms: 1000, e_rev_mV: 0}]\n    init: {g_e: -1000}\n");
+    const auto r = run_neuroloop("run " + d.file("scene.yaml", "brain: brain.yaml\nduration_s: 2\n") + " --out " + d / "r");
+    ASSERT_EQ(r.status, 3) << r.output;
+    const auto s = summary_of(d / "r");
+    EXPECT_EQ(s["status"], "numerical_failure");
+    EXPECT_EQ(s["error"], "");
+    for (const char* f : {"spikes.csv", "traces.csv", "events.csv", "raster.png"}) {
+        EXPECT_TRUE(fs::exists(d / "r/" + f)) << f;
+        EXPECT_FALSE(fs::exists(d / "r/" + f + ".part")) << f;
+    }
+}
