@@ -266,7 +266,10 @@ run_result trial::impl::run() {
         prof.record_s += seconds_since(t3);
         if (opt.realtime) {
         // whole rows reach the disk every simulated second: a killed run keeps what it had
-        if (t_end / core::ticks_per_s != (t_end - step) / core::ticks_per_s) rec.flush();
+        if (t_end / core::ticks_per_s != (t_end - step) / core::ticks_per_s) {
+            rec.flush();
+            for (auto& [camera, sensor] : sensors) sensor->flush();
+        }
             const auto deadline = t_run + std::chrono::microseconds(t_end);
             const auto now = clock_type::now();
             prof.max_lag_ms = std::max(prof.max_lag_ms, std::chrono::duration<double, std::milli>(now - deadline).count());

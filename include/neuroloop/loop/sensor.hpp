@@ -33,6 +33,8 @@ public:
     virtual void process(core::tick t, const cv::Mat& frame, core::signal_bus& bus) = 0;
     /// Opens what the sensor writes into the run directory.
     virtual void start(const std::string& /*out_dir*/) {}
+    /// Writes out the whole rows recorded so far (every simulated second, so a killed run keeps them).
+    virtual void flush() {}
     /// Flushes and closes it (called once, also after an interruption).
     virtual void finish() {}
 };

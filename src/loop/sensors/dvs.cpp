@@ -48,6 +48,9 @@ public:
             out_->end_row();
         }
     }
+    void flush() override {
+        if (out_) out_->flush();
+    }
     void finish() override {
         if (out_) out_->close();
     }
