@@ -7,7 +7,9 @@
 #include <unistd.h>
 
 #include <csignal>
+#include <cstdio>
 #include <thread>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -131,9 +133,40 @@ projections:
     expect_error(check(d.file("s4.yaml", "brain: nef2.yaml\n")), "nef2.yaml:5:5: connection");
 }
 
-TEST(cli_limits, sigterm_during_a_long_brain_build_ends_with_143) {
+namespace {
+// The exit status of neuroloop `args` sent `sig` after `delay_ms`; fails if it is still running 5 s later.
+int status_after_signal(const std::vector<std::string>& args, int sig, int delay_ms) {
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+        std::freopen("/dev/null", "w", stdout);
+        std::freopen("/dev/null", "w", stderr);
+        std::vector<char*> argv{const_cast<char*>("neuroloop")};
+        for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+        argv.push_back(nullptr);
+        ::execv(NEUROLOOP_BINARY, argv.data());
+        ::_exit(127);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
+    ::kill(pid, sig);
+    int st = 0;
+    const auto sent = std::chrono::steady_clock::now();
+    while (::waitpid(pid, &st, WNOHANG) == 0) {
+        if (std::chrono::steady_clock::now() - sent > std::chrono::seconds(5)) {
+            ::kill(pid, SIGKILL);
+            ::waitpid(pid, &st, 0);
+            ADD_FAILURE() << "signal " << sig << " was ignored";
+            return -1;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    EXPECT_TRUE(WIFEXITED(st)) << "ended by signal " << WTERMSIG(st);
+    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+}  // namespace
+
+TEST(cli_limits, sigint_and_sigterm_stop_a_long_brain_build) {
     temp_dir d;
-    // about 10^9 synapses: under the memory limit but minutes to draw
+    // about 8·10^7 synapses: under the memory limit, but many seconds to draw
     d.file("slow.yaml", R"(dt_ms: 0.1
 populations:
   - {name: a, size: 40000, model: lif_cond, receptors: [{name: e, tau_ms: 5, e_rev_mV: 0}]}
@@ -141,25 +174,15 @@ projections:
   - {name: aa, from: a, to: a, receptor: e, rule: fixed_probability, p: 0.05, weight_nS: 1, delay_ms: 1}
 )");
     const auto scene = d.file("scene.yaml", "brain: slow.yaml\n");
-    for (const auto& [sig, status] : {std::pair{SIGTERM, 143}, std::pair{SIGINT, 130}}) {
-        const pid_t pid = ::fork();
-        if (pid == 0) {
-            ::execl(NEUROLOOP_BINARY, "neuroloop", "check", scene.c_str(), static_cast<char*>(nullptr));
-            ::_exit(127);
-        }
-        std::this_thread::sleep_for(std::chrono::seconds(2));
-        ::kill(pid, sig);
-        int st = 0;
-        const auto sent = std::chrono::steady_clock::now();
-        while (::waitpid(pid, &st, WNOHANG) == 0 && std::chrono::steady_clock::now() - sent < std::chrono::seconds(20))
-            std::this_thread::sleep_for(std::chrono::milliseconds(50));
-        if (::waitpid(pid, &st, WNOHANG) == 0) {
-            ::kill(pid, SIGKILL);
-            ::waitpid(pid, &st, 0);
-            FAIL() << "signal " << sig << " was ignored during the build";
-        }
-        EXPECT_LT(std::chrono::steady_clock::now() - sent, std::chrono::seconds(5));
-        ASSERT_TRUE(WIFEXITED(st)) << "killed by signal " << WTERMSIG(st);
-        EXPECT_EQ(WEXITSTATUS(st), status) << sig;
-    }
+    EXPECT_EQ(status_after_signal({"check", scene}, SIGTERM, 1500), 143);
+    EXPECT_EQ(status_after_signal({"check", scene}, SIGINT, 1500), 130);
+    EXPECT_EQ(status_after_signal({"run", scene, "--out", d / "r1"}, SIGTERM, 1500), 143);
+}
+
+TEST(cli_limits, sigterm_ends_a_run_like_ctrl_c_with_143) {
+    temp_dir d;
+    const std::string out = d / "r";
+    EXPECT_EQ(status_after_signal({"run", source("scenes/coba.yaml"), "--duration-s", "500", "--out", out}, SIGTERM, 2000), 143);
+    EXPECT_NE(read_file(out + "/events.csv").find("interrupted"), std::string::npos);
+    EXPECT_TRUE(std::filesystem::exists(out + "/summary.json"));
 }
