@@ -26,8 +26,8 @@ std::string listed(const std::vector<std::string>& names) {
     if (names.size() > 5) s += fmt::format(" and {} more", names.size() - 5);
     return s;
 }
-}  // namespace
 
+// a name neuroloop writes into a run directory: a file of the contract, its .part file, inputs/
 bool is_run_file(const std::string& name) {
     std::string_view n = name;
     if (n.ends_with(".part")) n.remove_suffix(5);
@@ -35,6 +35,7 @@ bool is_run_file(const std::string& name) {
     if (std::find(run_files.begin(), run_files.end(), n) != run_files.end()) return true;
     return n.starts_with("dvs_events_") && n.ends_with(".csv");  // one per recorded DVS sensor
 }
+}  // namespace
 
 void prepare_run_directory(const std::string& dir, bool overwrite) {
     const core::source_loc at{"--out"};

@@ -10,8 +10,4 @@ namespace neuroloop::loop {
 /// anything else is there. Throws core::input_error located at --out.
 void prepare_run_directory(const std::string& dir, bool overwrite);
 
-/// True for a name neuroloop writes into a run directory (summary.json, spikes.csv, …, their
-/// .part files, inputs).
-bool is_run_file(const std::string& name);
-
 }  // namespace neuroloop::loop
