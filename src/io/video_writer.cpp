@@ -133,7 +133,9 @@ void video_writer::close() {
     w.frames = ok ? w.file->frames() : decodable_frames(w.part);
     w.lost = w.queued - std::min(w.queued, w.frames);
     w.file.reset();
-    std::filesystem::rename(w.part, w.final_path);
+    // a video that failed keeps its part name, as every output of a failed run does
+    if (ok) std::filesystem::rename(w.part, w.final_path);
+    else w.final_path = w.part;
 }
 
 const std::string& video_writer::path() const { return impl_->final_path; }

@@ -289,12 +289,14 @@ run_result trial::impl::run() {
     if (!failure.empty()) rec.event(sim_ms, "loop", "numerical_failure", failure);
     if (prof.deadline_misses > 10) rec.event(sim_ms, "loop", "deadline_misses", fmt::format("{} in all", prof.deadline_misses));
     rec.event(sim_ms, "loop", "end", fmt::format("{} steps", done_steps));
-    rec.finish(sim_ms);
-    for (auto& [camera, sensor] : sensors) sensor->finish();
+    // the video first: a video the disk or encoder refused fails the run, whose CSVs then stay .part
     if (video) {
         video->close();
         prof.video = {video->writer().path(), video->writer().codec(), video->writer().error(), video->writer().frames(), video->writer().dropped(), video->writer().lost()};
+        if (!prof.video.error.empty()) throw io::write_error(fmt::format("cannot write {}: {}", prof.video.path, prof.video.error));
     }
+    rec.finish(sim_ms);
+    for (auto& [camera, sensor] : sensors) sensor->finish();
     prof.render_frames = rig->frames_rendered();
 
     prof.run_s = run_s;

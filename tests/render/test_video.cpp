@@ -125,4 +125,23 @@ TEST(Video, a_video_larger_than_the_encoder_takes_is_a_located_input_error) {
     EXPECT_FALSE(std::filesystem::exists(d / "r/video.part.mp4"));
 }
 
+TEST(Video, a_video_the_disk_refuses_fails_the_run_and_counts_what_it_holds) {
+    // a file size limit of 40 kB stands for a full disk: the video outgrows it, the CSVs (traces
+    // every 5 s) do not
+    temp_dir d;
+    const std::string scene = scene_variant(d, "dog_stand.yaml", {{"trace_interval_ms: 10 ", "trace_interval_ms: 5000 "}}), out = d / "r";
+    const auto r = run_command("bash -c 'ulimit -f 40; trap \"\" XFSZ; exec " + std::string(NEUROLOOP_BINARY) + " run " + scene + " --duration-s 8 --out " + out + "'");
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_NE(r.output.find("cannot write " + out + "/video.part.mp4"), std::string::npos) << r.output;
+    const auto s = summary(out);
+    EXPECT_EQ(s["status"], "failed");
+    EXPECT_EQ(s["video"]["file"], "video.part.mp4");
+    EXPECT_NE(s["video"]["error"].get<std::string>(), "");
+    const int frames = s["video"]["frames"].get<int>();
+    EXPECT_GT(frames, 0);
+    EXPECT_EQ(frames + s["video"]["lost_frames"].get<int>(), 200);  // 8 s at 25 frames a second
+    EXPECT_EQ(decode(out + "/video.part.mp4").frames, frames);
+    EXPECT_TRUE(std::filesystem::exists(out + "/events.csv.part"));  // a failed run's outputs keep their part names
+}
+
 }  // namespace neuroloop::test

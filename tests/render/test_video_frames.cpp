@@ -131,6 +131,7 @@ TEST(VideoFrames, when_the_disk_fills_up_the_count_is_what_the_file_holds) {
         frames = w.frames(), lost = w.lost(), error = w.error(), file = w.path();
     }
     EXPECT_NE(error.find("writing the video"), std::string::npos) << error;
+    EXPECT_EQ(file, d / "video.part.mp4");  // a failed output keeps its part name
     ASSERT_GT(frames, 0u);
     ASSERT_LT(frames, pushed.size());
     EXPECT_EQ(frames + lost, pushed.size());

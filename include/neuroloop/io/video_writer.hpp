@@ -38,10 +38,11 @@ public:
     /// slot (negative: as long as it takes); returns false, and counts the frame as dropped, if
     /// none freed up in time. Allocates nothing.
     bool push(const cv::Mat& frame, double budget_ms);
-    /// Encodes what is queued, finishes the file and gives it its name.
+    /// Encodes what is queued, finishes the file and gives it its name; after a failure (see
+    /// error()) the file keeps its part name.
     void close();
 
-    const std::string& path() const;   ///< the final file name, video.mp4 or video.avi
+    const std::string& path() const;   ///< the final file name, video.mp4 or video.avi (video.part.* after a failure)
     const std::string& codec() const;  ///< "H.264" or "MJPG"
     std::size_t frames() const;        ///< written into the file so far
     std::size_t dropped() const;       ///< pushed but not queued for lack of a free slot
