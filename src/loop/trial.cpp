@@ -263,13 +263,13 @@ run_result trial::impl::run() {
         prof.transfer_s += std::chrono::duration<double>(t3 - t2).count();
         if (t_end % trace_period == 0) rec.traces(core::to_ms(t_end), state, bus);
         if (video) video->frame(t_end, *rig);
-        prof.record_s += seconds_since(t3);
-        if (opt.realtime) {
         // whole rows reach the disk every simulated second: a killed run keeps what it had
         if (t_end / core::ticks_per_s != (t_end - step) / core::ticks_per_s) {
             rec.flush();
             for (auto& [camera, sensor] : sensors) sensor->flush();
         }
+        prof.record_s += seconds_since(t3);
+        if (opt.realtime) {
             const auto deadline = t_run + std::chrono::microseconds(t_end);
             const auto now = clock_type::now();
             prof.max_lag_ms = std::max(prof.max_lag_ms, std::chrono::duration<double, std::milli>(now - deadline).count());
