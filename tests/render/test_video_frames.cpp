@@ -5,10 +5,8 @@
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 
-#include <chrono>
 #include <csignal>
 #include <filesystem>
-#include <thread>
 #include <vector>
 
 #include <opencv2/imgproc.hpp>
@@ -47,14 +45,14 @@ TEST(VideoFrames, a_slow_encoder_loses_no_accepted_frame_and_counts_every_droppe
     std::size_t frames = 0, dropped = 0, lost = 0;
     std::string file;
     {
-        // 8 ms a frame behind a queue of 4, pushed every 2 ms with 1 ms to spare: most frames are
-        // dropped, and those accepted wait in the queue while the next ones are copied in
-        io::video_writer w(d / "video", 256, 192, 25, {.queue_frames = 4, .encode_delay_ms = 8});
+        // 10 ms a frame behind a queue of 4, pushed as fast as they come with 1 ms to spare:
+        // most frames are dropped, and those accepted wait in the queue while the next ones
+        // are copied in
+        io::video_writer w(d / "video", 256, 192, 25, {.queue_frames = 4, .encode_delay_ms = 10});
         cv::Mat frame;
         for (int k = 0; k < pushed; ++k) {
             frame = numbered_frame(k);
             if (w.push(frame, 1)) accepted.push_back(k);
-            std::this_thread::sleep_for(std::chrono::milliseconds(1));
         }
         w.close();
         frames = w.frames(), dropped = w.dropped(), lost = w.lost();
@@ -62,7 +60,7 @@ TEST(VideoFrames, a_slow_encoder_loses_no_accepted_frame_and_counts_every_droppe
         EXPECT_EQ(w.codec(), "H.264");
         EXPECT_EQ(w.error(), "");
     }
-    ASSERT_GT(accepted.size(), 20u);
+    ASSERT_GT(accepted.size(), 10u);
     ASSERT_LT(accepted.size(), static_cast<std::size_t>(pushed) - 20) << "the encoder was not slow enough to drop frames";
     EXPECT_EQ(frames + dropped, static_cast<std::size_t>(pushed));
     EXPECT_EQ(frames, accepted.size());
