@@ -12,9 +12,10 @@ struct synapse_origin {
 };
 
 /// Peak bytes per synapse while connect() builds the table, for refusing what cannot be built: the
-/// 32-byte draft in a vector that may hold twice its size while growing, the stable sort's buffer
-/// of half of them, then the table's target, weight and origin.
-inline constexpr double bytes_per_synapse = 2 * 32 + 16 + 12 + 4;
+/// 32-byte draft (in a vector that grows), the stable sort's buffer of half of them, then the
+/// table's target, weight and origin. Measured: 54 B (4.3 GB peak for 8·10^7 synapses); a third
+/// more for the vector's spare capacity at other sizes.
+inline constexpr double bytes_per_synapse = 72;
 
 /// Fills m.synapses and m.max_delay_steps from the projections; m.populations must be built.
 synapse_origin connect(const brain_spec& spec, brain_model& m);
