@@ -18,9 +18,13 @@ std::string echo(const std::string& value, std::size_t max_chars) {
 }
 
 namespace {
+// the last guard against a message flooding the terminal: a name nobody echoed short (a 100 kB
+// population name) still ends the message at a readable length
+constexpr std::size_t max_part_chars = 600;
+
 std::string compose(const source_loc& loc, const std::string& what, const std::string& expected) {
-    if (expected.empty()) return fmt::format("{}: {}", loc.str(), what);
-    return fmt::format("{}: {} (expected {})", loc.str(), what, expected);
+    if (expected.empty()) return fmt::format("{}: {}", loc.str(), echo(what, max_part_chars));
+    return fmt::format("{}: {} (expected {})", loc.str(), echo(what, max_part_chars), echo(expected, max_part_chars));
 }
 }  // namespace
 

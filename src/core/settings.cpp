@@ -34,7 +34,7 @@ double settings_reader::number(const std::string& key, double lo, double hi) {
                                  : lo > -1e300             ? fmt::format("a number >= {}", lo)
                                                            : "a number";
     if (s.text.empty() || *end != '\0' || !std::isfinite(v))
-        throw input_error(s.loc, fmt::format("{}.{}: got '{}'", owner_, key, s.text), expected);
+        throw input_error(s.loc, fmt::format("{}.{}: got '{}'", owner_, key, echo(s.text)), expected);
     if (v < lo || v > hi) throw input_error(s.loc, fmt::format("{}.{}: out of range (got {})", owner_, key, v), expected);
     return v;
 }
@@ -55,7 +55,7 @@ source_loc settings_reader::loc(const std::string& key) const {
 void settings_reader::finish() const {
     for (const auto& [key, s] : s_)
         if (std::find(known_.begin(), known_.end(), key) == known_.end())
-            throw input_error(s.loc, fmt::format("{}: unknown key '{}'{}", owner_, key, did_you_mean(key, known_)),
+            throw input_error(s.loc, fmt::format("{}: unknown key '{}'{}", owner_, echo(key), did_you_mean(key, known_)),
                               "one of " + one_of(known_));
 }
 

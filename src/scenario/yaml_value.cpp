@@ -60,7 +60,7 @@ void yaml_value::fail(const std::string& what, const std::string& expected) cons
 
 namespace {
 std::string describe(const YAML::Node& n) {
-    if (n.IsScalar()) return "'" + n.Scalar() + "'";
+    if (n.IsScalar()) return "'" + core::echo(n.Scalar()) + "'";
     if (n.IsMap()) return "a map";
     if (n.IsSequence()) return "a list";
     return "nothing";
@@ -163,7 +163,7 @@ void yaml_value::finish() const {
         std::sort(known.begin(), known.end());
         known.erase(std::unique(known.begin(), known.end()), known.end());
         throw core::input_error({file_, m.line + 1, m.column + 1},
-                                fmt::format("{}unknown key '{}'{}", path_.empty() ? "" : path_ + ": ", key, core::did_you_mean(key, known)),
+                                fmt::format("{}unknown key '{}'{}", path_.empty() ? "" : path_ + ": ", core::echo(key), core::did_you_mean(key, known)),
                                 "one of " + core::one_of(known));
     }
 }

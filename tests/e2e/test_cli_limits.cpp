@@ -186,3 +186,15 @@ TEST(cli_limits, sigterm_ends_a_run_like_ctrl_c_with_143) {
     EXPECT_NE(read_file(out + "/events.csv").find("interrupted"), std::string::npos);
     EXPECT_TRUE(std::filesystem::exists(out + "/summary.json"));
 }
+
+TEST(cli_limits, a_huge_value_is_echoed_cut_short) {
+    temp_dir d;
+    const std::string huge(100000, 'x');
+    d.file("brain.yaml", "dt_ms: 0.1\npopulations:\n  - {name: " + huge + ", size: 2, model: lif_cond}\n  - {name: " + huge + ", size: 2, model: lif_cond}\n");
+    for (const std::string& scene : {"seed: " + huge + "\n", "? " + huge + "\n: 1\n", std::string("brain: brain.yaml\n")}) {
+        const auto r = check(d.file("scene.yaml", scene));
+        EXPECT_EQ(r.status, 2) << r.output.substr(0, 300);
+        EXPECT_LT(r.output.size(), 1500u) << r.output.substr(0, 300);
+        EXPECT_NE(r.output.find(std::string(80, 'x') + "…"), std::string::npos) << r.output.substr(0, 300);
+    }
+}
