@@ -29,7 +29,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(assimp REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
-pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+# tinyxml, urdfdom's own XML parser, gives the line of a URDF that is not well-formed XML
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom tinyxml)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 

@@ -12,6 +12,7 @@
 
 #include <console_bridge/console.h>
 #include <fmt/format.h>
+#include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include "neuroloop/core/input_file.hpp"
@@ -252,6 +253,9 @@ robot_model load_urdf(const std::string& file, const core::source_loc& reference
     loader ld{file, referenced_at, {}};
     const std::string text = core::read_input_file(file, referenced_at, "URDF file");
     ld.text = text;
+    // urdfdom reports broken XML without its line: parse it first where the line is known
+    if (TiXmlDocument xml; xml.Parse(text.c_str()), xml.Error())
+        throw core::input_error({file, xml.ErrorRow(), xml.ErrorCol()}, fmt::format("not well-formed XML: {}", xml.ErrorDesc()), "a well-formed URDF");
     ld.require_finite_numbers(text);
     urdfdom_messages messages(file);
     const urdf::ModelInterfaceSharedPtr m = urdf::parseURDF(text);

@@ -71,6 +71,14 @@ TEST(bad_inputs, a_urdf_that_urdfdom_rejects_is_placed_in_the_urdf) {
     EXPECT_EQ(e.find(".cpp"), std::string::npos) << "urdfdom's own source file: " << e;
 }
 
+TEST(bad_inputs, a_urdf_that_is_not_well_formed_xml_gives_its_line) {
+    temp_dir d;
+    d.file("r.urdf", std::string(urdf_head) + "  </lnk>\n</robot>\n");
+    const auto e = error_of(d, "world:\n  robots:\n    - {name: r, urdf: r.urdf}\n");
+    EXPECT_NE(e.find(d / "r.urdf:5:"), std::string::npos) << e;
+    EXPECT_NE(e.find("not well-formed XML"), std::string::npos) << e;
+}
+
 TEST(bad_inputs, a_missing_mesh_names_its_line_in_the_urdf) {
     temp_dir d;
     d.file("r.urdf", std::string(urdf_head) + R"(    <visual><geometry><mesh filename="meshes/gone.stl"/></geometry></visual>
