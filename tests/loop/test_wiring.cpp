@@ -56,6 +56,23 @@ TEST(wiring, a_command_that_a_motor_program_drives_has_no_second_writer) {
     EXPECT_EQ(has(e, "scene.yaml:6:5) writes already"), "");
 }
 
+TEST(wiring, a_stage_holding_a_command_no_joint_reads_is_refused) {
+    temp_dir d;
+    const auto e = error_of(d, snake_scene("transfer_functions:\n"
+                                           "  - name: plan\n    type: stages\n    rate_hz: 1000\n"
+                                           "    stages:\n      - {stage: only, cmd.snake.joint_14: '0.1'}\n"));
+    EXPECT_EQ(has(e, "scene.yaml:10:43: transfer function 'plan': no robot or motor program reads 'cmd.snake.joint_14'"), "");
+}
+
+TEST(wiring, a_stage_and_another_transfer_function_writing_one_signal_are_refused) {
+    temp_dir d;
+    const auto e = error_of(d, snake_scene("transfer_functions:\n"
+                                           "  - name: plan\n    type: stages\n    rate_hz: 1000\n"
+                                           "    stages:\n      - {stage: only, cmd.snake.joint_3: '0.1'}\n"
+                                           "  - {name: other, type: expression, rate_hz: 1000, expression: '1', output: cmd.snake.joint_3}\n"));
+    EXPECT_EQ(has(e, "transfer function 'other' writes 'cmd.snake.joint_3', which transfer function 'plan' (at "), "");
+}
+
 TEST(wiring, two_motor_programs_of_one_name_are_refused) {
     temp_dir d;
     const auto e = error_of(d, "world:\n  robots:\n    - {name: a, urdf: " + source("models/neurosnake/neurosnake.urdf") +

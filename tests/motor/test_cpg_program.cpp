@@ -36,10 +36,17 @@ std::vector<std::string> joints() {
     return j;
 }
 
+/// A bus on which the snake's joints read their commands, as its robot declares them.
+core::signal_bus snake_bus() {
+    core::signal_bus bus;
+    for (const auto& j : joints()) bus.declare("cmd.snake." + j);
+    return bus;
+}
+
 }  // namespace
 
 TEST(CpgProgram, switches_from_slithering_to_rolling_smoothly) {
-    core::signal_bus bus;
+    auto bus = snake_bus();
     std::vector<std::string> events;
     auto program = motor::make_program(two_gaits(3, 1), joints(), bus);
     std::vector<std::size_t> cmd;
@@ -72,7 +79,7 @@ TEST(CpgProgram, switches_from_slithering_to_rolling_smoothly) {
 }
 
 TEST(CpgProgram, a_script_names_only_gaits_it_has) {
-    core::signal_bus bus;
+    auto bus = snake_bus();
     try {
         motor::make_program(two_gaits(1, 2), joints(), bus);
         FAIL() << "no error for gait 2 of 2";

@@ -20,8 +20,7 @@ public:
     explicit stages(const tf_args& a) : name_(a.spec.name) {
         if (a.spec.stages.empty())
             throw core::input_error(a.spec.loc, fmt::format("{}: no stages", name_), "stages: [{stage: <name>, until: <condition>, <signal>: <expression>, …}, …]");
-        declare_stage_signals(a.spec, a.signals);  // so that any stage may read what another one holds
-        index_ = *a.signals.find(name_ + ".stage");
+        index_ = a.signals.declare_output(name_ + ".stage", a.who, 0, a.spec.loc);
         const std::vector<std::pair<std::string, const double*>> locals{{"stage_s", &stage_s_}};
         for (std::size_t k = 0; k < a.spec.stages.size(); ++k) {
             const auto& st = a.spec.stages[k];
@@ -43,7 +42,8 @@ public:
                 throw core::input_error(named->second.loc, fmt::format("{}: stage '{}' never ends", owner, s.name), "until: <condition>, on every stage but the last");
             for (const auto& [key, value] : st)
                 if (key != "stage" && key != "until")
-                    s.holds.emplace_back(*a.signals.find(key), std::make_unique<signal_expression>(value.text, value.loc, owner, a.signals, locals));
+                    s.holds.emplace_back(a.signals.declare_output(key, a.who, 0, value.loc),
+                                         std::make_unique<signal_expression>(value.text, value.loc, owner, a.signals, locals));
             stages_.push_back(std::move(s));
         }
     }
@@ -90,12 +90,14 @@ private:
 
 }  // namespace
 
+// declared before any transfer function is built, so that any of them may read what a stage
+// holds; commands are left to their readers, so that one no joint reads is still caught
 void declare_stage_signals(const transfer_function_spec& spec, core::signal_bus& signals) {
     if (spec.type != "stages") return;
     signals.declare(spec.name + ".stage");
     for (const auto& st : spec.stages)
         for (const auto& [key, value] : st)
-            if (key != "stage" && key != "until") signals.declare(key);
+            if (key != "stage" && key != "until" && key.rfind("cmd.", 0) != 0) signals.declare(key);
 }
 
 std::unique_ptr<transfer_function> make_stages(const tf_args& a) { return std::make_unique<stages>(a); }
