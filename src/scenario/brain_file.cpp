@@ -1,5 +1,4 @@
 // brains/<name>.yaml → brain::brain_spec. The format is documented in brains/README.md.
-#include <filesystem>
 
 #include <fmt/format.h>
 
@@ -346,7 +345,7 @@ record_spec read_record(const yaml_value& v) {
 }  // namespace
 
 brain_spec read_brain_file(const std::string& file) {
-    const auto root = yaml_value::load_file(file);
+    const auto root = yaml_value::load_file(file, {file}, "brain file");
     brain_spec b;
     b.file = file;
     const auto dt = root.at("dt_ms");
@@ -355,9 +354,7 @@ brain_spec read_brain_file(const std::string& file) {
     // channel libraries first, relative to this file: a brain may then declare more of its own
     if (auto files = root.get("channel_files"))
         for (const auto& f : files->items()) {
-            const auto path = (std::filesystem::path(file).parent_path() / f.as_string()).string();
-            if (!std::filesystem::exists(path)) f.fail(fmt::format("no file '{}'", path), "a YAML file with a `channels:` list, relative to this brain file");
-            const auto library = yaml_value::load_file(path);
+            const auto library = yaml_value::load_file(f.as_input_file(file, "channel library", core::max_text_bytes), f.loc(), "channel library");
             b.channel_files.push_back(library.file());
             for (const auto& c : library.at("channels").items()) b.channels.push_back(read_channel(c));
             library.finish();
