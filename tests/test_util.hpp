@@ -1,6 +1,7 @@
 #pragma once
 // Helpers shared by the tests: temporary files and running the real executable.
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -51,6 +52,22 @@ inline command_result run_command(const std::string& command) {
 
 /// Runs the neuroloop binary with `args` (a shell fragment).
 inline command_result run_neuroloop(const std::string& args) { return run_command(std::string(NEUROLOOP_BINARY) + " " + args); }
+
+/// Starts the neuroloop binary with `args`, its output silenced, and returns its pid without
+/// waiting: for tests that signal or kill a run.
+inline pid_t start_neuroloop(const std::vector<std::string>& args) {
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+        std::freopen("/dev/null", "w", stdout);
+        std::freopen("/dev/null", "w", stderr);
+        std::vector<char*> argv{const_cast<char*>("neuroloop")};
+        for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+        argv.push_back(nullptr);
+        ::execv(NEUROLOOP_BINARY, argv.data());
+        ::_exit(127);
+    }
+    return pid;
+}
 
 inline std::string read_file(const std::string& path) {
     std::ifstream in(path);

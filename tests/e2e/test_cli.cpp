@@ -95,14 +95,8 @@ TEST(cli, check_accepts_every_shipped_scene) {
 TEST(cli, interrupt_leaves_valid_flushed_outputs) {
     temp_dir d;
     const std::string scene = source("scenes/coba.yaml"), out = d / "r";
-    const pid_t pid = ::fork();
+    const pid_t pid = start_neuroloop({"run", scene, "--duration-s", "500", "--out", out});
     ASSERT_GE(pid, 0);
-    if (pid == 0) {
-        std::freopen("/dev/null", "w", stdout);
-        std::freopen("/dev/null", "w", stderr);
-        ::execl(NEUROLOOP_BINARY, "neuroloop", "run", scene.c_str(), "--duration-s", "500", "--out", out.c_str(), nullptr);
-        std::_Exit(127);
-    }
     std::this_thread::sleep_for(std::chrono::milliseconds(1500));
     ASSERT_EQ(::kill(pid, SIGINT), 0);
     int status = 0;

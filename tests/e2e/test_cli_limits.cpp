@@ -136,16 +136,7 @@ projections:
 namespace {
 // The exit status of neuroloop `args` sent `sig` after `delay_ms`; fails if it is still running 5 s later.
 int status_after_signal(const std::vector<std::string>& args, int sig, int delay_ms) {
-    const pid_t pid = ::fork();
-    if (pid == 0) {
-        std::freopen("/dev/null", "w", stdout);
-        std::freopen("/dev/null", "w", stderr);
-        std::vector<char*> argv{const_cast<char*>("neuroloop")};
-        for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-        argv.push_back(nullptr);
-        ::execv(NEUROLOOP_BINARY, argv.data());
-        ::_exit(127);
-    }
+    const pid_t pid = start_neuroloop(args);
     std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
     ::kill(pid, sig);
     int st = 0;

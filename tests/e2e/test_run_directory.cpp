@@ -57,12 +57,8 @@ TEST(run_directory, a_write_error_fails_the_run_and_publishes_nothing_partial) {
 TEST(run_directory, a_killed_run_keeps_whole_rows_up_to_its_last_simulated_second) {
     temp_dir d;
     const std::string out = d / "r";
-    const pid_t pid = ::fork();
+    const pid_t pid = start_neuroloop({"run", coba, "--duration-s", "300", "--no-video", "--out", out});
     ASSERT_GE(pid, 0);
-    if (pid == 0) {
-        ::execl(NEUROLOOP_BINARY, NEUROLOOP_BINARY, "run", coba.c_str(), "--duration-s", "300", "--no-video", "--out", out.c_str(), nullptr);
-        ::_exit(127);
-    }
     // kill it once traces reach 2 s of simulated time
     bool reached = false;
     for (int i = 0; i < 1200 && !reached; ++i) {

@@ -17,6 +17,11 @@ std::string snake_scene(const std::string& rest) {
     return "world:\n  robots:\n    - name: snake\n      urdf: " + source("models/neurosnake/neurosnake.urdf") + "\n" + rest;
 }
 
+/// A stages transfer function 'plan' whose one stage holds `signal` at 0.1.
+std::string one_stage_holding(const std::string& signal) {
+    return "transfer_functions:\n  - name: plan\n    type: stages\n    rate_hz: 1000\n    stages:\n      - {stage: only, " + signal + ": '0.1'}\n";
+}
+
 std::string has(const std::string& message, const std::string& part) {
     return message.find(part) != std::string::npos ? "" : "'" + part + "' not in: " + message;
 }
@@ -58,17 +63,13 @@ TEST(wiring, a_command_that_a_motor_program_drives_has_no_second_writer) {
 
 TEST(wiring, a_stage_holding_a_command_no_joint_reads_is_refused) {
     temp_dir d;
-    const auto e = error_of(d, snake_scene("transfer_functions:\n"
-                                           "  - name: plan\n    type: stages\n    rate_hz: 1000\n"
-                                           "    stages:\n      - {stage: only, cmd.snake.joint_14: '0.1'}\n"));
+    const auto e = error_of(d, snake_scene(one_stage_holding("cmd.snake.joint_14")));
     EXPECT_EQ(has(e, "scene.yaml:10:43: transfer function 'plan': no robot or motor program reads 'cmd.snake.joint_14'"), "");
 }
 
 TEST(wiring, a_stage_and_another_transfer_function_writing_one_signal_are_refused) {
     temp_dir d;
-    const auto e = error_of(d, snake_scene("transfer_functions:\n"
-                                           "  - name: plan\n    type: stages\n    rate_hz: 1000\n"
-                                           "    stages:\n      - {stage: only, cmd.snake.joint_3: '0.1'}\n"
+    const auto e = error_of(d, snake_scene(one_stage_holding("cmd.snake.joint_3") +
                                            "  - {name: other, type: expression, rate_hz: 1000, expression: '1', output: cmd.snake.joint_3}\n"));
     EXPECT_EQ(has(e, "transfer function 'other' writes 'cmd.snake.joint_3', which transfer function 'plan' (at "), "");
 }

@@ -62,14 +62,8 @@ TEST(Video, no_video_means_no_file) {
 TEST(Video, an_interrupted_run_leaves_a_playable_video) {
     temp_dir d;
     const std::string scene = source("scenes/dog_motions.yaml"), out = d / "r";
-    const pid_t pid = ::fork();
+    const pid_t pid = start_neuroloop({"run", scene, "--out", out});
     ASSERT_GE(pid, 0);
-    if (pid == 0) {
-        std::freopen("/dev/null", "w", stdout);
-        std::freopen("/dev/null", "w", stderr);
-        ::execl(NEUROLOOP_BINARY, "neuroloop", "run", scene.c_str(), "--out", out.c_str(), nullptr);
-        std::_Exit(127);
-    }
     // interrupt a while after the trial has started, however slow the machine is today
     for (int waited = 0; waited < 600 && !std::filesystem::exists(out + "/video.part.mp4"); ++waited)
         std::this_thread::sleep_for(std::chrono::milliseconds(100));
@@ -91,14 +85,8 @@ TEST(Video, an_interrupted_run_leaves_a_playable_video) {
 TEST(Video, a_killed_run_leaves_a_part_file_whose_frames_play) {
     temp_dir d;
     const std::string scene = source("scenes/dog_motions.yaml"), out = d / "r", part = out + "/video.part.mp4";
-    const pid_t pid = ::fork();
+    const pid_t pid = start_neuroloop({"run", scene, "--out", out});
     ASSERT_GE(pid, 0);
-    if (pid == 0) {
-        std::freopen("/dev/null", "w", stdout);
-        std::freopen("/dev/null", "w", stderr);
-        ::execl(NEUROLOOP_BINARY, "neuroloop", "run", scene.c_str(), "--out", out.c_str(), nullptr);
-        std::_Exit(127);
-    }
     // kill once a few seconds of film are on disk, however slow the machine is today
     const auto bytes = [&] { return std::filesystem::exists(part) ? std::filesystem::file_size(part) : 0; };
     for (int waited = 0; waited < 1200 && bytes() < 120000; ++waited) std::this_thread::sleep_for(std::chrono::milliseconds(100));
