@@ -1,7 +1,7 @@
 // Bad input through the real executable never crashes or hangs: a directory, FIFO, device or
 // over-long name where a file belongs, sizes no machine can build, command-line values out of
-// range; each is a located error and exit 2. The hang cases run under `timeout 20`, so a
-// regression fails (status 124) instead of blocking the suite.
+// range; each is a located error and exit 2. The hang cases run under `timeout -s KILL 20` (an
+// open() blocked on a FIFO outlives SIGTERM), so a regression fails instead of blocking the suite.
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -21,7 +21,7 @@ namespace {
 
 const char* brain_yaml = "dt_ms: 0.1\npopulations:\n  - {name: a, size: 2, model: lif_cond}\n";
 
-command_result check(const std::string& args) { return run_command("timeout 20 " + std::string(NEUROLOOP_BINARY) + " check " + args); }
+command_result check(const std::string& args) { return run_command("timeout -s KILL 20 " + std::string(NEUROLOOP_BINARY) + " check " + args); }
 
 void expect_error(const command_result& r, const std::string& message) {
     EXPECT_EQ(r.status, 2) << r.output;
@@ -72,7 +72,7 @@ TEST(cli_limits, an_image_or_a_camera_file_that_is_a_fifo) {
     d.file("text.png", "not an image\n");
     expect_error(check(d.file("text.yaml", "world:\n  objects:\n    - {name: board, kind: image, file: text.png}\n")),
                  "text.yaml:3:40: board.file: '" + d / "text.png" + "' is not an image OpenCV can read");
-    const auto r = run_command("timeout 20 " + std::string(NEUROLOOP_BINARY) + " run " + source("scenes/vnr_dog.yaml") + " --duration-s 0.01 --no-video --camera nose=" +
+    const auto r = run_command("timeout -s KILL 20 " + std::string(NEUROLOOP_BINARY) + " run " + source("scenes/vnr_dog.yaml") + " --duration-s 0.01 --no-video --camera nose=" +
                                d / "fifo" + " --out " + d / "run");
     expect_error(r, "--camera: video source '" + d / "fifo" + "' is a FIFO");
 }
@@ -96,7 +96,7 @@ TEST(cli_limits, command_line_values_out_of_range) {
     const auto scene = d.file("scene.yaml", "brain: brain.yaml\n");
     d.file("brain.yaml", brain_yaml);
     const auto run = [&](const std::string& args) {
-        return run_command("timeout 20 " + std::string(NEUROLOOP_BINARY) + " run " + scene + " --no-video --out " + d / "run " + args);
+        return run_command("timeout -s KILL 20 " + std::string(NEUROLOOP_BINARY) + " run " + scene + " --no-video --out " + d / "run " + args);
     };
     expect_error(run("--duration-s nan"), "nan: expected a number of seconds in (0, 1e7]");
     expect_error(run("--duration-s 1e12"), "1e12: expected a number of seconds in (0, 1e7]");
