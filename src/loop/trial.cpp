@@ -161,6 +161,8 @@ std::string trial::describe() const {
                        impl_->bus.names().size(), impl_->tfs.size(), robots.empty() ? "none" : robots, impl_->programs.size());
 }
 
+const core::signal_bus& trial::signals() const { return impl_->bus; }
+
 run_result trial::impl::run() {
     const auto t_setup = clock_type::now();
     run_result result;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "neuroloop/core/signal_bus.hpp"
 #include "neuroloop/scenario/scenario.hpp"
 
 namespace neuroloop::loop {
@@ -41,6 +42,8 @@ public:
     run_result run();
     /// One line describing what was built (neurons, synapses, signals, transfer functions).
     std::string describe() const;
+    /// The trial's channels, with who writes each (what `check --wiring` prints).
+    const core::signal_bus& signals() const;
 
 private:
     struct impl;
