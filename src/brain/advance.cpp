@@ -174,8 +174,7 @@ void check_partition(const brain_model& m, const brain_state& s, partition& part
 
 }  // namespace
 
-void advance(const brain_model& m, brain_state& s, core::thread_team& team, std::uint64_t n_steps,
-             const std::function<void()>& alongside) {
+void advance(const brain_model& m, brain_state& s, core::thread_team& team, std::uint64_t n_steps) {
     NEUROLOOP_ASSERT(s.partitions.size() == team.size());
     NEUROLOOP_ASSERT(n_steps <= s.max_steps_per_advance);
     const std::uint64_t first = s.step;
@@ -183,7 +182,6 @@ void advance(const brain_model& m, brain_state& s, core::thread_team& team, std:
         partition& part = s.partitions[w];
         part.n_log = 0;
         part.log_cursor = 0;
-        if (alongside && w + 1 == team.size()) alongside();
         for (std::uint64_t step = first; step < first + n_steps; ++step) {
             apply_stimuli(m, s, part, step);
             advance_neurons(m, s, part, step);

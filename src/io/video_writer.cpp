@@ -43,6 +43,7 @@ struct video_writer::impl {
     std::vector<cv::Mat> slots;        // each with its own pixels
     std::size_t head = 0, count = 0;  // queue of filled slots: [head, head + count)
     std::size_t queued = 0, frames = 0, dropped = 0, lost = 0;
+    double encode_s = 0;
     bool closing = false, closed = false;
     mutable std::mutex m;
     std::condition_variable cv;
@@ -56,8 +57,11 @@ struct video_writer::impl {
             const cv::Mat& frame = slots[head];
             lock.unlock();  // the slot stays owned by the encoder until popped below
             if (options.encode_delay_ms > 0) std::this_thread::sleep_for(std::chrono::duration<double, std::milli>(options.encode_delay_ms));
+            const auto t0 = std::chrono::steady_clock::now();
             file->write(frame);
+            const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             lock.lock();
+            encode_s += spent;
             frames = file->frames();
             head = (head + 1) % slots.size();
             --count;
@@ -153,5 +157,9 @@ std::size_t video_writer::lost() const {
     return impl_->lost;
 }
 const std::string& video_writer::error() const { return impl_->error; }
+double video_writer::encode_seconds() const {
+    std::lock_guard lock(impl_->m);
+    return impl_->encode_s;
+}
 
 }  // namespace neuroloop::io

@@ -24,7 +24,6 @@ recorder::recorder(const std::string& dir, const brain::brain_model& m, const co
       events_(dir + "/events.csv"),
       raster_(groups_of(m), duration_ms),
       dir_(dir),
-      counts_(m.populations.size(), 0),
       last_spike_ms_(m.n_neurons, -1),
       isi_sum_(m.n_neurons, 0),
       isi_sq_(m.n_neurons, 0),
@@ -42,33 +41,30 @@ recorder::recorder(const std::string& dir, const brain::brain_model& m, const co
     events_.write("t_ms,source,event,detail\n");
 }
 
-void recorder::spikes(const brain::brain_state& s, std::uint64_t first_step, std::uint64_t n_steps) {
-    brain::for_each_spike(s, first_step, n_steps, [&](const brain::spike& sp) {
-        const std::size_t p = m_.population_of(sp.neuron);
-        const auto& pop = m_.populations[p];
-        const core::tick t_us = static_cast<core::tick>(sp.step) * m_.dt_ticks;
-        const double t = core::to_ms(t_us);
-        ++counts_[p];
-        if (last_spike_ms_[sp.neuron] >= 0) {
-            const double isi = t - last_spike_ms_[sp.neuron];
-            isi_sum_[sp.neuron] += isi;
-            isi_sq_[sp.neuron] += isi * isi;
-            ++isi_n_[sp.neuron];
-        }
-        last_spike_ms_[sp.neuron] = t;
-        if (strip_) strip_->add(t, sp.neuron);
-        if (!pop.recorded) return;
-        // t_ms from integer ticks: exact, and no float formatting on the hottest output
-        spikes_.put_uint(static_cast<std::uint64_t>(t_us / core::ticks_per_ms));
-        spikes_.put('.');
-        spikes_.put_uint(static_cast<std::uint64_t>(t_us % core::ticks_per_ms), 3);
-        spikes_.put(',');
-        spikes_.put(population_fields_[p]);
-        spikes_.put(',');
-        spikes_.put_uint(sp.neuron - pop.first);
-        spikes_.end_row();
-        raster_.add(t, sp.neuron);
-    });
+void recorder::spike(const brain::spike& sp) {
+    const std::size_t p = m_.population_of(sp.neuron);
+    const auto& pop = m_.populations[p];
+    const core::tick t_us = static_cast<core::tick>(sp.step) * m_.dt_ticks;
+    const double t = core::to_ms(t_us);
+    if (last_spike_ms_[sp.neuron] >= 0) {
+        const double isi = t - last_spike_ms_[sp.neuron];
+        isi_sum_[sp.neuron] += isi;
+        isi_sq_[sp.neuron] += isi * isi;
+        ++isi_n_[sp.neuron];
+    }
+    last_spike_ms_[sp.neuron] = t;
+    if (strip_) strip_->add(t, sp.neuron);
+    if (!pop.recorded) return;
+    // t_ms from integer ticks: exact, and no float formatting on the hottest output
+    spikes_.put_uint(static_cast<std::uint64_t>(t_us / core::ticks_per_ms));
+    spikes_.put('.');
+    spikes_.put_uint(static_cast<std::uint64_t>(t_us % core::ticks_per_ms), 3);
+    spikes_.put(',');
+    spikes_.put(population_fields_[p]);
+    spikes_.put(',');
+    spikes_.put_uint(sp.neuron - pop.first);
+    spikes_.end_row();
+    raster_.add(t, sp.neuron);
 }
 
 void recorder::traces(double t_ms, const brain::brain_state& s, const core::signal_bus& bus) {

@@ -18,8 +18,8 @@ class recorder {
 public:
     recorder(const std::string& dir, const brain::brain_model& m, const core::signal_bus& bus, double duration_ms);
 
-    /// The spikes of the last brain advance of n_steps from first_step.
-    void spikes(const brain::brain_state& s, std::uint64_t first_step, std::uint64_t n_steps);
+    /// One spike of the last brain advance, in the order brain::for_each_spike gives them.
+    void spike(const brain::spike& sp);
     /// One row per probe and signal at time t.
     void traces(double t_ms, const brain::brain_state& s, const core::signal_bus& bus);
     /// One row of events.csv; each field is quoted if it holds a comma, quote or line break.
@@ -27,7 +27,6 @@ public:
     /// Also feeds every spike to the video's raster strip.
     void feed(io::raster_strip* strip) { strip_ = strip; }
 
-    const std::vector<std::uint64_t>& counts() const { return counts_; }
     /// Mean over neurons with at least two intervals of CV = sd(ISI)/mean(ISI), for populations
     /// that are not spike sources; 0 when no neuron qualifies.
     double isi_cv() const;
@@ -41,7 +40,6 @@ private:
     io::output_file spikes_, traces_, events_;
     io::raster raster_;
     std::string dir_;
-    std::vector<std::uint64_t> counts_;
     std::vector<double> last_spike_ms_, isi_sum_, isi_sq_;
     std::vector<std::uint32_t> isi_n_;
     // CSV fields quoted once here, not per row

@@ -13,16 +13,18 @@ std::string run_status(const run_profile& p) {
     return p.interrupted ? "interrupted" : "completed";
 }
 
-void write_summary(const std::string& path, const scenario::scenario_spec& spec, const brain::brain_model& brain,
-                   const brain::brain_state& state, const recorder& rec, const run_profile& p) {
+void write_summary(const std::string& path, const trial_state& state, const recorder& rec, const run_profile& p) {
+    const auto& spec = state.model().spec;
+    const auto& brain = state.model().brain;
+    const stage_times& t = p.stages;
     const double sim_s = static_cast<double>(p.steps) * core::to_s(spec.step);
     const auto per_s = [&](double x) { return p.run_s > 0 ? x / p.run_s : 0.0; };
     std::uint64_t events = 0, spikes_all = 0, membrane_neurons = 0, membrane_spikes = 0;
-    for (const auto& part : state.partitions) events += part.events;
+    for (const auto& part : state.brain().partitions) events += part.events;
     nlohmann::json spikes = nlohmann::json::object(), rates = nlohmann::json::object();
     for (std::size_t i = 0; i < brain.populations.size(); ++i) {
         const auto& pop = brain.populations[i];
-        const std::uint64_t n = rec.counts()[i];
+        const std::uint64_t n = state.spike_counts()[i];
         spikes[pop.name] = n;
         rates[pop.name] = sim_s > 0 ? static_cast<double>(n) / static_cast<double>(pop.size) / sim_s : 0.0;
         spikes_all += n;
@@ -60,7 +62,10 @@ void write_summary(const std::string& path, const scenario::scenario_spec& spec,
         {"neuron_updates", static_cast<std::uint64_t>(brain.n_neurons) * p.steps * p.brain_steps_per_step},
         {"synapses", brain.synapses.size()},
         {"synaptic_events", events},
-        {"component_s", {{"brain_and_world", p.advance_s}, {"world", p.world_s}, {"world_ode", p.world_ode_s}, {"render", p.render_s}, {"record", p.record_s}, {"transfer", p.transfer_s}}},
+        // wall seconds per stage; advance is brain ‖ world ‖ render together (see step.cpp)
+        {"component_s", {{"advance", t.advance}, {"brain", t.brain}, {"world", t.world}, {"world_ode", p.world_ode_s}, {"render", t.render},
+                         {"take", t.take}, {"sense", t.sense}, {"record", t.record}, {"transfer", t.transfer}, {"motor", t.motor},
+                         {"video", t.video}, {"encode", p.encode_s}}},
         {"frames_rendered", p.render_frames},
         {"video", p.video.path.empty() ? nlohmann::json(nullptr)
                                        : nlohmann::json{{"file", std::filesystem::path(p.video.path).filename().string()}, {"codec", p.video.codec},

@@ -5,7 +5,10 @@
 #include <utility>
 #include <vector>
 
+#include <span>
+
 #include "neuroloop/brain/brain_state.hpp"
+#include "neuroloop/loop/trial_state.hpp"
 #include "neuroloop/scenario/scenario.hpp"
 #include "provenance.hpp"
 #include "recorder.hpp"
@@ -17,8 +20,8 @@ struct run_profile {
     std::uint64_t seed = 0, steps = 0, brain_steps_per_step = 1, deadline_misses = 0;
     std::size_t threads = 1;
     double setup_s = 0, run_s = 0;                                  ///< wall time
-    double advance_s = 0, world_s = 0, world_ode_s = 0, record_s = 0, transfer_s = 0;  ///< per stage; world_ode_s inside ODE itself
-    double render_s = 0;
+    stage_times stages;
+    double world_ode_s = 0, encode_s = 0;  ///< inside ODE itself; on the video encoder's thread
     double max_lag_ms = 0;  ///< --realtime: how far the loop fell behind the wall clock at worst
     std::size_t render_frames = 0;
     struct video_info {
@@ -37,7 +40,6 @@ struct run_profile {
 std::string run_status(const run_profile& p);
 
 /// Writes summary.json; names and strings that are not valid UTF-8 are written with U+FFFD.
-void write_summary(const std::string& path, const scenario::scenario_spec& spec, const brain::brain_model& brain,
-                   const brain::brain_state& state, const recorder& rec, const run_profile& p);
+void write_summary(const std::string& path, const trial_state& state, const recorder& rec, const run_profile& p);
 
 }  // namespace neuroloop::loop

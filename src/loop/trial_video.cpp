@@ -32,8 +32,8 @@ trial_video::trial_video(const std::string& dir, const camera_rig& rig, std::siz
       writer_(dir + "/video", rig.spec(observer).width, frame_height(rig.spec(observer), brain), rig.spec(observer).rate_hz),
       strip_(groups_of(brain), 2000) {}
 
-void trial_video::note(const std::string& source, const std::string& event, const std::string& detail) {
-    if (source.rfind("actor.", 0) == 0) labels_.action = event;
+void trial_video::note(std::string_view source, std::string_view event, std::string_view detail) {
+    if (source.starts_with("actor.")) labels_.action = event;
     if (event == "sequence") labels_.behaviour = detail;
 }
 

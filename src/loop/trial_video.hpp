@@ -5,6 +5,7 @@
 // frame that finds the queue full for longer than the budget is dropped and counted.
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "camera_rig.hpp"
 #include "neuroloop/brain/brain.hpp"
@@ -26,7 +27,7 @@ public:
                 const brain::brain_model& brain, bool realtime);
     io::raster_strip& strip() { return strip_; }
     /// Keeps the latest behaviour (a motor program's sequence) and actor action for the labels.
-    void note(const std::string& source, const std::string& event, const std::string& detail);
+    void note(std::string_view source, std::string_view event, std::string_view detail);
     /// Composes and queues a frame if the observer rendered at t.
     void frame(core::tick t, const camera_rig& rig);
     void close() { writer_.close(); }

@@ -1,7 +1,6 @@
 #pragma once
 // What the brain module offers the loop: advance a state, read its spikes and probes.
 #include <cstdint>
-#include <functional>
 
 #include "neuroloop/brain/brain_model.hpp"
 #include "neuroloop/brain/brain_state.hpp"
@@ -10,12 +9,9 @@
 namespace neuroloop::brain {
 
 /// Advances `s` by `n_steps` brain steps on the team, one partition per worker; partitions
-/// exchange spikes once per step (the minimum delay). `alongside`, if given, runs on the last
-/// worker at the start, concurrently with the other partitions (the world's step). Never
-/// allocates. After it returns, each partition's log holds its spikes and bad_neuron flags a
-/// non-finite state.
-void advance(const brain_model& m, brain_state& s, core::thread_team& team, std::uint64_t n_steps,
-             const std::function<void()>& alongside = {});
+/// exchange spikes once per step (the minimum delay). Never allocates. After it returns, each
+/// partition's log holds its spikes and bad_neuron flags a non-finite state.
+void advance(const brain_model& m, brain_state& s, core::thread_team& team, std::uint64_t n_steps);
 
 /// Calls f(spike) for the recorded spikes of the last advance, sorted by step, then global
 /// neuron: a merge of the partition logs, which are each in step order and cover ascending ranges.

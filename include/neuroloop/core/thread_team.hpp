@@ -1,6 +1,6 @@
 #pragma once
 // A fixed team of worker threads, started once, that meet at a barrier. Running a job costs one
-// wake-up and one barrier; nothing is spawned or allocated per step.
+// wake-up and one barrier; nothing is spawned or allocated per step. Idle workers block.
 #include <atomic>
 #include <cstddef>
 #include <type_traits>
@@ -9,8 +9,8 @@
 
 namespace neuroloop::core {
 
-/// Sense-reversing spinning barrier; yields after a short spin so an oversubscribed machine
-/// (sanitizer builds, more threads than cores) still progresses.
+/// Sense-reversing barrier: spins briefly, then blocks (core/wait.hpp), so workers that share a
+/// core with other threads give it up instead of spinning on it.
 class spin_barrier {
 public:
     explicit spin_barrier(std::size_t n) : n_(n) {}

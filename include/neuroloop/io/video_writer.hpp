@@ -48,6 +48,7 @@ public:
     std::size_t dropped() const;       ///< pushed but not queued for lack of a free slot
     std::size_t lost() const;          ///< queued but refused by the encoder or the file
     const std::string& error() const;  ///< the first encoding or writing failure, empty if none (valid after close)
+    double encode_seconds() const;     ///< wall time the encoder thread spent encoding and writing
 
 private:
     struct impl;

@@ -1,0 +1,66 @@
+#pragma once
+// Everything about a trial that changes as it runs (as MuJoCo's mjData): the brain's state, the
+// signals, the world, the components, the threads. step() advances it by one loop step along
+// the model's schedule; tests and bindings step it and read it directly.
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+
+#include "neuroloop/brain/brain_state.hpp"
+#include "neuroloop/core/signal_bus.hpp"
+#include "neuroloop/loop/trial_model.hpp"
+#include "neuroloop/world/world.hpp"
+
+namespace neuroloop::loop {
+
+/// Wall seconds spent in each stage so far. Stages that run at once overlap: `advance` is the
+/// wall time of brain ‖ world ‖ render together; `render` is the renderer thread's drawing,
+/// `take` the loop thread's copying of what cameras will draw.
+struct stage_times {
+    double advance = 0, brain = 0, world = 0, render = 0, sense = 0, record = 0, transfer = 0, motor = 0, video = 0, take = 0;
+};
+
+class trial_state {
+public:
+    /// Builds the world and every component of the scene; throws core::input_error with the
+    /// scene location. With threads ≥ 2 and a world, the world's physics runs on a thread of
+    /// its own beside threads − 1 brain partitions; the results do not depend on it.
+    trial_state(std::shared_ptr<const trial_model> model, std::size_t threads);
+    ~trial_state();
+    trial_state(const trial_state&) = delete;
+    trial_state& operator=(const trial_state&) = delete;
+
+    const trial_model& model() const;
+    std::uint64_t steps_done() const;
+    core::tick now() const;  ///< simulated time at the end of the last step
+    std::size_t threads() const;
+
+    brain::brain_state& brain();
+    const brain::brain_state& brain() const;
+    core::signal_bus& signals();
+    const core::signal_bus& signals() const;
+    const world::world& world() const;
+    /// Spikes so far, per population.
+    std::span<const std::uint64_t> spike_counts() const;
+    const stage_times& times() const;
+
+    /// The components, for the engine's own stages (src/loop).
+    struct parts;
+    parts& engine() { return *parts_; }
+    const parts& engine() const { return *parts_; }
+
+private:
+    std::unique_ptr<parts> parts_;
+};
+
+/// Advances the state by one loop step: brain ‖ world ‖ rendering, then checks, records, senses,
+/// transfers and drives the motors (src/loop/step.cpp says the schedule). A numerical blow-up
+/// comes back as its message (the state holds the failed step); anything else throws.
+std::optional<std::string> step(trial_state& s);
+
+/// Renders and senses what the last step's cameras saw, which step() leaves for the next step
+/// (a camera's frame reaches its sensors one loop step after it is taken): the end of a trial.
+void finish_frames(trial_state& s);
+
+}  // namespace neuroloop::loop

@@ -1,0 +1,153 @@
+// The step. Loop step k ends at t = (k+1)·Δ and runs these stages, each timed:
+//   1. advance   brain by Δ/dt steps ‖ world to t ‖ the cameras render what they took at t−Δ
+//                (with one thread, one after the other; the results are the same)
+//   2. check     a non-finite brain state, body or command ends the trial, naming the neuron,
+//                body or channel (exit 3)
+//   3. record    the step's spikes → counts, spikes.csv, raster; what world objects did → events.csv
+//   4. sense     sensors read the frames rendered in 1: the world at t−Δ, so a camera's picture
+//                reaches the brain one loop step after it was taken, as a real camera's does
+//   5. transfer  what 1 and 4 wrote is published; due transfer functions read it and the spikes,
+//                and write brain inputs and signals
+//   6. motor     motor programs read what transfer functions published and write joint commands,
+//                published for step k+1
+//   7. video     due traces are sampled; the observer's frame (rendered in 1) goes to the encoder
+//   8. take      cameras due at t copy what they will draw (the world's visuals, their poses),
+//                so that step k+1 renders them while the world moves on
+// Every stage reads only what an earlier stage or step published, and each parallel part of 1
+// writes what no other part reads, so results are byte-identical for any number of threads.
+#include <chrono>
+
+#include "neuroloop/brain/brain.hpp"
+#include "trial_parts.hpp"
+
+namespace neuroloop::loop {
+
+namespace {
+using clock_type = std::chrono::steady_clock;
+
+/// Adds the wall time of its scope to a stage's total.
+class timed {
+public:
+    explicit timed(double& total) : total_(total), t0_(clock_type::now()) {}
+    ~timed() { total_ += std::chrono::duration<double>(clock_type::now() - t0_).count(); }
+
+private:
+    double& total_;
+    clock_type::time_point t0_;
+};
+
+void advance(trial_state::parts& p) {
+    const auto& m = *p.model;
+    timed all(p.times.advance);
+    p.world_until = static_cast<core::tick>(p.steps_done + 1) * m.step;
+    const bool frames = p.frames_taken_at.has_value();
+    const bool parallel = p.threads > 1;
+    if (frames) p.rig->begin_render();
+    if (frames && !parallel) p.rig->finish_render();
+    if (!p.world.empty() && p.world_thread) p.world_thread->start(p.world_stage);
+    {
+        timed t(p.times.brain);
+        brain::advance(m.brain, p.brain, p.team, m.brain_steps_per_step);
+    }
+    if (!p.world.empty() && !p.world_thread) p.advance_world();
+    if (p.world_thread) p.world_thread->finish();
+    if (frames && parallel) p.rig->finish_render();
+}
+
+std::optional<std::string> check(trial_state::parts& p) {
+    try {
+        brain::check_finite(p.model->brain, p.brain);
+        if (const auto c = p.bus.not_finite()) throw core::numerical_error(p.bus.names()[*c], p.bus.not_finite_t_ms(), "a command or motor input is not finite");
+        if (const auto& f = p.world.failure(); !f.empty()) {
+            const auto colon = f.find(": ");
+            throw core::numerical_error(f.substr(0, colon), core::to_ms(p.world_until), f.substr(colon + 2));
+        }
+    } catch (const core::numerical_error& e) {
+        return e.what();
+    }
+    return std::nullopt;
+}
+
+void record(trial_state::parts& p, std::uint64_t first_brain_step) {
+    timed t(p.times.record);
+    const auto& m = *p.model;
+    brain::for_each_spike(p.brain, first_brain_step, m.brain_steps_per_step, [&](const brain::spike& sp) {
+        ++p.spike_counts[m.brain.population_of(sp.neuron)];
+        if (p.out.rec) p.out.rec->spike(sp);
+    });
+    for (const auto& e : p.world.events()) p.log(e.t_ms, e.source, e.event, e.detail);
+    p.world.events().clear();
+}
+
+void sense(trial_state::parts& p) {
+    if (!p.frames_taken_at) return;
+    timed t(p.times.sense);
+    for (auto& [camera, sensor] : p.sensors)
+        if (p.rig->fresh(camera)) sensor->process(*p.frames_taken_at, p.rig->image(camera), p.bus);
+}
+
+void transfer(trial_state::parts& p) {
+    timed t(p.times.transfer);
+    p.bus.publish();
+    tf_context ctx{p.model->brain, p.brain, p.bus, p.world_until, p.spike_counts, p.tf_log};
+    for (auto& tf : p.tfs)
+        if (p.world_until % tf.period == 0) tf.fn->run(ctx);
+}
+
+void motor(trial_state::parts& p) {
+    timed t(p.times.motor);
+    if (!p.programs.empty()) {
+        p.bus.publish();
+        for (std::size_t i = 0; i < p.programs.size(); ++i) p.programs[i].second->run(core::to_s(p.world_until), p.bus, p.motor_logs[i]);
+    }
+    p.bus.publish();
+}
+
+void video(trial_state::parts& p) {
+    timed t(p.times.video);
+    if (p.out.rec && p.world_until % p.model->trace_period == 0) p.out.rec->traces(core::to_ms(p.world_until), p.brain, p.bus);
+    if (p.out.video && p.frames_taken_at) p.out.video->frame(*p.frames_taken_at, *p.rig);
+}
+
+void take(trial_state::parts& p) {
+    p.frames_taken_at.reset();
+    if (!p.rig->size()) return;
+    timed t(p.times.take);
+    if (p.rig->take(p.world_until, p.world)) p.frames_taken_at = p.world_until;
+}
+}  // namespace
+
+void trial_state::parts::advance_world() {
+    timed t(times.world);
+    world.advance(world_until, bus);
+}
+
+std::optional<std::string> step(trial_state& s) {
+    auto& p = s.engine();
+    const std::uint64_t first_brain_step = p.brain.step;
+    advance(p);
+    if (auto failure = check(p)) {
+        ++p.steps_done;
+        return failure;
+    }
+    record(p, first_brain_step);
+    sense(p);
+    transfer(p);
+    motor(p);
+    video(p);
+    take(p);
+    ++p.steps_done;
+    return std::nullopt;
+}
+
+void finish_frames(trial_state& s) {
+    auto& p = s.engine();
+    if (!p.frames_taken_at) return;
+    p.rig->begin_render();
+    p.rig->finish_render();
+    sense(p);
+    if (p.out.video) p.out.video->frame(*p.frames_taken_at, *p.rig);
+    p.frames_taken_at.reset();
+}
+
+}  // namespace neuroloop::loop

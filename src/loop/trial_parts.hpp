@@ -1,0 +1,71 @@
+#pragma once
+// The components a trial_state holds, as the engine's stages (step.cpp) and the run loop
+// (trial.cpp) see them.
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "camera_rig.hpp"
+#include "neuroloop/core/stage_thread.hpp"
+#include "neuroloop/core/thread_team.hpp"
+#include "neuroloop/loop/sensor.hpp"
+#include "neuroloop/loop/transfer_function.hpp"
+#include "neuroloop/loop/trial_state.hpp"
+#include "neuroloop/motor/program.hpp"
+#include "recorder.hpp"
+#include "trial_video.hpp"
+
+namespace neuroloop::loop {
+
+/// Where the engine's stages send what a run writes; the run loop attaches it, a stepped state
+/// without it writes nothing.
+struct trial_outputs {
+    recorder* rec = nullptr;
+    trial_video* video = nullptr;
+};
+
+struct trial_state::parts {
+    std::shared_ptr<const trial_model> model;
+    core::signal_bus bus;
+    world::world world;
+    std::unique_ptr<camera_rig> rig;
+    std::optional<std::size_t> observer, inset;
+    std::vector<std::pair<std::size_t, std::unique_ptr<sensor>>> sensors;  ///< with the camera each reads
+    struct scheduled_tf {
+        std::string name;
+        core::tick period;
+        std::unique_ptr<transfer_function> fn;
+    };
+    std::vector<scheduled_tf> tfs;
+    std::vector<std::pair<std::string, std::unique_ptr<motor::program>>> programs;
+    std::vector<motor::event_sink> motor_logs;  ///< one per program, made once
+    tf_event_sink tf_log;
+
+    core::thread_team team;
+    std::optional<core::stage_thread> world_thread;  ///< with threads ≥ 2 and a world
+    std::size_t threads;
+    brain::brain_state brain;
+    std::vector<std::uint64_t> spike_counts;
+
+    std::uint64_t steps_done = 0;
+    core::tick world_until = 0;                      ///< what the world stage advances to
+    std::optional<core::tick> frames_taken_at;       ///< cameras took a snapshot to render next step
+    stage_times times;
+    trial_outputs out;
+
+    parts(std::shared_ptr<const trial_model> m, std::size_t threads);
+    void set_up_cameras();
+    /// Sends an event to the outputs, if attached: events.csv and the video's labels.
+    void log(double t_ms, std::string_view source, std::string_view what, std::string_view detail);
+    void advance_world();
+    /// The world's stage as a job for its thread.
+    struct world_job {
+        parts& p;
+        void operator()() const { p.advance_world(); }
+    } world_stage{*this};
+};
+
+}  // namespace neuroloop::loop

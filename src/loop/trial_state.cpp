@@ -1,0 +1,110 @@
+// Building a trial: the model (brain and schedule) once, then the state's components in the order
+// their channels need — the world and motor programs declare what they read, sensors and transfer
+// functions then claim what they write.
+#include "neuroloop/loop/trial_state.hpp"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "trial_parts.hpp"
+
+namespace neuroloop::loop {
+
+std::shared_ptr<const trial_model> build_trial(const scenario::scenario_spec& spec, const trial_options& options) {
+    auto m = std::make_shared<trial_model>();
+    m->spec = spec;
+    m->seed = options.seed.value_or(spec.seed);
+    m->step = spec.step;
+    m->n_steps = static_cast<std::uint64_t>(std::llround(options.duration_s.value_or(spec.duration_s) * core::ticks_per_s / static_cast<double>(spec.step)));
+    m->video = options.video && spec.video;
+    m->brain = brain::build_brain(spec.brain, m->seed);
+    if (spec.step % m->brain.dt_ticks != 0)
+        throw core::input_error(spec.step_loc,
+                                fmt::format("loop step {} ms is not a whole number of brain steps of {} ms", core::to_ms(spec.step), m->brain.dt_ms),
+                                "step_ms a multiple of the brain's dt_ms");
+    m->brain_steps_per_step = static_cast<std::uint64_t>(spec.step / m->brain.dt_ticks);
+    const core::tick interval = spec.trace_interval.value_or(m->brain.trace_interval);
+    m->trace_period = std::max(spec.step, (interval + spec.step - 1) / spec.step * spec.step);
+    return m;
+}
+
+namespace {
+std::size_t brain_workers(std::size_t threads, const world::world& w) { return threads >= 2 && !w.empty() ? threads - 1 : std::max<std::size_t>(threads, 1); }
+}  // namespace
+
+trial_state::parts::parts(std::shared_ptr<const trial_model> m, std::size_t n_threads)
+    : model(std::move(m)),
+      world(model->spec.world, model->spec.step, model->seed, bus),
+      team(brain_workers(n_threads, world)),
+      threads(std::max<std::size_t>(n_threads, 1)),
+      brain(model->brain, team.size(), model->brain_steps_per_step),
+      spike_counts(model->brain.populations.size(), 0) {
+    const auto& s = model->spec;
+    if (threads >= 2 && !world.empty()) world_thread.emplace();
+    // motor programs and sensors first: transfer functions read and drive their channels
+    for (const auto& p : s.motor) programs.emplace_back("motor." + p.name, motor::make_program(p, world.joint_names(p.robot), bus));
+    set_up_cameras();
+    for (const auto& x : s.sensors) {
+        const auto cam = rig->find(x.camera);
+        if (!cam) throw core::input_error(x.camera_loc, fmt::format("sensor '{}': no camera '{}'", x.name, x.camera), "the name of a camera in cameras");
+        sensors.emplace_back(*cam, make_sensor({x, rig->spec(*cam), bus, model->seed}));
+    }
+    for (const auto& t : s.transfer_functions) declare_stage_signals(t, bus);
+    for (const auto& t : s.transfer_functions) {
+        const auto period = static_cast<core::tick>(std::llround(core::ticks_per_s / t.rate_hz));
+        if (period % s.step != 0)
+            throw core::input_error(t.rate_loc,
+                                    fmt::format("{}: rate {} Hz is not a whole number of loop steps of {} ms", t.name, t.rate_hz, core::to_ms(s.step)),
+                                    fmt::format("a rate of 1000/(n · {}) Hz", core::to_ms(s.step)));
+        tfs.push_back({t.name, period, make_transfer_function({t, model->brain, bus, period})});
+    }
+    // events are stamped with the end of the step that produced them
+    const auto stamp = [this] { return core::to_ms(static_cast<core::tick>(steps_done + 1) * model->step); };
+    for (const auto& [source, p] : programs)
+        motor_logs.push_back([this, stamp, source = source](std::string_view what, std::string_view detail) { log(stamp(), source, what, detail); });
+    tf_log = [this, stamp](const std::string& source, std::string_view what, std::string_view detail) { log(stamp(), source, what, detail); };
+}
+
+void trial_state::parts::set_up_cameras() {
+    const auto& spec = model->spec;
+    auto cameras = spec.cameras;
+    const std::string filmed = spec.video_camera.empty() ? "observer" : spec.video_camera;
+    bool found = false;
+    for (const auto& c : cameras) found |= c.name == filmed;
+    if (!found && !spec.video_camera.empty())
+        throw core::input_error(spec.video_loc, fmt::format("video.camera: no camera '{}'", filmed), "the name of a camera in cameras");
+    if (!found && model->video && !world.robot_names().empty()) cameras.push_back(default_observer(world)), found = true;
+    rig = std::make_unique<camera_rig>(cameras, world, spec.step);
+    if (model->video && found) observer = rig->find(filmed);
+    if (observer) trial_video::check_size(rig->spec(*observer), model->brain);
+    if (!spec.video_inset.empty()) {
+        inset = rig->find(spec.video_inset);
+        if (!inset) throw core::input_error(spec.video_loc, fmt::format("video.inset: no camera '{}'", spec.video_inset), "the name of a camera in cameras");
+    } else {
+        for (std::size_t i = 0; i < rig->size() && !inset; ++i)
+            if (!rig->spec(i).robot.empty()) inset = i;
+    }
+}
+
+void trial_state::parts::log(double t_ms, std::string_view source, std::string_view what, std::string_view detail) {
+    if (out.rec) out.rec->event(t_ms, source, what, detail);
+    if (out.video) out.video->note(source, what, detail);
+}
+
+trial_state::trial_state(std::shared_ptr<const trial_model> model, std::size_t threads) : parts_(std::make_unique<parts>(std::move(model), threads)) {}
+trial_state::~trial_state() = default;
+
+const trial_model& trial_state::model() const { return *parts_->model; }
+std::uint64_t trial_state::steps_done() const { return parts_->steps_done; }
+core::tick trial_state::now() const { return static_cast<core::tick>(parts_->steps_done) * parts_->model->step; }
+std::size_t trial_state::threads() const { return parts_->threads; }
+brain::brain_state& trial_state::brain() { return parts_->brain; }
+const brain::brain_state& trial_state::brain() const { return parts_->brain; }
+core::signal_bus& trial_state::signals() { return parts_->bus; }
+const core::signal_bus& trial_state::signals() const { return parts_->bus; }
+const world::world& trial_state::world() const { return parts_->world; }
+std::span<const std::uint64_t> trial_state::spike_counts() const { return parts_->spike_counts; }
+const stage_times& trial_state::times() const { return parts_->times; }
+
+}  // namespace neuroloop::loop
