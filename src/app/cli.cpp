@@ -82,6 +82,8 @@ int main(int argc, char** argv) {
     std::vector<std::string> scenes;
     auto* check = cli.add_subcommand("check", "validate scenarios without running them");
     check->add_option("scenes", scenes, "scenario files")->required();
+    bool wiring = false;
+    check->add_flag("--wiring", wiring, "also print each channel with its writer, readers and rate");
 
     bench_args b;
     auto* bench = cli.add_subcommand("bench", "run the benchmark scenarios and compare with the baseline");
@@ -104,7 +106,7 @@ int main(int argc, char** argv) {
     std::signal(SIGTERM, on_signal);
     r.threads = usable_threads(r.threads);
     if (*run) return status_after(run_command(r, interrupted));
-    if (*check) return status_after(check_command(scenes, interrupted));
+    if (*check) return status_after(check_command(scenes, wiring, interrupted));
     if (*bench) return status_after(bench_command(b, interrupted));
     return info_command();
 }

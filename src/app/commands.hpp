@@ -27,7 +27,8 @@ struct bench_args {
 };
 
 int run_command(const run_args& a, const std::atomic<bool>& interrupt);
-int check_command(const std::vector<std::string>& scenes, const std::atomic<bool>& interrupt);
+/// `wiring`: also print each scene's channels with their writer, readers and rate.
+int check_command(const std::vector<std::string>& scenes, bool wiring, const std::atomic<bool>& interrupt);
 int bench_command(const bench_args& a, const std::atomic<bool>& interrupt);
 int info_command();
 

@@ -11,6 +11,7 @@
 #include "neuroloop/core/error.hpp"
 #include "neuroloop/core/interrupt.hpp"
 #include "neuroloop/core/suggest.hpp"
+#include "neuroloop/core/wiring.hpp"
 #include "neuroloop/loop/trial.hpp"
 #include "neuroloop/scenario/scenario.hpp"
 #include "neuroloop/loop/sensor.hpp"
@@ -54,6 +55,11 @@ void draw_figure(const std::string& kind, const std::string& out_dir) {
     if (std::system(line.c_str()) != 0) fmt::print(stderr, "neuroloop: warning: the figure script failed: {}\n", line);
 }
 
+// a warning, never a failure: an output left unread may be meant for traces.csv
+void warn_unread_outputs(const loop::trial& t) {
+    for (const auto& w : core::unread_outputs(t.signals())) fmt::print(stderr, "{}\n", w);
+}
+
 }  // namespace
 
 int run_command(const run_args& a, const std::atomic<bool>& interrupt) {
@@ -72,6 +78,7 @@ int run_command(const run_args& a, const std::atomic<bool>& interrupt) {
         o.progress = isatty(STDERR_FILENO);
         o.interrupt = &interrupt;
         loop::trial t(spec, o);
+        warn_unread_outputs(t);
         const auto r = t.run();
         if (r.exit_code == core::exit_numerical)
             fmt::print(stderr, "neuroloop: {}; outputs up to it in {}\n", r.failure, r.out_dir);
@@ -96,7 +103,7 @@ int run_command(const run_args& a, const std::atomic<bool>& interrupt) {
     }
 }
 
-int check_command(const std::vector<std::string>& scenes, const std::atomic<bool>& interrupt) {
+int check_command(const std::vector<std::string>& scenes, bool wiring, const std::atomic<bool>& interrupt) {
     int status = 0;
     for (const auto& scene : scenes) {
         if (interrupt.load()) return core::exit_interrupted;
@@ -104,7 +111,9 @@ int check_command(const std::vector<std::string>& scenes, const std::atomic<bool
         try {
             const auto spec = scenario::read_scenario(scene);
             loop::trial t(spec, {});
+            warn_unread_outputs(t);
             fmt::print("{}: ok — {}\n", scene, t.describe());
+            if (wiring) fmt::print("{}", core::wiring_table(t.signals()));
         } catch (const core::input_error& e) {
             fmt::print(stderr, "{}\n", e.what());
             status = core::exit_bad_input;

@@ -14,6 +14,8 @@ std::size_t signal_bus::declare(const std::string& name, double initial) {
     front_.push_back(initial);
     back_.push_back(initial);
     writers_.emplace_back();
+    named_.emplace_back();
+    readers_.emplace_back();
     return names_.size() - 1;
 }
 
@@ -23,10 +25,10 @@ std::optional<std::size_t> signal_bus::find(const std::string& name) const {
     return static_cast<std::size_t>(it - names_.begin());
 }
 
-signal_bus::component signal_bus::declare_component(const std::string& who, const source_loc& loc) {
+signal_bus::component signal_bus::declare_component(const std::string& who, const source_loc& loc, std::optional<double> rate_hz) {
     for (const auto& c : components_)
         if (c.who == who) throw input_error(loc, fmt::format("a second {} (the first at {})", who, c.loc.str()), "a name of its own");
-    components_.push_back({who, loc});
+    components_.push_back({who, loc, rate_hz});
     return components_.size() - 1;
 }
 
@@ -49,6 +51,15 @@ std::size_t signal_bus::declare_output(const std::string& name, component who, d
                           "one writer per signal: a name of its own");
     }
     writers_[i] = who;
+    if (!where.file.empty()) named_[i] = where;
+    return i;
+}
+
+std::size_t signal_bus::declare_input(const std::string& name, component who, double initial, const source_loc& where) {
+    const std::size_t i = declare(name, initial);
+    auto& readers = readers_[i];
+    if (std::none_of(readers.begin(), readers.end(), [&](const input& r) { return r.who == who; }))
+        readers.push_back({who, where.file.empty() ? components_[who].loc : where});
     return i;
 }
 

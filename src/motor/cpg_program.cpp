@@ -62,7 +62,7 @@ std::vector<std::string> units_of(const program_spec& s, const std::vector<std::
 
 class cpg_program final : public program {
 public:
-    cpg_program(const program_spec& s, const std::vector<std::string>& joints, core::signal_bus& bus)
+    cpg_program(const program_spec& s, const std::vector<std::string>& joints, core::signal_bus& bus, core::signal_bus::component me)
         : choices_(s.gaits),
           units_(units_of(s, joints)),
           gaits_(presets(s, units_.size())),
@@ -70,14 +70,14 @@ public:
           bases_(targets_of(gaits_)),
           base_(bases_[0]),
           now_(base_),
-          commands_(command_channels(s, units_, bus)) {
+          commands_(command_channels(s, units_, bus, me)) {
         cpg_.set_targets(base_);
         cpg_.set_phases(gait_phases(gaits_[0]));
         const std::string base = fmt::format("motor.{}.", s.name);
-        amplitude_ = bus.declare(base + "amplitude_scale", 1);
-        bias_ = bus.declare(base + "bias_deg", 0);
-        frequency_ = bus.declare(base + "frequency_scale", 1);
-        gait_ = bus.declare(base + "gait", 0);
+        amplitude_ = bus.declare_input(base + "amplitude_scale", me, 1);
+        bias_ = bus.declare_input(base + "bias_deg", me, 0);
+        frequency_ = bus.declare_input(base + "frequency_scale", me, 1);
+        gait_ = bus.declare_input(base + "gait", me, 0);
         script_ = std::make_unique<script_player>(s, bus, std::vector<std::string>{"amplitude_scale", "bias_deg", "frequency_scale", "gait"});
         for (const auto& e : s.script) {
             if (!e.play.empty()) throw core::input_error(e.loc, fmt::format("{}: a cpg program has no sequences to play", s.name), "set: {input: value}");
@@ -170,8 +170,9 @@ private:
 
 }  // namespace
 
-std::unique_ptr<program> make_cpg_program(const program_spec& s, const std::vector<std::string>& joints, core::signal_bus& bus) {
-    return std::make_unique<cpg_program>(s, joints, bus);
+std::unique_ptr<program> make_cpg_program(const program_spec& s, const std::vector<std::string>& joints, core::signal_bus& bus,
+                                       core::signal_bus::component me) {
+    return std::make_unique<cpg_program>(s, joints, bus, me);
 }
 
 std::vector<std::string> gait_presets() { return {"slithering", "rolling"}; }

@@ -12,14 +12,14 @@ namespace {
 
 class motion_program final : public program {
 public:
-    motion_program(const program_spec& s, const std::vector<std::string>& joints, core::signal_bus& bus)
-        : name_(s.name), player_(s.motions, joints), commands_(command_channels(s, joints, bus)), targets_(joints.size()),
+    motion_program(const program_spec& s, const std::vector<std::string>& joints, core::signal_bus& bus, core::signal_bus::component me)
+        : name_(s.name), player_(s.motions, joints), commands_(command_channels(s, joints, bus, me)), targets_(joints.size()),
           names_(player_.sequence_names()) {
         const int initial = s.initial.empty() ? -1 : index_of(s.initial, s.loc);
         for (const auto& e : s.script)
             if (!e.play.empty()) index_of(e.play, e.loc);
-        input_ = bus.declare(fmt::format("motor.{}.sequence", s.name), initial);
-        for (const auto& n : names_) play_.push_back(bus.declare(fmt::format("motor.{}.play.{}", s.name, n)));
+        input_ = bus.declare_input(fmt::format("motor.{}.sequence", s.name), me, initial);
+        for (const auto& n : names_) play_.push_back(bus.declare_input(fmt::format("motor.{}.play.{}", s.name, n), me));
         script_ = std::make_unique<script_player>(s, bus, std::vector<std::string>{"sequence"});
         for (std::size_t j = 0; j < commands_.size(); ++j) targets_[j] = bus.read(commands_[j]);
     }
@@ -67,8 +67,9 @@ private:
 
 }  // namespace
 
-std::unique_ptr<program> make_motion_program(const program_spec& s, const std::vector<std::string>& joints, core::signal_bus& bus) {
-    return std::make_unique<motion_program>(s, joints, bus);
+std::unique_ptr<program> make_motion_program(const program_spec& s, const std::vector<std::string>& joints, core::signal_bus& bus,
+                                       core::signal_bus::component me) {
+    return std::make_unique<motion_program>(s, joints, bus, me);
 }
 
 }  // namespace neuroloop::motor

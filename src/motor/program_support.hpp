@@ -10,10 +10,10 @@
 
 namespace neuroloop::motor {
 
-/// The command channel of each named joint of the robot, claimed by the program as their one
-/// writer (its inputs motor.<name>.… are declared, not claimed: transfer functions write them).
-inline std::vector<std::size_t> command_channels(const program_spec& s, const std::vector<std::string>& joints, core::signal_bus& bus) {
-    const auto me = bus.declare_component(fmt::format("motor program '{}'", s.name), s.loc);
+/// The command channel of each named joint of the robot, claimed by the program `me` as their
+/// one writer (its inputs motor.<name>.… are read, not claimed: transfer functions write them).
+inline std::vector<std::size_t> command_channels(const program_spec& s, const std::vector<std::string>& joints, core::signal_bus& bus,
+                                                 core::signal_bus::component me) {
     std::vector<std::size_t> out;
     for (const auto& j : joints) out.push_back(bus.declare_output(fmt::format("cmd.{}.{}", s.robot, j), me));
     return out;

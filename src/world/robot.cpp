@@ -5,6 +5,7 @@
 #include "robot.hpp"
 
 #include <cmath>
+#include <numeric>
 
 #include <Eigen/Dense>
 
@@ -57,8 +58,9 @@ transform joint_motion(const joint_model& j, double q) {
 
 }  // namespace
 
-robot::robot(const robot_spec& spec, robot_model model, int index, physics& ph, core::signal_bus& bus)
-    : spec_(spec), model_(std::move(model)) {
+robot::robot(const robot_spec& spec, robot_model model, int index, physics& ph, core::signal_bus& bus, core::tick loop_step)
+    : spec_(spec), model_(std::move(model)),
+      sense_period_(std::max<core::tick>(1, static_cast<core::tick>(std::llround(core::ticks_per_s / spec_.sensor_rate_hz)))) {
     std::vector<double> q0(model_.joints.size(), 0.0);
     for (const auto& [name, value] : spec_.initial_rad) {
         const int j = model_.joint_index(name);
@@ -74,7 +76,9 @@ robot::robot(const robot_spec& spec, robot_model model, int index, physics& ph, 
         const auto& jm = model_.joints[j];
         link_world[jm.child] = link_world[jm.parent] * jm.origin * joint_motion(jm, q0[j]);
     }
-    me_ = bus.declare_component(fmt::format("robot '{}'", spec_.name), spec_.loc);
+    // sense() runs at the end of loop steps that fall on its period
+    const auto sensed_every = std::lcm(sense_period_, loop_step);
+    me_ = bus.declare_component(fmt::format("robot '{}'", spec_.name), spec_.loc, static_cast<double>(core::ticks_per_s) / static_cast<double>(sensed_every));
     build_bodies(ph, link_world, index);
     build_joints(ph, link_world, q0, bus);
     declare_virtual_joints(bus);
@@ -232,7 +236,7 @@ void robot::build_joints(physics& ph, const std::vector<transform>& link_world, 
             if (name == jm.name) ctl = c;
         const std::string base = fmt::format("world.{}.{}", spec_.name, jm.name);
         // commands start at the initial angles, so a robot with no motor program holds its pose
-        actuators_.push_back({j, id, hinge, q0[j], ctl, bus.declare(fmt::format("cmd.{}.{}", spec_.name, jm.name), q0[j]),
+        actuators_.push_back({j, id, hinge, q0[j], ctl, bus.declare_input(fmt::format("cmd.{}.{}", spec_.name, jm.name), me_, q0[j]),
                               bus.declare_output(base + ".angle", me_, q0[j]), bus.declare_output(base + ".velocity", me_), 0, 0, {}});
     }
     for (const auto& [name, c] : spec_.joint_controls) {
@@ -244,7 +248,6 @@ void robot::build_joints(physics& ph, const std::vector<transform>& link_world, 
 }
 
 void robot::declare_sensors(physics& ph, core::signal_bus& bus) {
-    sense_period_ = std::max<core::tick>(1, static_cast<core::tick>(std::llround(core::ticks_per_s / spec_.sensor_rate_hz)));
     for (const auto& name : spec_.touch_links) {
         const int l = model_.link_index(name);
         if (l < 0) {
@@ -290,7 +293,7 @@ void robot::declare_virtual_joints(core::signal_bus& bus) {
     const Eigen::VectorXd v0 = pinv * q0;
     for (std::size_t v = 0; v < spec_.virtual_joints.size(); ++v) {
         const auto& name = spec_.virtual_joints[v].name;
-        const std::size_t cmd = bus.declare(fmt::format("cmd.{}.{}", spec_.name, name), v0(static_cast<Eigen::Index>(v)));
+        const std::size_t cmd = bus.declare_input(fmt::format("cmd.{}.{}", spec_.name, name), me_, v0(static_cast<Eigen::Index>(v)));
         virtual_readout r{bus.declare_output(fmt::format("world.{}.{}.angle", spec_.name, name), me_, v0(static_cast<Eigen::Index>(v))), {}};
         for (std::size_t a = 0; a < actuators_.size(); ++a) {
             const double c = m(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(v)), w = pinv(static_cast<Eigen::Index>(v), static_cast<Eigen::Index>(a));

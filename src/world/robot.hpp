@@ -17,7 +17,8 @@ namespace neuroloop::world {
 
 class robot {
 public:
-    robot(const robot_spec& spec, robot_model model, int index, physics& ph, core::signal_bus& bus);
+    /// Sensed every loop_step at most, which with the sensor rate gives how often it writes.
+    robot(const robot_spec& spec, robot_model model, int index, physics& ph, core::signal_bus& bus, core::tick loop_step);
     ~robot();
     robot(const robot&) = delete;
     robot& operator=(const robot&) = delete;

@@ -41,12 +41,12 @@ world::world(const world_spec& spec, core::tick loop_step, std::uint64_t seed, c
         if (!make)
             throw core::input_error(o.kind_loc, fmt::format("unknown object kind '{}'{}", o.kind, core::did_you_mean(o.kind, object_kinds())),
                                     core::one_of(object_kinds()));
-        ctx.who = bus.declare_component(fmt::format("object '{}'", o.name), o.loc);
+        ctx.who = bus.declare_component(fmt::format("object '{}'", o.name), o.loc, static_cast<double>(core::ticks_per_s) / static_cast<double>(loop_step));
         impl_->objects.push_back((*make)(o, ctx));
     }
     for (const auto& r : spec.robots) {
         if (impl_->find(r.name)) throw core::input_error(r.loc, fmt::format("a second robot named '{}'", r.name), "unique robot names");
-        impl_->robots.push_back(std::make_unique<robot>(r, load_urdf(r.urdf, r.urdf_loc), static_cast<int>(impl_->robots.size()), impl_->ph, bus));
+        impl_->robots.push_back(std::make_unique<robot>(r, load_urdf(r.urdf, r.urdf_loc), static_cast<int>(impl_->robots.size()), impl_->ph, bus, loop_step));
         impl_->robots.back()->sense(0, impl_->ph, bus);
     }
 }

@@ -68,8 +68,10 @@ public:
     virtual void run(double t_s, core::signal_bus& bus, const event_sink& log) = 0;
 };
 
-/// Builds a program for a robot with the given movable joints; throws input_error.
-std::unique_ptr<program> make_program(const program_spec& spec, const std::vector<std::string>& robot_joints, core::signal_bus& bus);
+/// Builds a program for a robot with the given movable joints, run at rate_hz (the loop's, as
+/// `check --wiring` shows it); throws input_error.
+std::unique_ptr<program> make_program(const program_spec& spec, const std::vector<std::string>& robot_joints, core::signal_bus& bus,
+                                      std::optional<double> rate_hz = {});
 
 std::vector<std::string> program_kinds();
 /// Gaits a cpg program can follow ("slithering", "rolling").

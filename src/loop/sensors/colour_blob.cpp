@@ -1,8 +1,6 @@
 // colour_blob: the target of seed 001's visual pursuit, as camera angles of an HSV range.
 #include <cmath>
 
-#include <fmt/format.h>
-
 #include "neuroloop/sense/colour_blob.hpp"
 #include "sensors.hpp"
 
@@ -13,11 +11,10 @@ namespace {
 class colour_blob final : public sensor {
 public:
     explicit colour_blob(const sensor_args& a) : blob_(spec_of(a)) {
-        const std::string base = fmt::format("sense.{}.", a.spec.name);
-        found_ = a.bus.declare_output(base + "found", a.who);
-        x_ = a.bus.declare_output(base + "angle_x_deg", a.who);
-        y_ = a.bus.declare_output(base + "angle_y_deg", a.who);
-        pixels_ = a.bus.declare_output(base + "pixels", a.who);
+        found_ = sensor_output(a, "found");
+        x_ = sensor_output(a, "angle_x_deg");
+        y_ = sensor_output(a, "angle_y_deg");
+        pixels_ = sensor_output(a, "pixels");
     }
     void process(core::tick, const cv::Mat& frame, core::signal_bus& bus) override {
         const auto b = blob_.detect(frame);

@@ -15,13 +15,12 @@ namespace {
 class dvs final : public sensor {
 public:
     explicit dvs(const sensor_args& a) : name_(a.spec.name), emulator_(spec_of(a, record_)) {
-        const std::string base = fmt::format("sense.{}.", a.spec.name);
-        events_ = a.bus.declare_output(base + "events", a.who);
-        left_ = a.bus.declare_output(base + "alpha_left", a.who);
-        right_ = a.bus.declare_output(base + "alpha_right", a.who);
-        centroid_ = a.bus.declare_output(base + "centroid_x", a.who);
-        spread_ = a.bus.declare_output(base + "spread_x", a.who);
-        window_events_ = a.bus.declare_output(base + "window_events", a.who);
+        events_ = sensor_output(a, "events");
+        left_ = sensor_output(a, "alpha_left");
+        right_ = sensor_output(a, "alpha_right");
+        centroid_ = sensor_output(a, "centroid_x");
+        spread_ = sensor_output(a, "spread_x");
+        window_events_ = sensor_output(a, "window_events");
         buffer_.reserve(1 << 16);
     }
     void start(const std::string& out_dir) override {

@@ -12,10 +12,9 @@ namespace {
 class gabor final : public sensor {
 public:
     explicit gabor(const sensor_args& a) : bank_(spec_of(a)) {
-        const std::string base = fmt::format("sense.{}.", a.spec.name);
-        first_ = a.bus.declare_output(base + "p0", a.who);
-        for (std::size_t i = 1; i < bank_.probabilities().size(); ++i) a.bus.declare_output(fmt::format("{}p{}", base, i), a.who);
-        for (const char* o : {"vertical", "horizontal", "diagonal_45", "diagonal_135"}) energy_.push_back(a.bus.declare_output(base + "energy." + o, a.who));
+        first_ = sensor_output(a, "p0");
+        for (std::size_t i = 1; i < bank_.probabilities().size(); ++i) sensor_output(a, fmt::format("p{}", i));
+        for (const char* o : {"vertical", "horizontal", "diagonal_45", "diagonal_135"}) energy_.push_back(sensor_output(a, std::string("energy.") + o));
     }
     void process(core::tick, const cv::Mat& frame, core::signal_bus& bus) override {
         bank_.process(frame);

@@ -21,7 +21,7 @@ std::vector<std::string> sensor_kinds() { return kinds().names(); }
 
 std::unique_ptr<sensor> make_sensor(const sensor_args& a) {
     if (const auto* make = kinds().find(a.spec.kind))
-        return (*make)({a.spec, a.camera, a.bus, a.seed, a.bus.declare_component(fmt::format("sensor '{}'", a.spec.name), a.spec.loc)});
+        return (*make)({a.spec, a.camera, a.bus, a.seed, a.bus.declare_component(fmt::format("sensor '{}'", a.spec.name), a.spec.loc, a.camera.rate_hz)});
     throw core::input_error(a.spec.kind_loc, fmt::format("unknown sensor kind '{}'{}", a.spec.kind, core::did_you_mean(a.spec.kind, sensor_kinds())),
                             core::one_of(sensor_kinds()));
 }

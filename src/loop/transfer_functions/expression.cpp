@@ -13,7 +13,7 @@ class expression final : public transfer_function {
 public:
     explicit expression(const tf_args& a) {
         core::settings_reader r(a.spec.settings, a.spec.name);
-        expression_.emplace(r.text("expression"), r.loc("expression"), a.spec.name, a.signals);
+        expression_.emplace(r.text("expression"), r.loc("expression"), a.spec.name, a.signals, a.who);
         out_ = output_setting(a, r, "");
         r.finish();
     }

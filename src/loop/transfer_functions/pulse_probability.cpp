@@ -27,11 +27,10 @@ public:
             const std::size_t n = a.brain.stimuli[stimulus_].count;
             for (std::size_t i = 0; i < n; ++i) {
                 const std::string signal = fmt::format("{}{}", prefix, first + i);
-                const auto ch = a.signals.find(signal);
-                if (!ch)
+                if (!a.signals.find(signal))
                     throw core::input_error(r.loc("signal_prefix"), fmt::format("{}: no signal '{}' for neuron {} of {}", a.spec.name, signal, i, n),
                                             fmt::format("signals {}{} … {}{}, one per neuron of the stimulus", prefix, first, prefix, first + n - 1));
-                vector_.push_back(*ch);
+                vector_.push_back(a.signals.declare_input(signal, a.who, 0, r.loc("signal_prefix")));
             }
         }
         gain_ = r.number("gain", 1, -1e9, 1e9);

@@ -39,7 +39,7 @@ std::unique_ptr<transfer_function> make_transfer_function(const tf_args& a) {
     if (!a.spec.stages.empty() && a.spec.type != "stages")
         throw core::input_error(a.spec.stages_loc, fmt::format("{}: only a stages transfer function has stages, not type {}", a.spec.name, a.spec.type), "type: stages");
     if (const auto* make = types().find(a.spec.type))
-        return (*make)({a.spec, a.brain, a.signals, a.period, a.signals.declare_component(fmt::format("transfer function '{}'", a.spec.name), a.spec.loc)});
+        return (*make)({a.spec, a.brain, a.signals, a.period, a.signals.declare_component(fmt::format("transfer function '{}'", a.spec.name), a.spec.loc, a.spec.rate_hz)});
     throw core::input_error(a.spec.type_loc,
                             fmt::format("unknown transfer function type '{}'{}", a.spec.type, core::did_you_mean(a.spec.type, transfer_function_types())),
                             core::one_of(transfer_function_types()));

@@ -44,16 +44,15 @@ inline std::size_t output_setting(const tf_args& a, core::settings_reader& r, co
     return a.signals.declare_output(name, a.who, 0, r.loc("output"));
 }
 
-/// The index of the signal named in setting `key`.
+/// The index of the signal named in setting `key`, declared as read there.
 inline std::size_t signal_setting(const tf_args& a, core::settings_reader& r, const std::string& key = "signal") {
     const std::string signal = r.text(key);
-    const auto s = a.signals.find(signal);
-    if (!s)
+    if (!a.signals.find(signal))
         throw core::input_error(r.loc(key),
                                 fmt::format("{}: no signal named '{}'{}", a.spec.name, signal, core::did_you_mean(signal, a.signals.names())),
                                 a.signals.names().empty() ? "a signal published by the world or another transfer function"
                                                           : "one of " + core::one_of(a.signals.names()));
-    return *s;
+    return a.signals.declare_input(signal, a.who, 0, r.loc(key));
 }
 
 }  // namespace neuroloop::loop

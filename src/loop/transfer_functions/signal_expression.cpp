@@ -6,8 +6,8 @@
 
 namespace neuroloop::loop {
 
-signal_expression::signal_expression(const std::string& text, const core::source_loc& loc, const std::string& owner, const core::signal_bus& signals,
-                                     std::vector<std::pair<std::string, const double*>> locals) {
+signal_expression::signal_expression(const std::string& text, const core::source_loc& loc, const std::string& owner, core::signal_bus& signals,
+                                     core::signal_bus::component reader, std::vector<std::pair<std::string, const double*>> locals) {
     try {
         parser_.DefineNameChars("0123456789_.abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ");
         parser_.SetVarFactory(&signal_expression::variable, this);
@@ -21,11 +21,10 @@ signal_expression::signal_expression(const std::string& text, const core::source
         for (const auto& [name, value] : locals)
             if (names_[k] == name) locals_.emplace_back(k, value), local = true;
         if (local) continue;
-        const auto s = signals.find(names_[k]);
-        if (!s)
+        if (!signals.find(names_[k]))
             throw core::input_error(loc, fmt::format("{}: no signal named '{}'{}", owner, names_[k], core::did_you_mean(names_[k], signals.names())),
                                     "signals published by the world, the sensors or earlier transfer functions");
-        signals_.push_back(*s);
+        signals_.push_back(signals.declare_input(names_[k], reader, 0, loc));
     }
 }
 

@@ -15,10 +15,11 @@ namespace neuroloop::loop {
 
 class signal_expression {
 public:
-    /// `locals` are names the expression may use besides signals, with where their values live.
-    /// Throws input_error at `loc` (owner names the component) for bad syntax or unknown names.
-    signal_expression(const std::string& text, const core::source_loc& loc, const std::string& owner, const core::signal_bus& signals,
-                      std::vector<std::pair<std::string, const double*>> locals = {});
+    /// `locals` are names the expression may use besides signals, with where their values live;
+    /// the signals it names are declared as read by `reader`. Throws input_error at `loc` (owner
+    /// names the component) for bad syntax or unknown names.
+    signal_expression(const std::string& text, const core::source_loc& loc, const std::string& owner, core::signal_bus& signals,
+                      core::signal_bus::component reader, std::vector<std::pair<std::string, const double*>> locals = {});
     signal_expression(const signal_expression&) = delete;  // muparser keeps pointers into *this
     signal_expression& operator=(const signal_expression&) = delete;
 

@@ -20,7 +20,8 @@ public:
     explicit stages(const tf_args& a) : name_(a.spec.name) {
         if (a.spec.stages.empty())
             throw core::input_error(a.spec.loc, fmt::format("{}: no stages", name_), "stages: [{stage: <name>, until: <condition>, <signal>: <expression>, …}, …]");
-        index_ = a.signals.declare_output(name_ + ".stage", a.who, 0, a.spec.loc);
+        // no place of its own: the scene does not name it, so nobody reading it is no warning
+        index_ = a.signals.declare_output(name_ + ".stage", a.who);
         const std::vector<std::pair<std::string, const double*>> locals{{"stage_s", &stage_s_}};
         for (std::size_t k = 0; k < a.spec.stages.size(); ++k) {
             const auto& st = a.spec.stages[k];
@@ -37,13 +38,13 @@ public:
                 throw core::input_error(until->second.loc, fmt::format("{}: the last stage '{}' has an until, but no stage follows it", owner, s.name),
                                         "no until on the last stage, which lasts to the end of the trial");
             if (until != st.end())
-                s.until = std::make_unique<signal_expression>(until->second.text, until->second.loc, owner, a.signals, locals);
+                s.until = std::make_unique<signal_expression>(until->second.text, until->second.loc, owner, a.signals, a.who, locals);
             else if (k + 1 < a.spec.stages.size())
                 throw core::input_error(named->second.loc, fmt::format("{}: stage '{}' never ends", owner, s.name), "until: <condition>, on every stage but the last");
             for (const auto& [key, value] : st)
                 if (key != "stage" && key != "until")
                     s.holds.emplace_back(a.signals.declare_output(key, a.who, 0, value.loc),
-                                         std::make_unique<signal_expression>(value.text, value.loc, owner, a.signals, locals));
+                                         std::make_unique<signal_expression>(value.text, value.loc, owner, a.signals, a.who, locals));
             stages_.push_back(std::move(s));
         }
     }
