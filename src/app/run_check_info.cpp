@@ -15,6 +15,7 @@
 #include "neuroloop/loop/trial.hpp"
 #include "neuroloop/scenario/scenario.hpp"
 #include "neuroloop/loop/sensor.hpp"
+#include "neuroloop/loop/transfer_function.hpp"
 #include "neuroloop/motor/program.hpp"
 #include "neuroloop/world/world.hpp"
 

@@ -1,6 +1,7 @@
 #pragma once
-// Sensors turn a camera's frames into signals (and, for a DVS, events): they run when their
-// camera renders, before the transfer functions of that step. A new kind is one file in
+// Sensors turn a camera's frames into signals (and, for a DVS, events): each frame reaches its
+// sensors one loop step after it was taken (it renders while the world moves on), before that
+// step's transfer functions. A new kind is one file in
 // src/loop/sensors/ plus a line in its registry.cpp.
 //   gabor        sense.<name>.p<i>  spike probability per orientation and grid position (i =
 //                orientation · rows · cols + row · cols + col; orientations vertical,
@@ -13,18 +14,12 @@
 
 #include <opencv2/core/mat.hpp>
 
-#include "neuroloop/core/settings.hpp"
 #include "neuroloop/core/signal_bus.hpp"
 #include "neuroloop/core/ticks.hpp"
+#include "neuroloop/loop/sensor_spec.hpp"
 #include "neuroloop/render/camera.hpp"
 
 namespace neuroloop::loop {
-
-struct sensor_spec {
-    std::string name, kind, camera;
-    core::settings settings;
-    core::source_loc loc, kind_loc, camera_loc;
-};
 
 class sensor {
 public:

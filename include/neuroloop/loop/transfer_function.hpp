@@ -16,16 +16,9 @@
 #include "neuroloop/core/settings.hpp"
 #include "neuroloop/core/signal_bus.hpp"
 #include "neuroloop/core/ticks.hpp"
+#include "neuroloop/loop/transfer_function_spec.hpp"
 
 namespace neuroloop::loop {
-
-struct transfer_function_spec {
-    std::string name, type;
-    double rate_hz = 1000;
-    core::settings settings;
-    std::vector<core::settings> stages;  ///< a `stages` list, for the transfer functions that take one
-    core::source_loc loc, type_loc, rate_loc, stages_loc;
-};
 
 /// Where a transfer function reports a discrete happening for events.csv, under its own name.
 using tf_event_sink = std::function<void(const std::string& source, std::string_view event, std::string_view detail)>;

@@ -8,9 +8,9 @@
 
 #include "neuroloop/brain/brain_spec.hpp"
 #include "neuroloop/core/ticks.hpp"
-#include "neuroloop/loop/sensor.hpp"
-#include "neuroloop/loop/transfer_function.hpp"
-#include "neuroloop/motor/program.hpp"
+#include "neuroloop/loop/sensor_spec.hpp"
+#include "neuroloop/loop/transfer_function_spec.hpp"
+#include "neuroloop/motor/program_spec.hpp"
 #include "neuroloop/render/camera.hpp"
 #include "neuroloop/world/world_spec.hpp"
 
