@@ -43,7 +43,7 @@ trial_state::parts::parts(std::shared_ptr<const trial_model> m, std::size_t n_th
     const auto& s = model->spec;
     if (threads >= 2 && !world.empty()) world_thread.emplace();
     // motor programs and sensors first: transfer functions read and drive their channels
-    for (const auto& p : s.motor) programs.emplace_back("motor." + p.name, motor::make_program(p, world.joint_names(p.robot), bus));
+    for (const auto& p : s.motor) programs.emplace_back("motor." + p.name, motor::make_program(p, world.joint_names(p.robot), bus, 1 / core::to_s(s.step)));
     set_up_cameras();
     for (const auto& x : s.sensors) {
         const auto cam = rig->find(x.camera);

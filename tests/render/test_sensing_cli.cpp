@@ -63,7 +63,7 @@ sensors:
 TEST(SensingCli, a_colour_blob_follows_a_rendered_target) {
     temp_dir d;
     const auto scene = d.file("ball.yaml", R"(duration_s: 2
-trace_interval_ms: 10
+trace_interval_ms: 1
 world:
   objects:
     - {name: screen, kind: box, size_m: "0.02 3 2", xyz_m: "2.05 0 1", colour: "0.1 0.2 0.9"}
@@ -77,10 +77,11 @@ sensors:
     auto t = read_traces(d / "r");
     int checked = 0;
     for (const auto& [ms, y] : t["world.ball.pos.y"]) {
-        if (ms < 100 || ms % 20 != 0) continue;  // frames at 50 Hz
-        ASSERT_EQ(t["sense.ball.found"][ms], 1) << ms;
+        // frames at 50 Hz; the frame taken at ms reaches the sensor's signals one loop step later
+        if (ms < 100 || ms % 20 != 0 || ms + 1 > 2000) continue;
+        ASSERT_EQ(t["sense.ball.found"][ms + 1], 1) << ms;
         const double expected = std::atan2(y, 2.0) * 180 / M_PI;  // +y is to the left
-        EXPECT_NEAR(t["sense.ball.angle_x_deg"][ms], expected, 0.5) << ms;
+        EXPECT_NEAR(t["sense.ball.angle_x_deg"][ms + 1], expected, 0.5) << ms;
         ++checked;
     }
     EXPECT_GT(checked, 80);
