@@ -1,5 +1,7 @@
-// The step never allocates: every operator new is counted while the brain advances and while a
-// whole trial runs. Sanitizer builds replace the allocator themselves, so this runs in normal builds.
+// The step never allocates: every operator new, and every image OpenCV allocates, is counted while
+// the brain advances, while a trial is stepped and while a whole trial runs. Sanitizer builds
+// replace the allocator themselves, so this runs in normal builds. Allocations inside Mesa and
+// FFmpeg (plain malloc) are not seen.
 #include <gtest/gtest.h>
 
 #ifndef NEUROLOOP_SANITIZE_BUILD
@@ -8,7 +10,10 @@
 #include <new>
 
 #include "../brain/brain_fixture.hpp"
+#include <opencv2/core/mat.hpp>
+
 #include "neuroloop/loop/trial.hpp"
+#include "neuroloop/loop/trial_state.hpp"
 #include "../brain/test_network.hpp"
 
 using neuroloop::test::brain_run;
@@ -36,6 +41,23 @@ void* operator new(std::size_t n, std::align_val_t a) {
 }
 void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+
+namespace {
+// OpenCV allocates image data with its own allocator, not operator new: counted through this one
+class counting_mat_allocator : public cv::MatAllocator {
+public:
+    cv::UMatData* allocate(int dims, const int* sizes, int type, void* data, std::size_t* step, cv::AccessFlag flags,
+                           cv::UMatUsageFlags usage) const override {
+        if (!data && counting.load(std::memory_order_relaxed)) allocations.fetch_add(1, std::memory_order_relaxed);
+        return base_->allocate(dims, sizes, type, data, step, flags, usage);
+    }
+    bool allocate(cv::UMatData* u, cv::AccessFlag flags, cv::UMatUsageFlags usage) const override { return base_->allocate(u, flags, usage); }
+    void deallocate(cv::UMatData* u) const override { base_->deallocate(u); }
+
+private:
+    cv::MatAllocator* base_ = cv::Mat::getStdAllocator();
+};
+}  // namespace
 
 TEST(allocation, the_brain_step_allocates_nothing) {
     auto m = brain_run::build(neuroloop::test::network, 1);
@@ -72,5 +94,30 @@ TEST(allocation, the_loop_step_allocates_nothing) {
     }
     EXPECT_GT(counted[1], 0);  // the counter sees the trial's set-up
     EXPECT_LE(counted[2] - counted[1], 20) << "500 more steps allocated " << counted[2] - counted[1] << " times";
+}
+// Stepped, without outputs: a robot, its DVS camera and the observer rendering while the world
+// moves, the DVS sensor, the chain CPG driving the joints, transfer functions steering it.
+TEST(allocation, a_step_with_a_robot_cameras_a_dvs_and_a_motor_program_allocates_nothing) {
+    namespace loop = neuroloop::loop;
+    static counting_mat_allocator mats;
+    cv::Mat::setDefaultAllocator(&mats);
+    const auto spec = neuroloop::scenario::read_scenario(neuroloop::test::source("scenes/snake_slither.yaml"));
+    for (const std::size_t threads : {1u, 2u}) {
+        loop::trial_state s(loop::build_trial(spec, {.duration_s = 2.0, .seed = {}, .video = true}), threads);
+        const auto events = s.signals().find("sense.dvs.events");
+        ASSERT_TRUE(events);
+        double seen = 0;
+        for (int k = 0; k < 300; ++k) ASSERT_FALSE(step(s));  // every camera has rendered, the gait has started
+        allocations = 0;
+        counting = true;
+        for (int k = 0; k < 500; ++k) {
+            ASSERT_FALSE(step(s));
+            seen += s.signals().read(*events);
+        }
+        counting = false;
+        EXPECT_EQ(allocations.load(), 0) << threads << " threads";
+        EXPECT_GT(seen, 0) << "the DVS saw no events: nothing was rendered";
+    }
+    cv::Mat::setDefaultAllocator(nullptr);
 }
 #endif
