@@ -110,7 +110,22 @@ int bench_command(const bench_args& a, const std::atomic<bool>& interrupt) {
                                    {"reference_is", f.reference_name}, {"cost_ratio", ratio}});
             }
         }
-        const json out = {{"tolerance", tolerance}, {"results", results}, {"sensing", sensing}, {"regression", regression}};
+        json cameras = json::array();
+        if (a.sensing && !interrupt.load()) {
+            // each seed scene's cameras through the loop's path, beside bare OSMesa drawing the same frames
+            std::vector<std::string> scenes;
+            for (const char* s : {"vnr_dog", "snake_pursuit", "snake_headturn", "snake_slither", "snake_pole", "dog_motions"})
+                scenes.push_back((base_dir / "../scenes" / (std::string(s) + ".yaml")).lexically_normal().string());
+            fmt::print("\n{:<16} {:>7} {:>10} {:>10} {:>7}  {}\n", "cameras, 2 s", "frames", "path ms", "bare ms", "ratio", "cameras");
+            for (const auto& f : loop::measure_cameras(scenes, 2.0, static_cast<int>(a.repeats))) {
+                const std::string name = fs::path(f.scene).stem().string();
+                const double ratio = f.path_s / f.bare_s;
+                fmt::print("{:<16} {:>7} {:>10.1f} {:>10.1f} {:>6.2f}x  {}\n", name, f.frames, 1e3 * f.path_s, 1e3 * f.bare_s, ratio, f.cameras);
+                cameras.push_back({{"scene", name}, {"cameras", f.cameras}, {"frames", f.frames}, {"path_s", f.path_s}, {"bare_s", f.bare_s},
+                                   {"cost_ratio", ratio}});
+            }
+        }
+        const json out = {{"tolerance", tolerance}, {"results", results}, {"sensing", sensing}, {"cameras", cameras}, {"regression", regression}};
         fmt::print("{}\n", out.dump(2));
         if (!a.json_out.empty()) io::write_file(a.json_out, out.dump(2) + "\n");
         if (a.update_baseline) io::write_file(a.baseline, baseline.dump(2) + "\n");

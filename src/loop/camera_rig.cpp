@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "neuroloop/core/assert.hpp"
+
 namespace neuroloop::loop {
 
 namespace {
@@ -41,6 +43,7 @@ camera_rig::camera_rig(std::vector<render::camera_spec> cameras, const world::wo
         if (!c.source.empty()) cam.live = std::make_unique<sense::video_input>(sense::video_spec{c.source, c.width, c.height, false, c.source_loc});
         cams_.push_back(std::move(cam));
     }
+    views_.reserve(cams_.size()), outs_.reserve(cams_.size());
     for (const auto& c : cams_)
         if (!c.live) renderer_ = std::make_unique<render::renderer>();
 }
@@ -53,12 +56,15 @@ std::optional<std::size_t> camera_rig::find(const std::string& name) const {
     return std::nullopt;
 }
 
-void camera_rig::capture(core::tick t, const world::world& w) {
-    bool visuals_taken = false;
+bool camera_rig::take(core::tick t, const world::world& w) {
+    NEUROLOOP_ASSERT(!rendering_);
+    views_.clear(), outs_.clear();
+    bool any = false;
     for (auto& c : cams_) {
         // frame k at the first step at or after k / rate: a 60 Hz camera in 1 ms steps takes 16 or 17 ms
         const auto frame_at = [&](core::tick u) { return std::floor(core::to_s(u) * c.spec.rate_hz + 1e-9); };
         c.fresh = t == 0 || frame_at(t) != frame_at(t - c.step);
+        any |= c.fresh;
         if (!c.fresh) continue;
         if (c.live) {
             // a file plays at its own rate, whatever the camera's: the frame due at t, and at
@@ -66,16 +72,41 @@ void camera_rig::capture(core::tick t, const world::world& w) {
             c.live->read_at(core::to_s(t), c.image);
             continue;
         }
-        if (!visuals_taken) w.visuals(visuals_), visuals_taken = true;
+        if (views_.empty()) w.visuals(visuals_);
         if (!c.spec.robot.empty()) c.view.pose = w.link_pose(c.spec.robot, c.spec.link) * c.mount;
-        const auto t0 = std::chrono::steady_clock::now();
-        renderer_->render(visuals_, c.view, c.image);
-        render_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        ++rendered_;
+        views_.push_back(c.view);
+        outs_.push_back(&c.image);
     }
+    return any;
+}
+
+void camera_rig::begin_render() {
+    NEUROLOOP_ASSERT(!rendering_);
+    if (views_.empty()) return;
+    render_start_ = std::chrono::steady_clock::now();
+    renderer_->begin(visuals_, views_, outs_);
+    rendering_ = true;
+}
+
+void camera_rig::finish_render() {
+    if (!rendering_) return;
+    rendering_ = false;
+    renderer_->finish();
+    // wall time from the hand-over to the frames being ready: with physics overlapping, more
+    // than the renderer's own work
+    render_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - render_start_).count();
+    rendered_ += views_.size();
+    views_.clear(), outs_.clear();
+}
+
+void camera_rig::capture(core::tick t, const world::world& w) {
+    take(t, w);
+    begin_render();
+    finish_render();
 }
 
 void camera_rig::warm_up(const world::world& w) {
+    NEUROLOOP_ASSERT(!rendering_);
     w.visuals(visuals_);
     cv::Mat scratch;
     for (auto& c : cams_)

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <iterator>
 #include <stdexcept>
 
 #include <GL/gl.h>
@@ -87,14 +88,31 @@ void multiply(const world::transform& t) {
 
 }  // namespace
 
+// OSMesa (Mesa 22's gallium one) keeps one framebuffer per pixel format, not per size: binding
+// a context to another size reallocates it, 4.5 ms a switch between 128x128 and 640x480
+// (measured), which made a 1 kHz eye beside a 25 Hz observer pay 9 ms every 40 ms. Each size
+// therefore gets a context whose formats differ (stencil and accumulation buffers, then the
+// colour channel order), sharing the first one's lists and textures; switching between them
+// costs nothing measurable. The depth buffer is 24 bits in all, so every size draws alike.
+namespace {
+struct context_format {
+    GLenum colour;
+    GLint stencil_bits, accum_bits;
+};
+constexpr context_format formats[] = {{OSMESA_BGRA, 0, 0}, {OSMESA_BGRA, 8, 0}, {OSMESA_BGRA, 0, 16}, {OSMESA_BGRA, 8, 16},
+                                      {OSMESA_RGBA, 0, 0}, {OSMESA_RGBA, 8, 0}, {OSMESA_RGBA, 0, 16}, {OSMESA_RGBA, 8, 16}};
+constexpr std::size_t max_targets = std::size(formats);
+}  // namespace
+
 gl_scene::gl_scene() {
-    // llvmpipe rasterises on its own threads by default; frames this small render faster on the
-    // renderer's one thread (measured: 4500 vs 1700-2600 frames/s at 128x128), and the brain's
-    // workers keep the cores. A value set by the user wins.
+    // llvmpipe rasterises on its own threads by default; on this machine's two cores the
+    // renderer's one thread is faster, even for the 640x480 observer, and leaves the other core
+    // to physics and the brain (measured, bare OSMesa, LP_NUM_THREADS 0 vs 2: 128x128 4500 vs
+    // 1700-2600 frames/s; dog_motions' 50 observer frames 111 vs 138-152 ms; snake_headturn's
+    // 2 s of cameras 523 vs 954 ms). A value set by the user wins.
     ::setenv("LP_NUM_THREADS", "0", 0);
-    ctx_ = OSMesaCreateContextExt(OSMESA_BGRA, 24, 0, 0, nullptr);  // OpenCV's channel order
-    if (!ctx_) throw std::runtime_error("OSMesa could not create an OpenGL context");
-    bind(16, 16);
+    targets_.reserve(max_targets);
+    bind(16, 16);  // the lists and textures below need a current context; its size is claimed later
     box_ = compile([] { unit_box(); });
     cylinder_ = compile([] { unit_cylinder(); });
     sphere_ = compile([] { unit_sphere(); });
@@ -120,17 +138,41 @@ gl_scene::gl_scene() {
         glTexCoord2f(0, repeats), glVertex3f(-half, half, 0);
         glEnd();
     });
+    placeholder_ = true;
 }
 
-gl_scene::~gl_scene() { OSMesaDestroyContext(ctx_); }
+gl_scene::~gl_scene() {
+    for (auto& t : targets_) OSMesaDestroyContext(t.ctx);
+}
 
 void gl_scene::bind(int width, int height) {
-    if (width == width_ && height == height_) return;
-    rgba_.assign(static_cast<std::size_t>(width) * height * 4, 0);
-    if (!OSMesaMakeCurrent(ctx_, rgba_.data(), GL_UNSIGNED_BYTE, width, height)) throw std::runtime_error("OSMesa could not bind the frame buffer");
-    OSMesaPixelStore(OSMESA_Y_UP, 0);  // first row at the top, as images are stored
-    width_ = width, height_ = height;
+    if (current_ && current_->width == width && current_->height == height) return;
+    current_ = nullptr;
+    for (auto& t : targets_)
+        if (t.width == width && t.height == height) current_ = &t, placeholder_ = false;
+    bool fresh_context = false;
+    if (!current_ && placeholder_) {
+        current_ = &targets_.front();  // the constructor's stand-in size, never drawn into
+        placeholder_ = false;
+    } else if (!current_ && targets_.size() < max_targets) {
+        const auto& f = formats[targets_.size()];
+        OSMesaContext ctx = OSMesaCreateContextExt(f.colour, 24, f.stencil_bits, f.accum_bits, targets_.empty() ? nullptr : targets_.front().ctx);
+        if (!ctx) throw std::runtime_error("OSMesa could not create an OpenGL context");
+        current_ = &targets_.emplace_back(target{0, 0, ctx, {}});
+        fresh_context = true;
+    } else if (!current_) {
+        current_ = &targets_.back();  // more sizes than formats: the last one is resized each time, slowly
+    }
+    auto& t = *current_;
+    if (t.width != width || t.height != height) {
+        t.width = width, t.height = height;
+        t.bgra.assign(static_cast<std::size_t>(width) * height * 4, 0);
+    }
+    if (!OSMesaMakeCurrent(t.ctx, t.bgra.data(), GL_UNSIGNED_BYTE, width, height)) throw std::runtime_error("OSMesa could not bind the frame buffer");
     glViewport(0, 0, width, height);
+    if (!fresh_context) return;
+    // state that is the same for every frame, once per context
+    OSMesaPixelStore(OSMESA_Y_UP, 0);  // first row at the top, as images are stored
     glEnable(GL_DEPTH_TEST);
     glEnable(GL_NORMALIZE);  // primitives are scaled unit shapes
     glEnable(GL_LIGHTING);
@@ -141,6 +183,7 @@ void gl_scene::bind(int width, int height) {
     glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
     glLightfv(GL_LIGHT0, GL_DIFFUSE, diffuse);
     glShadeModel(GL_SMOOTH);
+    glClearColor(0.78f, 0.85f, 0.95f, 1);  // a pale sky
 }
 
 void gl_scene::set_camera(const camera_view& view) {
@@ -235,7 +278,6 @@ void gl_scene::draw_visual(const world::visual& v) {
 
 void gl_scene::draw_gl(const std::vector<world::visual>& scene, const camera_view& view) {
     bind(view.width, view.height);
-    glClearColor(0.78f, 0.85f, 0.95f, 1);  // a pale sky
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     set_camera(view);
     if (view.floor) {
@@ -250,8 +292,8 @@ void gl_scene::draw_gl(const std::vector<world::visual>& scene, const camera_vie
 
 void gl_scene::draw(const std::vector<world::visual>& scene, const camera_view& view, cv::Mat& out) {
     draw_gl(scene, view);
-    const cv::Mat bgra(view.height, view.width, CV_8UC4, rgba_.data());
-    cv::cvtColor(bgra, out, cv::COLOR_BGRA2BGR);
+    const cv::Mat pixels(view.height, view.width, CV_8UC4, current_->bgra.data());
+    cv::cvtColor(pixels, out, formats[current_ - targets_.data()].colour == OSMESA_BGRA ? cv::COLOR_BGRA2BGR : cv::COLOR_RGBA2BGR);
 }
 
 }  // namespace neuroloop::render

@@ -1,6 +1,6 @@
 #pragma once
-// Everything that touches OpenGL, used only on the renderer's thread: the OSMesa context and its
-// colour buffer, display lists for the unit primitives and each mesh, textures, lights.
+// Everything that touches OpenGL, used only on the renderer's thread: the OSMesa contexts and
+// their colour buffers, display lists for the unit primitives and each mesh, textures, lights.
 #include <map>
 #include <string>
 #include <vector>
@@ -15,21 +15,30 @@ class gl_scene {
 public:
     gl_scene();
     ~gl_scene();
+    gl_scene(const gl_scene&) = delete;
+    gl_scene& operator=(const gl_scene&) = delete;
+    /// Draws and converts into `out` (BGR), written in place when it has the view's size.
     void draw(const std::vector<world::visual>& scene, const camera_view& view, cv::Mat& out);
     /// The OpenGL part of draw(), finished but not read back.
     void draw_gl(const std::vector<world::visual>& scene, const camera_view& view);
 
 private:
+    /// One image size: its own context (sharing lists and textures with the first) and colour
+    /// buffer, both kept, so switching sizes is a change of current context and nothing more.
+    struct target {
+        int width = 0, height = 0;
+        OSMesaContext ctx = nullptr;
+        std::vector<unsigned char> bgra;
+    };
     void bind(int width, int height);
     void set_camera(const camera_view& view);
     void draw_visual(const world::visual& v);
-    void draw_floor();
     unsigned mesh_list(const world::triangle_mesh& m);
     unsigned texture(const std::string& file);
 
-    OSMesaContext ctx_ = nullptr;
-    std::vector<unsigned char> rgba_;
-    int width_ = 0, height_ = 0;
+    std::vector<target> targets_;
+    target* current_ = nullptr;
+    bool placeholder_ = false;  ///< the first target's size is the constructor's stand-in
     unsigned box_ = 0, cylinder_ = 0, sphere_ = 0, floor_ = 0, floor_texture_ = 0;
     std::map<const world::triangle_mesh*, unsigned> meshes_;
     std::map<std::string, unsigned> textures_;

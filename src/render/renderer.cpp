@@ -1,15 +1,18 @@
-// The renderer's thread: it owns the OpenGL context and runs one job at a time, handed over
-// through a single slot, so a frame costs no allocation and no thread start.
+// The renderer's thread: it owns the OpenGL contexts and runs one job at a time, handed over
+// through a single slot (a plain struct, a counter to post it and one to say it is done), so a
+// batch of frames costs no allocation and no thread start. Both sides spin briefly, then block:
+// the cores are shared with the physics thread and the video encoder.
 #include "neuroloop/render/renderer.hpp"
 
+#include <atomic>
 #include <chrono>
-#include <condition_variable>
+#include <cstdint>
 #include <exception>
-#include <functional>
-#include <mutex>
 #include <thread>
 
 #include "gl_scene.hpp"
+#include "neuroloop/core/assert.hpp"
+#include "neuroloop/core/wait.hpp"
 
 namespace neuroloop::render {
 
@@ -19,75 +22,119 @@ Eigen::Vector2d project(const camera_view& view, const Eigen::Vector3d& point) {
     return {view.width / 2.0 - f * p.y() / p.x(), view.height / 2.0 - f * p.z() / p.x()};
 }
 
-struct renderer::gl_thread {
-    std::mutex m;
-    std::condition_variable cv;
-    const std::function<void(gl_scene&)>* job = nullptr;
-    bool done = false, stop = false;
+namespace {
+
+struct job {
+    enum class kind { frames, bare, stop } what = kind::frames;
+    const std::vector<world::visual>* scene = nullptr;
+    std::span<const camera_view> views;
+    std::span<cv::Mat* const> outs;  ///< frames: one per view
+    int passes = 1;                  ///< bare: timed passes over the views
+    double seconds = 0;              ///< bare: their wall time
     std::exception_ptr error;
+};
+
+void run(gl_scene& s, job& j) {
+    if (j.what == job::kind::frames) {
+        for (std::size_t i = 0; i < j.views.size(); ++i) s.draw(*j.scene, j.views[i], *j.outs[i]);
+        return;
+    }
+    for (const auto& v : j.views) s.draw_gl(*j.scene, v);  // warm: lists compiled, buffers bound
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int k = 0; k < j.passes; ++k)
+        for (const auto& v : j.views) s.draw_gl(*j.scene, v);
+    j.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+struct renderer::gl_thread {
+    job slot;
+    std::atomic<std::uint32_t> posted{0}, done{0};  ///< jobs handed over, jobs finished
+    bool pending = false;                           ///< the caller's: a job not yet waited for
     std::thread worker;
 
-    gl_thread() {
-        worker = std::thread([this] {
-            std::unique_ptr<gl_scene> scene;
-            std::unique_lock lock(m);
-            try {
-                scene = std::make_unique<gl_scene>();
-            } catch (...) {
-                error = std::current_exception();
-            }
-            for (;;) {
-                cv.wait(lock, [this] { return job || stop; });
-                if (stop) break;
-                try {
-                    if (!scene) std::rethrow_exception(error);
-                    (*job)(*scene);
-                } catch (...) {
-                    error = std::current_exception();
-                }
-                job = nullptr;
-                done = true;
-                cv.notify_all();
-            }
-        });
-    }
+    gl_thread() : worker([this] { serve(); }) {}
     ~gl_thread() {
-        {
-            std::lock_guard lock(m);
-            stop = true;
+        if (pending) {
+            try {
+                wait();
+            } catch (...) {  // nobody is left to tell: the frames are being thrown away
+            }
         }
-        cv.notify_all();
+        slot.what = job::kind::stop;
+        post();
         worker.join();
     }
-    void run(const std::function<void(gl_scene&)>& f) {
-        std::unique_lock lock(m);
-        job = &f;
-        done = false;
-        error = nullptr;
-        cv.notify_all();
-        cv.wait(lock, [this] { return done; });
-        if (error) std::rethrow_exception(error);
+    void serve() {
+        std::unique_ptr<gl_scene> scene;
+        std::exception_ptr failed;
+        try {
+            scene = std::make_unique<gl_scene>();
+        } catch (...) {
+            failed = std::current_exception();
+        }
+        for (std::uint32_t seen = 0;;) {
+            seen = core::wait_while_equal(posted, seen);
+            if (slot.what == job::kind::stop) return;
+            try {
+                if (!scene) std::rethrow_exception(failed);
+                run(*scene, slot);
+            } catch (...) {
+                slot.error = std::current_exception();
+            }
+            done.store(seen, std::memory_order_release);
+            done.notify_one();
+        }
+    }
+    void post() {
+        NEUROLOOP_ASSERT(!pending);
+        slot.error = nullptr;
+        pending = true;
+        posted.fetch_add(1, std::memory_order_release);
+        posted.notify_one();
+    }
+    void wait() {
+        NEUROLOOP_ASSERT(pending);
+        const std::uint32_t target = posted.load(std::memory_order_relaxed);
+        for (std::uint32_t d = done.load(std::memory_order_acquire); d != target;) d = core::wait_while_equal(done, d);
+        pending = false;
+        if (slot.error) std::rethrow_exception(slot.error);
     }
 };
 
 renderer::renderer() : thread_(std::make_unique<gl_thread>()) {}
 renderer::~renderer() = default;
 
+void renderer::begin(const std::vector<world::visual>& scene, std::span<const camera_view> views, std::span<cv::Mat* const> outs) {
+    NEUROLOOP_ASSERT(views.size() == outs.size());
+    job& j = thread_->slot;
+    j.what = job::kind::frames, j.scene = &scene, j.views = views, j.outs = outs;
+    thread_->post();
+}
+
+void renderer::finish() { thread_->wait(); }
+
 void renderer::render(const std::vector<world::visual>& scene, const camera_view& view, cv::Mat& out) {
-    const std::function<void(gl_scene&)> job = [&](gl_scene& s) { s.draw(scene, view, out); };
-    thread_->run(job);
+    cv::Mat* const target = &out;
+    begin(scene, {&view, 1}, {&target, 1});
+    finish();
+}
+
+double renderer::bare_seconds(const std::vector<world::visual>& scene, std::span<const camera_view> views) {
+    job& j = thread_->slot;
+    j.what = job::kind::bare, j.scene = &scene, j.views = views, j.outs = {}, j.passes = 1;
+    thread_->post();
+    thread_->wait();
+    return j.seconds;
 }
 
 double renderer::bare_fps(const std::vector<world::visual>& scene, const camera_view& view, int frames) {
-    double seconds = 0;
-    const std::function<void(gl_scene&)> job = [&](gl_scene& s) {
-        s.draw_gl(scene, view);  // warm: lists compiled, buffer bound
-        const auto t0 = std::chrono::steady_clock::now();
-        for (int i = 0; i < frames; ++i) s.draw_gl(scene, view);
-        seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    };
-    thread_->run(job);
-    return frames / seconds;
+    job& j = thread_->slot;
+    j.what = job::kind::bare, j.scene = &scene, j.views = {&view, 1}, j.outs = {}, j.passes = frames;
+    thread_->post();
+    thread_->wait();
+    return frames / j.seconds;
 }
 
 }  // namespace neuroloop::render

@@ -1,6 +1,7 @@
 #pragma once
 // The sensing side of `neuroloop bench`: camera rendering at the robots' resolutions, the Gabor
-// bank and the DVS emulator, each beside a bare reference measured in the same run.
+// bank and the DVS emulator, each beside a bare reference measured in the same run; and each
+// scene's cameras as the loop drives them, beside bare OSMesa drawing the same frames.
 #include <string>
 #include <vector>
 
@@ -15,5 +16,19 @@ struct sensing_figure {
 
 /// Runs each measurement for about `seconds` (median of `repeats`).
 std::vector<sensing_figure> measure_sensing(double seconds, int repeats);
+
+/// One scene's cameras over `simulated_s` of a still world: the camera rig's path (what the loop
+/// calls) against the bare OpenGL work of the same frames, in the same order, on one context.
+struct camera_figure {
+    std::string scene;
+    std::string cameras;     ///< e.g. "dvs 128x128@1000Hz, observer 640x480@25Hz"
+    std::size_t frames = 0;  ///< rendered in one pass
+    double path_s = 0;       ///< wall seconds of the rig's path (median of the repeats)
+    double bare_s = 0;       ///< wall seconds of bare OSMesa (median)
+};
+
+/// Builds each scene's world and cameras as a trial does, with the default observer where the
+/// scene films one, and measures them.
+std::vector<camera_figure> measure_cameras(const std::vector<std::string>& scenes, double simulated_s, int repeats);
 
 }  // namespace neuroloop::loop

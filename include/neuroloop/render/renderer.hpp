@@ -1,8 +1,11 @@
 #pragma once
 // Off-screen OpenGL rendering through OSMesa (Mesa's software rasteriser: no display, no GPU).
-// The context lives on the renderer's own thread, as an OpenGL context must stay on one thread;
-// render() hands the job over and waits. Meshes and textures are uploaded once and reused.
+// The context lives on the renderer's own thread, as an OpenGL context must stay on one thread.
+// begin() hands a batch of frames over and returns at once, finish() waits for them, so the
+// caller's thread can step physics meanwhile; render() does both. Meshes and textures are
+// uploaded once and reused.
 #include <memory>
+#include <span>
 #include <vector>
 
 #include <opencv2/core/mat.hpp>
@@ -30,13 +33,23 @@ public:
     renderer(const renderer&) = delete;
     renderer& operator=(const renderer&) = delete;
 
-    /// Draws `scene` as `view` sees it into `out` (BGR, 8 bits a channel, resized as needed).
+    /// Starts drawing `scene` as each of `views` sees it into the matching `outs` (BGR, 8 bits a
+    /// channel; an image already of the view's size is written in place, without allocating) and
+    /// returns at once. Everything passed must stay alive and untouched until finish().
+    void begin(const std::vector<world::visual>& scene, std::span<const camera_view> views, std::span<cv::Mat* const> outs);
+    /// Waits for begin()'s frames; rethrows an error the drawing raised.
+    void finish();
+
+    /// Draws `scene` as `view` sees it into `out` and waits for it: begin() and finish().
     void render(const std::vector<world::visual>& scene, const camera_view& view, cv::Mat& out);
 
     /// Frames per second of the bare OpenGL work of render() — the same calls, `frames` times in
     /// a row on the context's thread, without the hand-over or the conversion to BGR: the
     /// reference against which render()'s own cost is measured.
     double bare_fps(const std::vector<world::visual>& scene, const camera_view& view, int frames);
+    /// Seconds the bare OpenGL work takes to draw `views` once, one after another, as bare_fps()
+    /// does for one view (after an untimed pass that compiles and binds what the views need).
+    double bare_seconds(const std::vector<world::visual>& scene, std::span<const camera_view> views);
 
 private:
     struct gl_thread;

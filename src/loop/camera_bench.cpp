@@ -1,0 +1,86 @@
+// `neuroloop bench`'s camera rows: a scene's own cameras, all of them at their own rates and
+// sizes, driven through the camera rig as the loop drives them, beside the bare OpenGL work of
+// the same frames. The world stands still, so both draw identical scenes and the ratio is the
+// cost of the rig and the renderer's hand-over alone.
+#include <algorithm>
+#include <chrono>
+
+#include <fmt/format.h>
+
+#include "camera_rig.hpp"
+#include "neuroloop/core/signal_bus.hpp"
+#include "neuroloop/loop/sensing_bench.hpp"
+#include "neuroloop/scenario/scenario.hpp"
+
+namespace neuroloop::loop {
+
+namespace {
+
+using clock_type = std::chrono::steady_clock;
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+}
+
+// the cameras a trial with video sets up: the scene's own, and the default observer where the
+// scene has none to film (as trial.cpp does)
+std::vector<render::camera_spec> trial_cameras(const scenario::scenario_spec& spec, const world::world& w) {
+    auto cameras = spec.cameras;
+    const std::string filmed = spec.video_camera.empty() ? "observer" : spec.video_camera;
+    const bool found = std::any_of(cameras.begin(), cameras.end(), [&](const auto& c) { return c.name == filmed; });
+    if (!found && spec.video && !w.robot_names().empty()) cameras.push_back(default_observer(w));
+    return cameras;
+}
+
+camera_figure measure_scene(const std::string& file, double simulated_s, int repeats) {
+    const auto spec = scenario::read_scenario(file);
+    core::signal_bus bus;
+    const world::world w(spec.world, spec.step, spec.seed, bus);
+    camera_rig rig(trial_cameras(spec, w), w, spec.step);
+    camera_figure f;
+    f.scene = file;
+    for (std::size_t i = 0; i < rig.size(); ++i) {
+        const auto& c = rig.spec(i);
+        f.cameras += fmt::format("{}{} {}x{}@{:g}Hz", i ? ", " : "", c.name, c.width, c.height, c.rate_hz);
+    }
+    const auto steps = static_cast<core::tick>(simulated_s * core::ticks_per_s) / spec.step;
+    // the frames the rig renders in one pass, in its order, for the bare reference
+    std::vector<render::camera_view> views;
+    const auto pass = [&](bool record) {
+        for (core::tick k = 0; k < steps; ++k) {
+            // as the loop does it, less the physics that would run between begin and finish
+            rig.take(k * spec.step, w);
+            rig.begin_render();
+            rig.finish_render();
+            if (record)
+                for (std::size_t i = 0; i < rig.size(); ++i)
+                    if (rig.fresh(i) && !rig.live(i)) views.push_back(rig.view(i));
+        }
+    };
+    rig.warm_up(w);
+    pass(true);
+    f.frames = views.size();
+    std::vector<world::visual> visuals;
+    w.visuals(visuals);
+    render::renderer bare;
+    std::vector<double> path, reference;
+    for (int r = 0; r < repeats; ++r) {
+        const auto t0 = clock_type::now();
+        pass(false);
+        path.push_back(std::chrono::duration<double>(clock_type::now() - t0).count());
+        reference.push_back(bare.bare_seconds(visuals, views));
+    }
+    f.path_s = median(path), f.bare_s = median(reference);
+    return f;
+}
+
+}  // namespace
+
+std::vector<camera_figure> measure_cameras(const std::vector<std::string>& scenes, double simulated_s, int repeats) {
+    std::vector<camera_figure> out;
+    for (const auto& s : scenes) out.push_back(measure_scene(s, simulated_s, repeats));
+    return out;
+}
+
+}  // namespace neuroloop::loop

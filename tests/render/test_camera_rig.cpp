@@ -1,0 +1,103 @@
+// The camera rig's pipelined path: cameras of different sizes rendered alternately through
+// take/begin_render/finish_render give exactly the images each renders alone, the frames are
+// drawn from what take() copied even when the world moves on meanwhile, and begin_render()
+// hands the work over instead of doing it.
+#include <chrono>
+
+#include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+
+#include "loop/camera_rig.hpp"
+
+namespace neuroloop::loop {
+namespace {
+
+// an actor walking from x = 3 m toward the cameras at 1 m/s, so the world looks different
+// after it has been advanced
+struct walking_actor {
+    core::signal_bus bus;
+    std::unique_ptr<world::world> w;
+    walking_actor() {
+        world::world_spec spec;
+        world::object_spec actor;
+        actor.name = "actor", actor.kind = "actor", actor.settings = {{"xyz_m", {"3 0 0", {}}}};
+        actor.script = {{0, "walk_to", {{"x_m", {"1", {}}}, {"y_m", {"0", {}}}}, {}}};
+        spec.objects.push_back(actor);
+        w = std::make_unique<world::world>(spec, 1000, 1, bus);
+        bus.publish();
+    }
+    void advance_to(core::tick t) {
+        for (core::tick u = 1000; u <= t; u += 1000) w->advance(u, bus), bus.publish();
+    }
+};
+
+render::camera_spec camera(const std::string& name, int width, int height, double rate_hz, std::array<double, 3> xyz) {
+    render::camera_spec c;
+    c.name = name, c.width = width, c.height = height, c.rate_hz = rate_hz, c.xyz_m = xyz, c.look_at_m = {2, 0, 0.8};
+    return c;
+}
+
+const auto small = camera("small", 64, 48, 1000, {-0.5, -0.6, 1.2});
+const auto big = camera("big", 320, 240, 500, {-0.5, 0.7, 1.0});
+
+/// What `spec` sees of the world as it is, rendered by a rig of its own with no other size.
+cv::Mat alone(const render::camera_spec& spec, const world::world& w) {
+    camera_rig rig({spec}, w, 1000);
+    rig.capture(0, w);
+    return rig.image(0).clone();
+}
+
+bool identical(const cv::Mat& a, const cv::Mat& b) { return a.size() == b.size() && cv::norm(a, b, cv::NORM_INF) == 0; }
+
+}  // namespace
+
+TEST(camera_rig, alternating_sizes_render_what_each_size_renders_alone) {
+    walking_actor scene;
+    const cv::Mat small_alone = alone(small, *scene.w), big_alone = alone(big, *scene.w);
+    ASSERT_FALSE(identical(small_alone, cv::Mat(small_alone.size(), CV_8UC3, small_alone.at<cv::Vec3b>(0, 0))));  // not blank
+    camera_rig rig({small, big}, *scene.w, 1000);
+    int big_frames = 0;
+    for (core::tick t = 0; t < 6000; t += 1000) {
+        rig.take(t, *scene.w);
+        rig.begin_render();
+        rig.finish_render();
+        ASSERT_TRUE(rig.fresh(0));
+        EXPECT_TRUE(identical(rig.image(0), small_alone)) << "small camera at t = " << t;
+        if (!rig.fresh(1)) continue;
+        ++big_frames;
+        EXPECT_TRUE(identical(rig.image(1), big_alone)) << "big camera at t = " << t;
+    }
+    EXPECT_EQ(big_frames, 3);  // 500 Hz in 1 ms steps: every other step
+}
+
+TEST(camera_rig, frames_show_the_world_at_take_while_it_moves_on) {
+    walking_actor scene;
+    const cv::Mat before = alone(big, *scene.w);
+    camera_rig rig({small, big}, *scene.w, 1000);
+    rig.take(0, *scene.w);
+    rig.begin_render();
+    scene.advance_to(1'000'000);  // the actor walks 1 m while the frames render
+    rig.finish_render();
+    EXPECT_TRUE(identical(rig.image(1), before));
+    EXPECT_FALSE(identical(alone(big, *scene.w), before));  // the walk is visible once taken
+}
+
+TEST(camera_rig, begin_render_returns_before_the_frames_are_drawn) {
+    walking_actor scene;
+    // eight 640x480 frames at once: tens of milliseconds of drawing
+    std::vector<render::camera_spec> cams;
+    for (int k = 0; k < 8; ++k) cams.push_back(camera("c" + std::to_string(k), 640, 480, 25, {-0.5, -0.1 * k, 1.0}));
+    camera_rig rig(cams, *scene.w, 1000);
+    rig.warm_up(*scene.w);
+    rig.take(0, *scene.w);
+    const auto t0 = std::chrono::steady_clock::now();
+    rig.begin_render();
+    const auto t1 = std::chrono::steady_clock::now();
+    rig.finish_render();
+    const auto t2 = std::chrono::steady_clock::now();
+    EXPECT_LT(t1 - t0, (t2 - t0) / 10) << "begin_render took " << std::chrono::duration<double>(t1 - t0).count() << " s of "
+                                        << std::chrono::duration<double>(t2 - t0).count() << " s";
+    EXPECT_TRUE(identical(rig.image(3), alone(cams[3], *scene.w)));
+}
+
+}  // namespace neuroloop::loop
