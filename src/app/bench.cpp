@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "bench_pipeline.hpp"
 #include "commands.hpp"
 #include "neuroloop/core/error.hpp"
 #include "neuroloop/io/output_file.hpp"
@@ -116,16 +117,20 @@ int bench_command(const bench_args& a, const std::atomic<bool>& interrupt) {
             std::vector<std::string> scenes;
             for (const char* s : {"vnr_dog", "snake_pursuit", "snake_headturn", "snake_slither", "snake_pole", "dog_motions"})
                 scenes.push_back((base_dir / "../scenes" / (std::string(s) + ".yaml")).lexically_normal().string());
-            fmt::print("\n{:<16} {:>7} {:>10} {:>10} {:>7}  {}\n", "cameras, 2 s", "frames", "path ms", "bare ms", "ratio", "cameras");
+            // the camera path is the renderer thread's time (drawing and conversion) for the
+            // scene's frames; the hand-over to that thread is shown apart: in a trial it overlaps
+            // the world's physics, here nothing does
+            fmt::print("\n{:<16} {:>7} {:>10} {:>10} {:>7} {:>14}  {}\n", "cameras, 2 s", "frames", "path ms", "bare ms", "ratio", "hand-over µs", "cameras");
             for (const auto& f : loop::measure_cameras(scenes, 2.0, static_cast<int>(a.repeats))) {
                 const std::string name = fs::path(f.scene).stem().string();
-                const double ratio = f.path_s / f.bare_s;
-                fmt::print("{:<16} {:>7} {:>10.1f} {:>10.1f} {:>6.2f}x  {}\n", name, f.frames, 1e3 * f.path_s, 1e3 * f.bare_s, ratio, f.cameras);
+                const double ratio = f.path_s / f.bare_s, handover_us = 1e6 * (f.handed_s - f.path_s) / static_cast<double>(f.frames);
+                fmt::print("{:<16} {:>7} {:>10.1f} {:>10.1f} {:>6.2f}x {:>13.0f}  {}\n", name, f.frames, 1e3 * f.path_s, 1e3 * f.bare_s, ratio, handover_us, f.cameras);
                 cameras.push_back({{"scene", name}, {"cameras", f.cameras}, {"frames", f.frames}, {"path_s", f.path_s}, {"bare_s", f.bare_s},
-                                   {"cost_ratio", ratio}});
+                                   {"handed_over_s", f.handed_s}, {"cost_ratio", ratio}});
             }
         }
-        const json out = {{"tolerance", tolerance}, {"results", results}, {"sensing", sensing}, {"cameras", cameras}, {"regression", regression}};
+        const json pipeline = a.pipeline && !interrupt.load() ? pipeline_benchmarks(baseline, base_dir, a.repeats, interrupt) : json::array();
+        const json out = {{"tolerance", tolerance}, {"results", results}, {"sensing", sensing}, {"cameras", cameras}, {"pipeline", pipeline}, {"regression", regression}};
         fmt::print("{}\n", out.dump(2));
         if (!a.json_out.empty()) io::write_file(a.json_out, out.dump(2) + "\n");
         if (a.update_baseline) io::write_file(a.baseline, baseline.dump(2) + "\n");

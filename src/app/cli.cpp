@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
     run->add_option("--out", r.out, "run directory (default runs/<scene>-<UTC time>)");
     run->add_option("--duration-s", r.duration_s, "simulated seconds (overrides the scenario)")->check(duration_check);
     run->add_option("--seed", r.seed, "random seed (overrides the scenario)")->check(seed_check);
-    run->add_option("--threads", r.threads, "worker threads")->check(CLI::Range(1, 256));
+    run->add_option("--threads", r.threads, "threads (default: the hardware threads)")->check(CLI::Range(1, 256));
     run->add_flag("--realtime", r.realtime, "pace steps to the wall clock and count deadline misses");
     run->add_flag("--no-video", r.no_video, "do not render video.mp4");
     run->add_flag("--overwrite", r.overwrite, "--out may hold an earlier run: delete what it wrote first (nothing else)");
@@ -93,6 +93,7 @@ int main(int argc, char** argv) {
     bench->add_flag("--update-baseline", b.update_baseline, "store this run's medians as the new baseline");
     bench->add_flag("!--no-sensing", b.sensing, "skip the camera, Gabor and DVS measurements");
     bench->add_flag("!--no-scenes", b.scenes, "skip the scenario benchmarks");
+    bench->add_flag("!--no-pipeline", b.pipeline, "skip the seed scenes filmed at 1 and 2 threads");
 
     cli.add_subcommand("info", "version, neuron models, transfer functions, world objects");
 
@@ -104,7 +105,7 @@ int main(int argc, char** argv) {
     }
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
-    r.threads = usable_threads(r.threads);
+    r.threads = r.threads ? usable_threads(r.threads) : std::max(1u, std::thread::hardware_concurrency());
     if (*run) return status_after(run_command(r, interrupted));
     if (*check) return status_after(check_command(scenes, wiring, interrupted));
     if (*bench) return status_after(bench_command(b, interrupted));

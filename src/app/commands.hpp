@@ -11,7 +11,7 @@ struct run_args {
     std::string scene, out;
     std::optional<double> duration_s;
     std::optional<unsigned long long> seed;
-    std::size_t threads = 1;
+    std::size_t threads = 0;  ///< 0: the hardware threads
     bool realtime = false, no_video = false;
     bool overwrite = false;         ///< --out may hold an earlier run, deleted first
     std::vector<std::string> argv;  ///< the whole command line, for summary.json
@@ -23,7 +23,7 @@ struct bench_args {
     std::string json_out;
     bool update_baseline = false;
     std::size_t repeats = 3;
-    bool scenes = true, sensing = true;  ///< which parts to run
+    bool scenes = true, sensing = true, pipeline = true;  ///< which parts to run
 };
 
 int run_command(const run_args& a, const std::atomic<bool>& interrupt);

@@ -31,7 +31,7 @@ void stage_thread::finish() {
 
 void stage_thread::main() {
     for (unsigned s = idle;;) {
-        while (s != posted && s != stopping) s = wait_while_equal(state_, s);
+        while (s != posted && s != stopping) s = wait_while_equal(state_, s, 0);
         if (s == stopping) return;
         try {
             call_(job_);

@@ -1,16 +1,17 @@
 // `neuroloop bench`'s camera rows: a scene's own cameras, all of them at their own rates and
 // sizes, driven through the camera rig as the loop drives them, beside the bare OpenGL work of
 // the same frames. The world stands still, so both draw identical scenes and the ratio is the
-// cost of the rig and the renderer's hand-over alone.
+// cost of the rig's path on the renderer's thread (conversion, switching contexts); the
+// hand-over to that thread, which a trial overlaps with physics, is timed apart.
 #include <algorithm>
 #include <chrono>
 
 #include <fmt/format.h>
 
-#include "camera_rig.hpp"
 #include "neuroloop/core/signal_bus.hpp"
 #include "neuroloop/loop/sensing_bench.hpp"
 #include "neuroloop/scenario/scenario.hpp"
+#include "trial_parts.hpp"
 
 namespace neuroloop::loop {
 
@@ -23,21 +24,12 @@ double median(std::vector<double> v) {
     return v[v.size() / 2];
 }
 
-// the cameras a trial with video sets up: the scene's own, and the default observer where the
-// scene has none to film (as trial.cpp does)
-std::vector<render::camera_spec> trial_cameras(const scenario::scenario_spec& spec, const world::world& w) {
-    auto cameras = spec.cameras;
-    const std::string filmed = spec.video_camera.empty() ? "observer" : spec.video_camera;
-    const bool found = std::any_of(cameras.begin(), cameras.end(), [&](const auto& c) { return c.name == filmed; });
-    if (!found && spec.video && !w.robot_names().empty()) cameras.push_back(default_observer(w));
-    return cameras;
-}
-
 camera_figure measure_scene(const std::string& file, double simulated_s, int repeats) {
+    // the trial's own cameras, the default observer among them where the scene has none to film
     const auto spec = scenario::read_scenario(file);
-    core::signal_bus bus;
-    const world::world w(spec.world, spec.step, spec.seed, bus);
-    camera_rig rig(trial_cameras(spec, w), w, spec.step);
+    trial_state state(build_trial(spec, {}), 1);
+    const world::world& w = state.world();
+    camera_rig& rig = *state.engine().rig;
     camera_figure f;
     f.scene = file;
     for (std::size_t i = 0; i < rig.size(); ++i) {
@@ -52,7 +44,7 @@ camera_figure measure_scene(const std::string& file, double simulated_s, int rep
             // as the loop does it, less the physics that would run between begin and finish
             rig.take(k * spec.step, w);
             rig.begin_render();
-            rig.finish_render();
+            rig.finish_all();
             if (record)
                 for (std::size_t i = 0; i < rig.size(); ++i)
                     if (rig.fresh(i) && !rig.live(i)) views.push_back(rig.view(i));
@@ -64,14 +56,16 @@ camera_figure measure_scene(const std::string& file, double simulated_s, int rep
     std::vector<world::visual> visuals;
     w.visuals(visuals);
     render::renderer bare;
-    std::vector<double> path, reference;
+    std::vector<double> path, handed, reference;
     for (int r = 0; r < repeats; ++r) {
+        const double drawn = rig.render_seconds();
         const auto t0 = clock_type::now();
         pass(false);
-        path.push_back(std::chrono::duration<double>(clock_type::now() - t0).count());
+        handed.push_back(std::chrono::duration<double>(clock_type::now() - t0).count());
+        path.push_back(rig.render_seconds() - drawn);
         reference.push_back(bare.bare_seconds(visuals, views));
     }
-    f.path_s = median(path), f.bare_s = median(reference);
+    f.path_s = median(path), f.handed_s = median(handed), f.bare_s = median(reference);
     return f;
 }
 

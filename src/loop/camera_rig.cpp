@@ -1,6 +1,5 @@
 #include "camera_rig.hpp"
 
-#include <chrono>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -34,7 +33,8 @@ camera_rig::camera_rig(std::vector<render::camera_spec> cameras, const world::wo
             if (m->link_index(c.link) < 0)
                 throw core::input_error(c.loc, fmt::format("camera '{}': robot '{}' has no link '{}'", c.name, c.robot, c.link), "a link of " + m->file);
         }
-        camera cam{c, step, {}, cv::Mat(c.height, c.width, CV_8UC3, cv::Scalar(0, 0, 0)), false, nullptr, world::transform::Identity()};
+        camera cam;
+        cam.spec = c, cam.step = step, cam.image = cv::Mat(c.height, c.width, CV_8UC3, cv::Scalar(0, 0, 0));
         cam.view.width = c.width, cam.view.height = c.height, cam.view.hfov_rad = c.hfov_deg * M_PI / 180, cam.view.floor = c.floor;
         if (c.robot.empty()) cam.view.pose = looking(c.xyz_m, c.look_at_m);
         cam.mount.linear() = (Eigen::AngleAxisd(c.rpy_rad[2], Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(c.rpy_rad[1], Eigen::Vector3d::UnitY()) *
@@ -43,7 +43,7 @@ camera_rig::camera_rig(std::vector<render::camera_spec> cameras, const world::wo
         if (!c.source.empty()) cam.live = std::make_unique<sense::video_input>(sense::video_spec{c.source, c.width, c.height, false, c.source_loc});
         cams_.push_back(std::move(cam));
     }
-    views_.reserve(cams_.size()), outs_.reserve(cams_.size());
+    for (auto& lane : lanes_) lane.views.reserve(cams_.size()), lane.outs.reserve(cams_.size()), lane.members.reserve(cams_.size());
     for (const auto& c : cams_)
         if (!c.live) renderer_ = std::make_unique<render::renderer>();
 }
@@ -56,10 +56,13 @@ std::optional<std::size_t> camera_rig::find(const std::string& name) const {
     return std::nullopt;
 }
 
+void camera_rig::deliver_next_step(std::size_t i) {
+    NEUROLOOP_ASSERT(lanes_[0].state == batch::idle && lanes_[1].state == batch::idle);
+    cams_[i].lane = 0;
+}
+
 bool camera_rig::take(core::tick t, const world::world& w) {
-    NEUROLOOP_ASSERT(!rendering_);
-    views_.clear(), outs_.clear();
-    bool any = false;
+    bool any = false, due[render::renderer::lane_count] = {false, false};
     for (auto& c : cams_) {
         // frame k at the first step at or after k / rate: a 60 Hz camera in 1 ms steps takes 16 or 17 ms
         const auto frame_at = [&](core::tick u) { return std::floor(core::to_s(u) * c.spec.rate_hz + 1e-9); };
@@ -70,47 +73,84 @@ bool camera_rig::take(core::tick t, const world::world& w) {
             // a file plays at its own rate, whatever the camera's: the frame due at t, and at
             // the end of a file the last frame stays
             c.live->read_at(core::to_s(t), c.image);
+            c.live_ready = true, c.taken_t = t;
             continue;
         }
-        if (views_.empty()) w.visuals(visuals_);
-        if (!c.spec.robot.empty()) c.view.pose = w.link_pose(c.spec.robot, c.spec.link) * c.mount;
-        views_.push_back(c.view);
-        outs_.push_back(&c.image);
+        due[c.lane] = true;
+    }
+    for (std::size_t l = 0; l < render::renderer::lane_count; ++l) {
+        if (!due[l]) continue;
+        auto& lane = lanes_[l];
+        // the lane's last frames are delivered now, as the new ones replace them
+        if (lane.state == batch::posted) renderer_->finish(l), lane.state = batch::drawn;
+        if (lane.state == batch::drawn) deliver(l);
+        NEUROLOOP_ASSERT(lane.state == batch::idle);
+        lane.views.clear(), lane.outs.clear(), lane.members.clear();
+        w.visuals(lane.visuals);
+        for (std::size_t i = 0; i < cams_.size(); ++i) {
+            auto& c = cams_[i];
+            if (c.lane != l || !c.fresh || c.live) continue;
+            if (!c.spec.robot.empty()) c.view.pose = w.link_pose(c.spec.robot, c.spec.link) * c.mount;
+            lane.views.push_back(c.view);
+            lane.outs.push_back(&c.image);
+            lane.members.push_back(i);
+        }
+        lane.taken_t = t;
+        lane.state = batch::taken;
     }
     return any;
 }
 
 void camera_rig::begin_render() {
-    NEUROLOOP_ASSERT(!rendering_);
-    if (views_.empty()) return;
-    render_start_ = std::chrono::steady_clock::now();
-    renderer_->begin(visuals_, views_, outs_);
-    rendering_ = true;
+    for (auto& c : cams_) {
+        c.delivered = c.live_ready;
+        if (c.live_ready) c.delivered_t = c.taken_t, c.live_ready = false;
+    }
+    for (std::size_t l = 0; l < render::renderer::lane_count; ++l) {
+        auto& lane = lanes_[l];
+        if (lane.state != batch::taken) continue;
+        renderer_->begin(l, lane.visuals, lane.views, lane.outs);
+        lane.state = batch::posted;
+    }
+}
+
+void camera_rig::wait_for_drawing() {
+    for (std::size_t l = 0; l < render::renderer::lane_count; ++l)
+        if (lanes_[l].state == batch::posted) renderer_->finish(l), lanes_[l].state = batch::drawn;
 }
 
 void camera_rig::finish_render() {
-    if (!rendering_) return;
-    rendering_ = false;
-    renderer_->finish();
-    // wall time from the hand-over to the frames being ready: with physics overlapping, more
-    // than the renderer's own work
-    render_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - render_start_).count();
-    rendered_ += views_.size();
-    views_.clear(), outs_.clear();
+    auto& lane = lanes_[0];
+    if (lane.state == batch::posted) renderer_->finish(0), lane.state = batch::drawn;
+    if (lane.state == batch::drawn) deliver(0);
+}
+
+void camera_rig::finish_all() {
+    wait_for_drawing();
+    for (std::size_t l = 0; l < render::renderer::lane_count; ++l)
+        if (lanes_[l].state == batch::drawn) deliver(l);
+}
+
+void camera_rig::deliver(std::size_t l) {
+    auto& lane = lanes_[l];
+    for (const auto i : lane.members) cams_[i].delivered = true, cams_[i].delivered_t = lane.taken_t;
+    rendered_ += lane.members.size();
+    lane.state = batch::idle;
 }
 
 void camera_rig::capture(core::tick t, const world::world& w) {
     take(t, w);
     begin_render();
-    finish_render();
+    finish_all();
 }
 
 void camera_rig::warm_up(const world::world& w) {
-    NEUROLOOP_ASSERT(!rendering_);
-    w.visuals(visuals_);
+    NEUROLOOP_ASSERT(lanes_[0].state == batch::idle && lanes_[1].state == batch::idle);
+    std::vector<world::visual> visuals;
+    w.visuals(visuals);
     cv::Mat scratch;
     for (auto& c : cams_)
-        if (!c.live) renderer_->render(visuals_, c.view, scratch);
+        if (!c.live) renderer_->render(visuals, c.view, scratch);
 }
 
 render::camera_spec default_observer(const world::world& w) {

@@ -2,8 +2,9 @@
 // The scene's cameras: each renders (or reads its live source) when its rate is due, from the
 // world as it is at the end of the step. The robots' eyes feed the sensors; the observer films.
 // take() copies what the due cameras will draw, so the frames can be rendered on the renderer's
-// thread while the world already advances: take, begin_render, (physics), finish_render.
-#include <chrono>
+// thread while the world already advances: take, begin_render, (physics), finish_render. Frames
+// a sensor reads are delivered the next step; frames only filmed (the observer's) render over as
+// many steps as their camera's frame period and are delivered when its next frame is taken.
 #include <memory>
 #include <optional>
 #include <string>
@@ -25,18 +26,27 @@ public:
     camera_rig(std::vector<render::camera_spec> cameras, const world::world& w, core::tick step);
     ~camera_rig();
 
-    /// Renders every camera due at t; fresh(i) tells which did: take(), begin_render(), finish_render().
+    /// Renders every camera due at t and waits for the frames: take(), begin_render(), finish_all().
     void capture(core::tick t, const world::world& w);
-    /// Notes which cameras are due at t and copies what they will draw: the world's visuals and
-    /// each due camera's pose (cheap copies; allocation-free after the first call). Live sources
-    /// (video files, devices) are read here. True when any camera is due.
+    /// Camera i's frames are wanted the step after they are taken (a sensor reads them, or they
+    /// are the video's inset); the others' are delivered when their next frame is taken, so a
+    /// large observer frame renders over many steps. Before the first take().
+    void deliver_next_step(std::size_t i);
+    /// Notes which cameras are due at t (fresh(i)) and copies what they will draw: the world's
+    /// visuals and each due camera's pose (allocation-free after the first calls). The frames
+    /// this replaces are delivered first (waiting for them if need be). Live sources (video
+    /// files, devices) are read here. True when any camera is due.
     bool take(core::tick t, const world::world& w);
-    /// Starts rendering what take() copied, into the cameras' images, on the renderer's thread;
-    /// returns at once. Until finish_render() the rig must not be touched; the world may be.
+    /// Starts rendering what take() copied, on the renderer's thread, and returns at once; the
+    /// world may move on meanwhile. Clears delivered(i), except for live frames read at take().
     void begin_render();
-    /// Waits for begin_render()'s frames (rethrowing a render error); afterwards fresh(i) and
-    /// image(i) describe them.
+    /// Waits until begin_render()'s frames are drawn, delivering none (one thread: the work
+    /// happens here, the deliveries when they would have happened with more).
+    void wait_for_drawing();
+    /// Waits for the frames wanted the step after they were taken and delivers them.
     void finish_render();
+    /// Waits for every frame begun and delivers it: the end of a trial.
+    void finish_all();
     /// Renders every camera once and throws the images away, so that the renderer's one-time
     /// costs (uploading meshes and textures, compiling shaders) are paid before a paced run starts.
     void warm_up(const world::world& w);
@@ -47,31 +57,42 @@ public:
     const render::camera_view& view(std::size_t i) const { return cams_[i].view; }
     /// Whether camera i reads a video file or device instead of rendering.
     bool live(std::size_t i) const { return cams_[i].live != nullptr; }
+    /// Due at the last take().
     bool fresh(std::size_t i) const { return cams_[i].fresh; }
+    /// Camera i's image became ready since the last begin_render(); delivered_at(i) is when it was taken.
+    bool delivered(std::size_t i) const { return cams_[i].delivered; }
+    core::tick delivered_at(std::size_t i) const { return cams_[i].delivered_t; }
     std::size_t size() const { return cams_.size(); }
     std::size_t frames_rendered() const { return rendered_; }
-    double render_seconds() const { return render_s_; }
+    /// The renderer thread's own drawing time: what rendering costs, whatever overlaps it.
+    double render_seconds() const { return renderer_ ? renderer_->drawing_seconds() : 0; }
 
 private:
     struct camera {
         render::camera_spec spec;
-        core::tick step;  ///< the loop's
+        core::tick step = 0;  ///< the loop's
         render::camera_view view;
         cv::Mat image;
-        bool fresh = false;
+        bool fresh = false, delivered = false, live_ready = false;
+        std::size_t lane = 1;
+        core::tick taken_t = 0, delivered_t = 0;
         std::unique_ptr<sense::video_input> live;  ///< reads frames instead of rendering
-        world::transform mount;                    ///< the camera in its link's frame
+        world::transform mount = world::transform::Identity();  ///< the camera in its link's frame
     };
     std::vector<camera> cams_;
     std::unique_ptr<render::renderer> renderer_;
-    // what take() copied for the renderer: the scene, and the due cameras' views and images
-    std::vector<world::visual> visuals_;
-    std::vector<render::camera_view> views_;
-    std::vector<cv::Mat*> outs_;
-    bool rendering_ = false;
-    std::chrono::steady_clock::time_point render_start_;
+    /// What take() copied for one lane of the renderer, and where its frames are.
+    struct batch {
+        enum { idle, taken, posted, drawn } state = idle;
+        std::vector<world::visual> visuals;
+        std::vector<render::camera_view> views;
+        std::vector<cv::Mat*> outs;
+        std::vector<std::size_t> members;  ///< the cameras drawn
+        core::tick taken_t = 0;
+    };
+    batch lanes_[render::renderer::lane_count];
+    void deliver(std::size_t lane);
     std::size_t rendered_ = 0;
-    double render_s_ = 0;
 };
 
 /// The default observer for a scene with robots but no camera to film: it looks at the first

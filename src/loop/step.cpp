@@ -1,6 +1,8 @@
 // The step. Loop step k ends at t = (k+1)·Δ and runs these stages, each timed:
-//   1. advance   brain by Δ/dt steps ‖ world to t ‖ the cameras render what they took at t−Δ
-//                (with one thread, one after the other; the results are the same)
+//   1. advance   brain by Δ/dt steps ‖ world to t ‖ the renderer draws what cameras took (with
+//                one thread, one after the other; the results are the same). Frames a sensor
+//                reads are delivered at the end of this stage; frames only filmed keep drawing
+//                over the steps to their camera's next frame
 //   2. check     a non-finite brain state, body or command ends the trial, naming the neuron,
 //                body or channel (exit 3)
 //   3. record    the step's spikes → counts, spikes.csv, raster; what world objects did → events.csv
@@ -10,9 +12,10 @@
 //                and write brain inputs and signals
 //   6. motor     motor programs read what transfer functions published and write joint commands,
 //                published for step k+1
-//   7. video     due traces are sampled; the observer's frame (rendered in 1) goes to the encoder
-//   8. take      cameras due at t copy what they will draw (the world's visuals, their poses),
-//                so that step k+1 renders them while the world moves on
+//   7. take      cameras due at t copy what they will draw (the world's visuals, their poses),
+//                so that the renderer draws them while the world moves on; the filmed frames
+//                they replace are delivered
+//   8. video     due traces are sampled; a delivered observer frame goes to the encoder
 // Every stage reads only what an earlier stage or step published, and each parallel part of 1
 // writes what no other part reads, so results are byte-identical for any number of threads.
 #include <chrono>
@@ -37,21 +40,22 @@ private:
 };
 
 void advance(trial_state::parts& p) {
-    const auto& m = *p.model;
     timed all(p.times.advance);
-    p.world_until = static_cast<core::tick>(p.steps_done + 1) * m.step;
-    const bool frames = p.frames_taken_at.has_value();
-    const bool parallel = p.threads > 1;
-    if (frames) p.rig->begin_render();
-    if (frames && !parallel) p.rig->finish_render();
-    if (!p.world.empty() && p.world_thread) p.world_thread->start(p.world_stage);
-    {
-        timed t(p.times.brain);
-        brain::advance(m.brain, p.brain, p.team, m.brain_steps_per_step);
-    }
-    if (!p.world.empty() && !p.world_thread) p.advance_world();
-    if (p.world_thread) p.world_thread->finish();
-    if (frames && parallel) p.rig->finish_render();
+    p.world_until = static_cast<core::tick>(p.steps_done + 1) * p.model->step;
+    const bool cameras = p.rig->size() > 0;
+    if (cameras) p.rig->begin_render();
+    if (cameras && p.threads == 1) p.rig->wait_for_drawing();
+    // the world on this thread: it is the longest stage of a closed loop, and the serial stages
+    // follow it here without waiting for a thread to be woken; the brain beside it, or before it
+    // when that is faster (brain_placement.hpp)
+    const bool beside = p.brain_thread && p.placement.beside(p.steps_done);
+    const auto t0 = clock_type::now();
+    if (beside) p.brain_thread->start(p.brain_stage);
+    else p.advance_brain();
+    if (!p.world.empty()) p.advance_world();
+    if (beside) p.brain_thread->finish();
+    p.placement.note(p.steps_done, std::chrono::duration<double>(clock_type::now() - t0).count());
+    if (cameras) p.rig->finish_render();
 }
 
 std::optional<std::string> check(trial_state::parts& p) {
@@ -80,10 +84,9 @@ void record(trial_state::parts& p, std::uint64_t first_brain_step) {
 }
 
 void sense(trial_state::parts& p) {
-    if (!p.frames_taken_at) return;
     timed t(p.times.sense);
     for (auto& [camera, sensor] : p.sensors)
-        if (p.rig->fresh(camera)) sensor->process(*p.frames_taken_at, p.rig->image(camera), p.bus);
+        if (p.rig->delivered(camera)) sensor->process(p.rig->delivered_at(camera), p.rig->image(camera), p.bus);
 }
 
 void transfer(trial_state::parts& p) {
@@ -103,19 +106,23 @@ void motor(trial_state::parts& p) {
     p.bus.publish();
 }
 
+void take(trial_state::parts& p) {
+    if (!p.rig->size()) return;
+    timed t(p.times.take);
+    p.rig->take(p.world_until, p.world);
+}
+
 void video(trial_state::parts& p) {
     timed t(p.times.video);
     if (p.out.rec && p.world_until % p.model->trace_period == 0) p.out.rec->traces(core::to_ms(p.world_until), p.brain, p.bus);
-    if (p.out.video && p.frames_taken_at) p.out.video->frame(*p.frames_taken_at, *p.rig);
-}
-
-void take(trial_state::parts& p) {
-    p.frames_taken_at.reset();
-    if (!p.rig->size()) return;
-    timed t(p.times.take);
-    if (p.rig->take(p.world_until, p.world)) p.frames_taken_at = p.world_until;
+    if (p.out.video && p.rig->delivered(*p.observer)) p.out.video->frame(p.rig->delivered_at(*p.observer), *p.rig);
 }
 }  // namespace
+
+void trial_state::parts::advance_brain() {
+    timed t(times.brain);
+    brain::advance(model->brain, brain, team, model->brain_steps_per_step);
+}
 
 void trial_state::parts::advance_world() {
     timed t(times.world);
@@ -134,20 +141,19 @@ std::optional<std::string> step(trial_state& s) {
     sense(p);
     transfer(p);
     motor(p);
-    video(p);
     take(p);
+    video(p);
     ++p.steps_done;
     return std::nullopt;
 }
 
 void finish_frames(trial_state& s) {
     auto& p = s.engine();
-    if (!p.frames_taken_at) return;
+    if (!p.rig->size()) return;
     p.rig->begin_render();
-    p.rig->finish_render();
+    p.rig->finish_all();
     sense(p);
-    if (p.out.video) p.out.video->frame(*p.frames_taken_at, *p.rig);
-    p.frames_taken_at.reset();
+    if (p.out.video && p.rig->delivered(*p.observer)) p.out.video->frame(p.rig->delivered_at(*p.observer), *p.rig);
 }
 
 }  // namespace neuroloop::loop

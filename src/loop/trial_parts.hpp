@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "brain_placement.hpp"
 #include "camera_rig.hpp"
 #include "neuroloop/core/stage_thread.hpp"
 #include "neuroloop/core/thread_team.hpp"
@@ -45,14 +46,14 @@ struct trial_state::parts {
     tf_event_sink tf_log;
 
     core::thread_team team;
-    std::optional<core::stage_thread> world_thread;  ///< with threads ≥ 2 and a world
+    std::optional<core::stage_thread> brain_thread;  ///< with threads ≥ 2 and a world
+    brain_placement placement;
     std::size_t threads;
     brain::brain_state brain;
     std::vector<std::uint64_t> spike_counts;
 
     std::uint64_t steps_done = 0;
-    core::tick world_until = 0;                      ///< what the world stage advances to
-    std::optional<core::tick> frames_taken_at;       ///< cameras took a snapshot to render next step
+    core::tick world_until = 0;                      ///< the end of the step being advanced
     stage_times times;
     trial_outputs out;
 
@@ -60,12 +61,13 @@ struct trial_state::parts {
     void set_up_cameras();
     /// Sends an event to the outputs, if attached: events.csv and the video's labels.
     void log(double t_ms, std::string_view source, std::string_view what, std::string_view detail);
+    void advance_brain();
     void advance_world();
-    /// The world's stage as a job for its thread.
-    struct world_job {
+    /// The brain's stage as a job for its thread.
+    struct brain_job {
         parts& p;
-        void operator()() const { p.advance_world(); }
-    } world_stage{*this};
+        void operator()() const { p.advance_brain(); }
+    } brain_stage{*this};
 };
 
 }  // namespace neuroloop::loop

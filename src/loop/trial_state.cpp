@@ -41,7 +41,7 @@ trial_state::parts::parts(std::shared_ptr<const trial_model> m, std::size_t n_th
       brain(model->brain, team.size(), model->brain_steps_per_step),
       spike_counts(model->brain.populations.size(), 0) {
     const auto& s = model->spec;
-    if (threads >= 2 && !world.empty()) world_thread.emplace();
+    if (threads >= 2 && !world.empty()) brain_thread.emplace();
     // motor programs and sensors first: transfer functions read and drive their channels
     for (const auto& p : s.motor) programs.emplace_back("motor." + p.name, motor::make_program(p, world.joint_names(p.robot), bus, 1 / core::to_s(s.step)));
     set_up_cameras();
@@ -49,6 +49,7 @@ trial_state::parts::parts(std::shared_ptr<const trial_model> m, std::size_t n_th
         const auto cam = rig->find(x.camera);
         if (!cam) throw core::input_error(x.camera_loc, fmt::format("sensor '{}': no camera '{}'", x.name, x.camera), "the name of a camera in cameras");
         sensors.emplace_back(*cam, make_sensor({x, rig->spec(*cam), bus, model->seed}));
+        rig->deliver_next_step(*cam);
     }
     for (const auto& t : s.transfer_functions) declare_stage_signals(t, bus);
     for (const auto& t : s.transfer_functions) {
@@ -85,6 +86,8 @@ void trial_state::parts::set_up_cameras() {
         for (std::size_t i = 0; i < rig->size() && !inset; ++i)
             if (!rig->spec(i).robot.empty()) inset = i;
     }
+    // the video reads the inset when an observer frame is delivered: it must not be drawing then
+    if (inset) rig->deliver_next_step(*inset);
 }
 
 void trial_state::parts::log(double t_ms, std::string_view source, std::string_view what, std::string_view detail) {

@@ -38,7 +38,6 @@ void trial_video::note(std::string_view source, std::string_view event, std::str
 }
 
 void trial_video::frame(core::tick t, const camera_rig& rig) {
-    if (!rig.fresh(observer_)) return;
     labels_.t_s = core::to_s(t);
     const cv::Mat* inset = inset_ ? &rig.image(*inset_) : nullptr;
     io::compose_frame(rig.image(observer_), inset, labels_, brain_.n_neurons ? &strip_ : nullptr, frame_);

@@ -28,7 +28,7 @@ public:
     io::raster_strip& strip() { return strip_; }
     /// Keeps the latest behaviour (a motor program's sequence) and actor action for the labels.
     void note(std::string_view source, std::string_view event, std::string_view detail);
-    /// Composes and queues a frame if the observer rendered at t.
+    /// Composes and queues the observer's frame taken at t.
     void frame(core::tick t, const camera_rig& rig);
     void close() { writer_.close(); }
     const io::video_writer& writer() const { return writer_; }

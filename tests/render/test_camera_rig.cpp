@@ -1,5 +1,5 @@
 // The camera rig's pipelined path: cameras of different sizes rendered alternately through
-// take/begin_render/finish_render give exactly the images each renders alone, the frames are
+// take/begin_render/finish_all give exactly the images each renders alone, the frames are
 // drawn from what take() copied even when the world moves on meanwhile, and begin_render()
 // hands the work over instead of doing it.
 #include <chrono>
@@ -60,7 +60,7 @@ TEST(camera_rig, alternating_sizes_render_what_each_size_renders_alone) {
     for (core::tick t = 0; t < 6000; t += 1000) {
         rig.take(t, *scene.w);
         rig.begin_render();
-        rig.finish_render();
+        rig.finish_all();
         ASSERT_TRUE(rig.fresh(0));
         EXPECT_TRUE(identical(rig.image(0), small_alone)) << "small camera at t = " << t;
         if (!rig.fresh(1)) continue;
@@ -77,7 +77,7 @@ TEST(camera_rig, frames_show_the_world_at_take_while_it_moves_on) {
     rig.take(0, *scene.w);
     rig.begin_render();
     scene.advance_to(1'000'000);  // the actor walks 1 m while the frames render
-    rig.finish_render();
+    rig.finish_all();
     EXPECT_TRUE(identical(rig.image(1), before));
     EXPECT_FALSE(identical(alone(big, *scene.w), before));  // the walk is visible once taken
 }
@@ -93,7 +93,7 @@ TEST(camera_rig, begin_render_returns_before_the_frames_are_drawn) {
     const auto t0 = std::chrono::steady_clock::now();
     rig.begin_render();
     const auto t1 = std::chrono::steady_clock::now();
-    rig.finish_render();
+    rig.finish_all();
     const auto t2 = std::chrono::steady_clock::now();
     EXPECT_LT(t1 - t0, (t2 - t0) / 10) << "begin_render took " << std::chrono::duration<double>(t1 - t0).count() << " s of "
                                         << std::chrono::duration<double>(t2 - t0).count() << " s";

@@ -1,7 +1,7 @@
 #pragma once
-// One thread of its own for one stage of the step (the world's physics), started once: start()
-// hands it a job and returns at once, finish() waits for it. Handing over costs a store and a
-// wake-up; nothing is allocated or copied, and the idle thread blocks.
+// One thread of its own for one stage of the step (the brain, beside the world's physics),
+// started once: start() hands it a job and returns at once, finish() waits for it. Handing over
+// costs a store and a wake-up; nothing is allocated or copied, and the idle thread blocks.
 #include <atomic>
 #include <exception>
 #include <thread>

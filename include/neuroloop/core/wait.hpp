@@ -19,11 +19,13 @@ inline void cpu_relax() {
 /// time slice taken from the thread being waited for.
 inline constexpr int spins_before_blocking = 256;
 
-/// Returns once `a` no longer holds `old`. The writer must call notify_all() (or notify_one())
-/// after changing it; both cost no system call while nobody is blocked.
+/// Returns once `a` no longer holds `old`, spinning `spins` times before blocking: a thread
+/// waiting for a result about to come spins; a thread waiting idle for its next job blocks at
+/// once, leaving the core to the threads that are working. The writer must call notify_all()
+/// (or notify_one()) after changing it; both cost no system call while nobody is blocked.
 template <class T>
-T wait_while_equal(const std::atomic<T>& a, T old) {
-    for (int spins = 0; spins < spins_before_blocking; ++spins) {
+T wait_while_equal(const std::atomic<T>& a, T old, int spins = spins_before_blocking) {
+    for (int k = 0; k < spins; ++k) {
         const T now = a.load(std::memory_order_acquire);
         if (now != old) return now;
         cpu_relax();

@@ -23,8 +23,9 @@ struct camera_figure {
     std::string scene;
     std::string cameras;     ///< e.g. "dvs 128x128@1000Hz, observer 640x480@25Hz"
     std::size_t frames = 0;  ///< rendered in one pass
-    double path_s = 0;       ///< wall seconds of the rig's path (median of the repeats)
-    double bare_s = 0;       ///< wall seconds of bare OSMesa (median)
+    double path_s = 0;       ///< the renderer thread's seconds for the rig's frames: drawing and conversion (median of the repeats)
+    double handed_s = 0;     ///< wall seconds from take() to the frames delivered, hand-overs included (median)
+    double bare_s = 0;       ///< wall seconds of bare OSMesa drawing the same frames (median)
 };
 
 /// Builds each scene's world and cameras as a trial does, with the default observer where the
