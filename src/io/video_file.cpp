@@ -130,6 +130,10 @@ struct video_file::impl {
         // a second of where it stopped; no B-frames, so frames leave the encoder in order
         enc->gop_size = std::max(1, static_cast<int>(std::lround(fps)));
         enc->max_b_frames = 0;
+        // one encoding thread, the writer's own: x264's frame threads would wake once a frame
+        // each and take the cores from the physics and the renderer (measured on two cores: the
+        // seed scenes ran 10-25 % faster filmed); one thread keeps up at 640x480, 25 fps
+        enc->thread_count = 1;
         if (out->oformat->flags & AVFMT_GLOBALHEADER) enc->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
         AVDictionary* codec_options = nullptr;
         if (h264) {

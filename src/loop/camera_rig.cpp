@@ -44,8 +44,6 @@ camera_rig::camera_rig(std::vector<render::camera_spec> cameras, const world::wo
         cams_.push_back(std::move(cam));
     }
     for (auto& lane : lanes_) lane.views.reserve(cams_.size()), lane.outs.reserve(cams_.size()), lane.members.reserve(cams_.size());
-    for (const auto& c : cams_)
-        if (!c.live) renderer_ = std::make_unique<render::renderer>();
 }
 
 camera_rig::~camera_rig() = default;
@@ -62,7 +60,7 @@ void camera_rig::deliver_next_step(std::size_t i) {
 }
 
 bool camera_rig::take(core::tick t, const world::world& w) {
-    bool any = false, due[render::renderer::lane_count] = {false, false};
+    bool any = false, due[lane_count] = {false, false};
     for (auto& c : cams_) {
         // frame k at the first step at or after k / rate: a 60 Hz camera in 1 ms steps takes 16 or 17 ms
         const auto frame_at = [&](core::tick u) { return std::floor(core::to_s(u) * c.spec.rate_hz + 1e-9); };
@@ -78,13 +76,15 @@ bool camera_rig::take(core::tick t, const world::world& w) {
         }
         due[c.lane] = true;
     }
-    for (std::size_t l = 0; l < render::renderer::lane_count; ++l) {
+    for (std::size_t l = 0; l < lane_count; ++l) {
         if (!due[l]) continue;
         auto& lane = lanes_[l];
         // the lane's last frames are delivered now, as the new ones replace them
-        if (lane.state == batch::posted) renderer_->finish(l), lane.state = batch::drawn;
+        if (lane.state == batch::posted) lane.renderer->finish(), lane.state = batch::drawn;
         if (lane.state == batch::drawn) deliver(l);
         NEUROLOOP_ASSERT(lane.state == batch::idle);
+        // each lane draws on a renderer of its own, so the filmed frames never hold up the sensors'
+        if (!lane.renderer) lane.renderer = std::make_unique<render::renderer>(l, lane_count);
         lane.views.clear(), lane.outs.clear(), lane.members.clear();
         w.visuals(lane.visuals);
         for (std::size_t i = 0; i < cams_.size(); ++i) {
@@ -106,28 +106,28 @@ void camera_rig::begin_render() {
         c.delivered = c.live_ready;
         if (c.live_ready) c.delivered_t = c.taken_t, c.live_ready = false;
     }
-    for (std::size_t l = 0; l < render::renderer::lane_count; ++l) {
+    for (std::size_t l = 0; l < lane_count; ++l) {
         auto& lane = lanes_[l];
         if (lane.state != batch::taken) continue;
-        renderer_->begin(l, lane.visuals, lane.views, lane.outs);
+        lane.renderer->begin(lane.visuals, lane.views, lane.outs);
         lane.state = batch::posted;
     }
 }
 
 void camera_rig::wait_for_drawing() {
-    for (std::size_t l = 0; l < render::renderer::lane_count; ++l)
-        if (lanes_[l].state == batch::posted) renderer_->finish(l), lanes_[l].state = batch::drawn;
+    for (auto& lane : lanes_)
+        if (lane.state == batch::posted) lane.renderer->finish(), lane.state = batch::drawn;
 }
 
 void camera_rig::finish_render() {
     auto& lane = lanes_[0];
-    if (lane.state == batch::posted) renderer_->finish(0), lane.state = batch::drawn;
+    if (lane.state == batch::posted) lane.renderer->finish(), lane.state = batch::drawn;
     if (lane.state == batch::drawn) deliver(0);
 }
 
 void camera_rig::finish_all() {
     wait_for_drawing();
-    for (std::size_t l = 0; l < render::renderer::lane_count; ++l)
+    for (std::size_t l = 0; l < lane_count; ++l)
         if (lanes_[l].state == batch::drawn) deliver(l);
 }
 
@@ -149,8 +149,12 @@ void camera_rig::warm_up(const world::world& w) {
     std::vector<world::visual> visuals;
     w.visuals(visuals);
     cv::Mat scratch;
-    for (auto& c : cams_)
-        if (!c.live) renderer_->render(visuals, c.view, scratch);
+    for (auto& c : cams_) {
+        if (c.live) continue;
+        auto& lane = lanes_[c.lane];
+        if (!lane.renderer) lane.renderer = std::make_unique<render::renderer>(c.lane, lane_count);
+        lane.renderer->render(visuals, c.view, scratch);
+    }
 }
 
 render::camera_spec default_observer(const world::world& w) {

@@ -65,7 +65,9 @@ public:
     std::size_t size() const { return cams_.size(); }
     std::size_t frames_rendered() const { return rendered_; }
     /// The renderer thread's own drawing time: what rendering costs, whatever overlaps it.
-    double render_seconds() const { return renderer_ ? renderer_->drawing_seconds() : 0; }
+    double render_seconds() const { return render_seconds(0) + render_seconds(1); }
+    /// The same, for the frames delivered the next step (0) or only filmed (1).
+    double render_seconds(std::size_t lane) const { return lanes_[lane].renderer ? lanes_[lane].renderer->drawing_seconds() : 0; }
 
 private:
     struct camera {
@@ -80,9 +82,10 @@ private:
         world::transform mount = world::transform::Identity();  ///< the camera in its link's frame
     };
     std::vector<camera> cams_;
-    std::unique_ptr<render::renderer> renderer_;
-    /// What take() copied for one lane of the renderer, and where its frames are.
+    /// What take() copied for one lane, and where its frames are.
+    static constexpr std::size_t lane_count = 2;
     struct batch {
+        std::unique_ptr<render::renderer> renderer;
         enum { idle, taken, posted, drawn } state = idle;
         std::vector<world::visual> visuals;
         std::vector<render::camera_view> views;
@@ -90,7 +93,7 @@ private:
         std::vector<std::size_t> members;  ///< the cameras drawn
         core::tick taken_t = 0;
     };
-    batch lanes_[render::renderer::lane_count];
+    batch lanes_[lane_count];
     void deliver(std::size_t lane);
     std::size_t rendered_ = 0;
 };

@@ -101,17 +101,18 @@ struct context_format {
 };
 constexpr context_format formats[] = {{OSMESA_BGRA, 0, 0}, {OSMESA_BGRA, 8, 0}, {OSMESA_BGRA, 0, 16}, {OSMESA_BGRA, 8, 16},
                                       {OSMESA_RGBA, 0, 0}, {OSMESA_RGBA, 8, 0}, {OSMESA_RGBA, 0, 16}, {OSMESA_RGBA, 8, 16}};
-constexpr std::size_t max_targets = std::size(formats);
 }  // namespace
 
-gl_scene::gl_scene() {
+gl_scene::gl_scene(std::size_t share, std::size_t shares) {
+    max_targets_ = std::size(formats) / std::max<std::size_t>(shares, 1);
+    first_format_ = std::min(share, shares - 1) * max_targets_;
     // llvmpipe rasterises on its own threads by default; on this machine's two cores the
     // renderer's one thread is faster, even for the 640x480 observer, and leaves the other core
     // to physics and the brain (measured, bare OSMesa, LP_NUM_THREADS 0 vs 2: 128x128 4500 vs
     // 1700-2600 frames/s; dog_motions' 50 observer frames 111 vs 138-152 ms; snake_headturn's
     // 2 s of cameras 523 vs 954 ms). A value set by the user wins.
     ::setenv("LP_NUM_THREADS", "0", 0);
-    targets_.reserve(max_targets);
+    targets_.reserve(max_targets_);
     bind(16, 16);  // the lists and textures below need a current context; its size is claimed later
     box_ = compile([] { unit_box(); });
     cylinder_ = compile([] { unit_cylinder(); });
@@ -154,8 +155,8 @@ void gl_scene::bind(int width, int height) {
     if (!current_ && placeholder_) {
         current_ = &targets_.front();  // the constructor's stand-in size, never drawn into
         placeholder_ = false;
-    } else if (!current_ && targets_.size() < max_targets) {
-        const auto& f = formats[targets_.size()];
+    } else if (!current_ && targets_.size() < max_targets_) {
+        const auto& f = formats[first_format_ + targets_.size()];
         OSMesaContext ctx = OSMesaCreateContextExt(f.colour, 24, f.stencil_bits, f.accum_bits, targets_.empty() ? nullptr : targets_.front().ctx);
         if (!ctx) throw std::runtime_error("OSMesa could not create an OpenGL context");
         current_ = &targets_.emplace_back(target{0, 0, ctx, {}});
@@ -293,7 +294,7 @@ void gl_scene::draw_gl(const std::vector<world::visual>& scene, const camera_vie
 void gl_scene::draw(const std::vector<world::visual>& scene, const camera_view& view, cv::Mat& out) {
     draw_gl(scene, view);
     const cv::Mat pixels(view.height, view.width, CV_8UC4, current_->bgra.data());
-    cv::cvtColor(pixels, out, formats[current_ - targets_.data()].colour == OSMESA_BGRA ? cv::COLOR_BGRA2BGR : cv::COLOR_RGBA2BGR);
+    cv::cvtColor(pixels, out, formats[first_format_ + static_cast<std::size_t>(current_ - targets_.data())].colour == OSMESA_BGRA ? cv::COLOR_BGRA2BGR : cv::COLOR_RGBA2BGR);
 }
 
 }  // namespace neuroloop::render

@@ -13,7 +13,8 @@ namespace neuroloop::render {
 
 class gl_scene {
 public:
-    gl_scene();
+    /// Takes contexts of pixel formats share · n … (share + 1) · n − 1 of the eight, n = 8 / shares.
+    gl_scene(std::size_t share, std::size_t shares);
     ~gl_scene();
     gl_scene(const gl_scene&) = delete;
     gl_scene& operator=(const gl_scene&) = delete;
@@ -37,6 +38,7 @@ private:
     unsigned texture(const std::string& file);
 
     std::vector<target> targets_;
+    std::size_t first_format_ = 0, max_targets_ = 0;
     target* current_ = nullptr;
     bool placeholder_ = false;  ///< the first target's size is the constructor's stand-in
     unsigned box_ = 0, cylinder_ = 0, sphere_ = 0, floor_ = 0, floor_texture_ = 0;

@@ -1,5 +1,5 @@
 // The renderer's thread: it owns the OpenGL contexts and runs one job at a time, handed over
-// through a slot per lane (a plain struct, a counter to post it and one to say it is done), so a
+// through a single slot (a plain struct, a counter to post it and one to say it is done), so a
 // batch of frames costs no allocation and no thread start. Both sides spin briefly, then block:
 // the cores are shared with the physics thread and the video encoder.
 #include "neuroloop/render/renderer.hpp"
@@ -25,7 +25,7 @@ Eigen::Vector2d project(const camera_view& view, const Eigen::Vector3d& point) {
 namespace {
 
 struct job {
-    enum class kind { frames, bare } what = kind::frames;
+    enum class kind { frames, bare, stop } what = kind::frames;
     const std::vector<world::visual>* scene = nullptr;
     std::span<const camera_view> views;
     std::span<cv::Mat* const> outs;  ///< frames: one per view
@@ -51,112 +51,95 @@ void run(gl_scene& s, job& j) {
 }  // namespace
 
 struct renderer::gl_thread {
-    struct lane_slot {
-        job slot;
-        std::atomic<std::uint32_t> posted{0}, done{0};  ///< jobs handed over, jobs finished
-        bool pending = false;                           ///< the caller's: a job not yet waited for
-    };
-    lane_slot lanes[lane_count];
-    std::atomic<std::uint32_t> work{0};  ///< jobs posted on any lane: what the thread waits on
-    std::atomic<bool> stopping{false};
-    double drawing_s = 0;                ///< the caller's: frames jobs' time, summed
+    job slot;
+    std::atomic<std::uint32_t> posted{0}, done{0};  ///< jobs handed over, jobs finished
+    bool pending = false;                           ///< the caller's: a job not yet waited for
+    double drawing_s = 0;                           ///< the caller's: frames jobs' time, summed
     std::thread worker;
 
-    gl_thread() : worker([this] { serve(); }) {}
+    explicit gl_thread(std::size_t share, std::size_t shares) : worker([this, share, shares] { serve(share, shares); }) {}
     ~gl_thread() {
-        for (std::size_t l = 0; l < lane_count; ++l)
-            if (lanes[l].pending) {
-                try {
-                    wait(l);
-                } catch (...) {  // nobody is left to tell: the frames are being thrown away
-                }
+        if (pending) {
+            try {
+                wait();
+            } catch (...) {  // nobody is left to tell: the frames are being thrown away
             }
-        stopping.store(true, std::memory_order_release);
-        work.fetch_add(1, std::memory_order_release);
-        work.notify_one();
+        }
+        slot.what = job::kind::stop;
+        post();
         worker.join();
     }
-    void serve() {
+    void serve(std::size_t share, std::size_t shares) {
         std::unique_ptr<gl_scene> scene;
         std::exception_ptr failed;
         try {
-            scene = std::make_unique<gl_scene>();
+            scene = std::make_unique<gl_scene>(share, shares);
         } catch (...) {
             failed = std::current_exception();
         }
-        for (std::uint32_t served = 0;;) {
-            core::wait_while_equal(work, served, 0);
-            if (stopping.load(std::memory_order_acquire)) return;
-            // the first lane first: its frames are wanted at the end of this very step
-            for (auto& l : lanes) {
-                const std::uint32_t posted = l.posted.load(std::memory_order_acquire);
-                if (posted == l.done.load(std::memory_order_relaxed)) continue;
-                try {
-                    if (!scene) std::rethrow_exception(failed);
-                    run(*scene, l.slot);
-                } catch (...) {
-                    l.slot.error = std::current_exception();
-                }
-                l.done.store(posted, std::memory_order_release);
-                l.done.notify_one();
-                ++served;
-                break;
+        for (std::uint32_t seen = 0;;) {
+            seen = core::wait_while_equal(posted, seen, 0);  // idle until the next frames: no spinning
+            if (slot.what == job::kind::stop) return;
+            try {
+                if (!scene) std::rethrow_exception(failed);
+                run(*scene, slot);
+            } catch (...) {
+                slot.error = std::current_exception();
             }
+            done.store(seen, std::memory_order_release);
+            done.notify_one();
         }
     }
-    void post(std::size_t lane) {
-        auto& l = lanes[lane];
-        NEUROLOOP_ASSERT(!l.pending);
-        l.slot.error = nullptr;
-        l.pending = true;
-        l.posted.fetch_add(1, std::memory_order_release);
-        work.fetch_add(1, std::memory_order_release);
-        work.notify_one();
+    void post() {
+        NEUROLOOP_ASSERT(!pending);
+        slot.error = nullptr;
+        pending = true;
+        posted.fetch_add(1, std::memory_order_release);
+        posted.notify_one();
     }
-    void wait(std::size_t lane) {
-        auto& l = lanes[lane];
-        if (!l.pending) return;
-        const std::uint32_t target = l.posted.load(std::memory_order_relaxed);
-        for (std::uint32_t d = l.done.load(std::memory_order_acquire); d != target;) d = core::wait_while_equal(l.done, d);
-        l.pending = false;
-        if (l.slot.what == job::kind::frames) drawing_s += l.slot.seconds;
-        if (l.slot.error) std::rethrow_exception(l.slot.error);
+    void wait() {
+        NEUROLOOP_ASSERT(pending);
+        const std::uint32_t target = posted.load(std::memory_order_relaxed);
+        for (std::uint32_t d = done.load(std::memory_order_acquire); d != target;) d = core::wait_while_equal(done, d);
+        pending = false;
+        if (slot.what == job::kind::frames) drawing_s += slot.seconds;
+        if (slot.error) std::rethrow_exception(slot.error);
     }
 };
 
-renderer::renderer() : thread_(std::make_unique<gl_thread>()) {}
+renderer::renderer(std::size_t share, std::size_t shares) : thread_(std::make_unique<gl_thread>(share, shares)) {}
 renderer::~renderer() = default;
 
-void renderer::begin(std::size_t lane, const std::vector<world::visual>& scene, std::span<const camera_view> views, std::span<cv::Mat* const> outs) {
-    NEUROLOOP_ASSERT(views.size() == outs.size() && lane < lane_count);
-    job& j = thread_->lanes[lane].slot;
+void renderer::begin(const std::vector<world::visual>& scene, std::span<const camera_view> views, std::span<cv::Mat* const> outs) {
+    NEUROLOOP_ASSERT(views.size() == outs.size());
+    job& j = thread_->slot;
     j.what = job::kind::frames, j.scene = &scene, j.views = views, j.outs = outs;
-    thread_->post(lane);
+    thread_->post();
 }
 
-void renderer::finish(std::size_t lane) { thread_->wait(lane); }
+void renderer::finish() { thread_->wait(); }
 
 double renderer::drawing_seconds() const { return thread_->drawing_s; }
 
 void renderer::render(const std::vector<world::visual>& scene, const camera_view& view, cv::Mat& out) {
     cv::Mat* const target = &out;
-    begin(0, scene, {&view, 1}, {&target, 1});
-    finish(0);
+    begin(scene, {&view, 1}, {&target, 1});
+    finish();
 }
 
 double renderer::bare_seconds(const std::vector<world::visual>& scene, std::span<const camera_view> views) {
-    job& j = thread_->lanes[0].slot;
+    job& j = thread_->slot;
     j.what = job::kind::bare, j.scene = &scene, j.views = views, j.outs = {}, j.passes = 1;
-    thread_->post(0);
-    thread_->wait(0);
+    thread_->post();
+    thread_->wait();
     return j.seconds;
 }
 
 double renderer::bare_fps(const std::vector<world::visual>& scene, const camera_view& view, int frames) {
-    job& j = thread_->lanes[0].slot;
+    job& j = thread_->slot;
     j.what = job::kind::bare, j.scene = &scene, j.views = {&view, 1}, j.outs = {}, j.passes = frames;
-    thread_->post(0);
-    thread_->wait(0);
+    thread_->post();
+    thread_->wait();
     return frames / j.seconds;
 }
 

@@ -28,22 +28,20 @@ Eigen::Vector2d project(const camera_view& view, const Eigen::Vector3d& point);
 
 class renderer {
 public:
-    renderer();
+    /// OSMesa keeps one framebuffer per pixel format for the whole process, so renderers that
+    /// draw at the same time each take a share of the formats: share `share` of `shares` equal
+    /// ones (a renderer keeps as many image sizes as it has formats without reallocating).
+    explicit renderer(std::size_t share = 0, std::size_t shares = 1);
     ~renderer();
     renderer(const renderer&) = delete;
     renderer& operator=(const renderer&) = delete;
 
-    /// Jobs wait in one slot per lane; the renderer's thread takes lane 0's before lane 1's, so
-    /// frames wanted soon (lane 0) do not queue behind frames wanted later (lane 1).
-    static constexpr std::size_t lane_count = 2;
-
     /// Starts drawing `scene` as each of `views` sees it into the matching `outs` (BGR, 8 bits a
     /// channel; an image already of the view's size is written in place, without allocating) and
-    /// returns at once. Everything passed must stay alive and untouched until finish(lane); a
-    /// lane holds one job at a time.
-    void begin(std::size_t lane, const std::vector<world::visual>& scene, std::span<const camera_view> views, std::span<cv::Mat* const> outs);
-    /// Waits for the lane's frames, if any were begun; rethrows an error the drawing raised.
-    void finish(std::size_t lane);
+    /// returns at once. Everything passed must stay alive and untouched until finish().
+    void begin(const std::vector<world::visual>& scene, std::span<const camera_view> views, std::span<cv::Mat* const> outs);
+    /// Waits for begin()'s frames; rethrows an error the drawing raised.
+    void finish();
     /// Wall seconds the renderer's thread spent drawing frames (begin/finish and render), summed.
     double drawing_seconds() const;
 
