@@ -66,8 +66,9 @@ endif()
 # fused multiply-add contraction would make results depend on the instruction set chosen
 add_compile_options(-ffp-contract=off)
 
+# the engine is everything but the command line and its benchmark harness (src/app)
 file(GLOB_RECURSE engine_sources CONFIGURE_DEPENDS src/*.cpp)
-list(FILTER engine_sources EXCLUDE REGEX "src/app/main\\.cpp$")
+list(FILTER engine_sources EXCLUDE REGEX "/src/app/")
 add_library(neuroloop_engine STATIC ${engine_sources} ${PROJECT_BINARY_DIR}/generated/revision.cpp)
 # the Hodgkin–Huxley membranes spend their time in exp: fast math lets the compiler call the
 # vector exp of glibc's libmvec (contraction stays off, as everywhere)
@@ -78,11 +79,13 @@ target_include_directories(neuroloop_engine PUBLIC include PRIVATE src)
 target_compile_definitions(neuroloop_engine PUBLIC NEUROLOOP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(neuroloop_engine
   PUBLIC fmt::fmt Threads::Threads Eigen3::Eigen PkgConfig::ODE ${OpenCV_LIBS}
-  PRIVATE neuroloop_warnings yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11 muparser::muparser PkgConfig::URDFDOM PkgConfig::OSMESA PkgConfig::LIBAV assimp::assimp OpenSSL::Crypto)
+  PRIVATE neuroloop_warnings yaml-cpp nlohmann_json::nlohmann_json muparser::muparser PkgConfig::URDFDOM PkgConfig::OSMESA PkgConfig::LIBAV assimp::assimp OpenSSL::Crypto)
 target_include_directories(neuroloop_engine SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 
-add_executable(neuroloop src/app/main.cpp)
-target_link_libraries(neuroloop PRIVATE neuroloop_engine neuroloop_warnings)
+file(GLOB app_sources CONFIGURE_DEPENDS src/app/*.cpp)
+add_executable(neuroloop ${app_sources})
+target_include_directories(neuroloop PRIVATE src)
+target_link_libraries(neuroloop PRIVATE neuroloop_engine neuroloop_warnings nlohmann_json::nlohmann_json CLI11::CLI11)
 
 if(NEUROLOOP_TESTS)
   enable_testing()

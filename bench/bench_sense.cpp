@@ -10,7 +10,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "loop/sensing_reference.hpp"
+#include "app/sensing_reference.hpp"
 #include "neuroloop/sense/colour_blob.hpp"
 #include "neuroloop/sense/dvs_emulator.hpp"
 #include "neuroloop/sense/gabor_bank.hpp"

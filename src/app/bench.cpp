@@ -15,7 +15,7 @@
 #include "commands.hpp"
 #include "neuroloop/core/error.hpp"
 #include "neuroloop/io/output_file.hpp"
-#include "neuroloop/loop/sensing_bench.hpp"
+#include "sensing_bench.hpp"
 #include "neuroloop/loop/trial.hpp"
 
 namespace neuroloop::app {
@@ -102,7 +102,7 @@ int bench_command(const bench_args& a, const std::atomic<bool>& interrupt) {
         json sensing = json::array();
         if (a.sensing && !interrupt.load()) {
             fmt::print("\n{:<22} {:>14} {:>14} {:>9}  {}\n", "sensing", "NeuroLoop", "reference", "ratio", "reference is");
-            for (const auto& f : loop::measure_sensing(0.5, static_cast<int>(a.repeats))) {
+            for (const auto& f : measure_sensing(0.5, static_cast<int>(a.repeats))) {
                 // time per frame, NeuroLoop's over the reference's: the cost of its layer
                 const double ratio = f.reference > 0 && f.unit == "frames/s" ? f.reference / f.value : 0;
                 fmt::print("{:<22} {:>14.0f} {:>14.0f} {:>9}  {} ({})\n", f.name, f.value, f.reference, ratio > 0 ? fmt::format("{:.2f}x", ratio) : "-",
@@ -121,7 +121,7 @@ int bench_command(const bench_args& a, const std::atomic<bool>& interrupt) {
             // scene's frames; the hand-over to that thread is shown apart: in a trial it overlaps
             // the world's physics, here nothing does
             fmt::print("\n{:<16} {:>7} {:>10} {:>10} {:>7} {:>14}  {}\n", "cameras, 2 s", "frames", "path ms", "bare ms", "ratio", "hand-over µs", "cameras");
-            for (const auto& f : loop::measure_cameras(scenes, 2.0, static_cast<int>(a.repeats))) {
+            for (const auto& f : measure_cameras(scenes, 2.0, static_cast<int>(a.repeats))) {
                 const std::string name = fs::path(f.scene).stem().string();
                 const double ratio = f.path_s / f.bare_s, handover_us = 1e6 * (f.handed_s - f.path_s) / static_cast<double>(f.frames);
                 fmt::print("{:<16} {:>7} {:>10.1f} {:>10.1f} {:>6.2f}x {:>13.0f}  {}\n", name, f.frames, 1e3 * f.path_s, 1e3 * f.bare_s, ratio, handover_us, f.cameras);

@@ -25,8 +25,10 @@ std::string wiring_table(const signal_bus& bus) {
         const auto w = bus.writer(i);
         std::string readers;
         for (const auto& r : bus.readers(i)) readers += (readers.empty() ? "" : ", ") + bus.component_of(r.who).who;
-        const auto rate = w ? bus.component_of(*w).rate_hz : std::nullopt;
-        rows.push_back({bus.names()[i], w ? bus.component_of(*w).who : none, readers.empty() ? none : readers, rate ? fmt::format("{:g} Hz", *rate) : none});
+        std::string rate = none;
+        if (w)
+            if (const auto& hz = bus.component_of(*w).rate_hz) rate = fmt::format("{:g} Hz", *hz);
+        rows.push_back({bus.names()[i], w ? bus.component_of(*w).who : none, readers.empty() ? none : readers, rate});
     }
     std::array<std::size_t, 4> widths{};
     for (const auto& r : rows)

@@ -59,29 +59,38 @@ void camera_rig::deliver_next_step(std::size_t i) {
     cams_[i].lane = 0;
 }
 
+void camera_rig::ignore(std::size_t i) {
+    NEUROLOOP_ASSERT(lanes_[0].state == batch::idle && lanes_[1].state == batch::idle);
+    cams_[i].lane = lane_count;
+}
+
 bool camera_rig::take(core::tick t, const world::world& w) {
     bool any = false, due[lane_count] = {false, false};
+    core::tick latency = max_latency;
     for (auto& c : cams_) {
         // frame k at the first step at or after k / rate: a 60 Hz camera in 1 ms steps takes 16 or 17 ms
         const auto frame_at = [&](core::tick u) { return std::floor(core::to_s(u) * c.spec.rate_hz + 1e-9); };
-        c.fresh = t == 0 || frame_at(t) != frame_at(t - c.step);
+        c.fresh = c.lane < lane_count && (t == 0 || frame_at(t) != frame_at(t - c.step));
         any |= c.fresh;
         if (!c.fresh) continue;
         if (c.live) {
             // a file plays at its own rate, whatever the camera's: the frame due at t, and at
             // the end of a file the last frame stays
             c.live->read_at(core::to_s(t), c.image);
-            c.live_ready = true, c.taken_t = t;
+            c.ready = true, c.taken_t = t;
             continue;
         }
         due[c.lane] = true;
+        if (c.lane == 0) latency = std::min(latency, std::max(c.step, std::min(max_latency, static_cast<core::tick>(std::llround(core::ticks_per_s / c.spec.rate_hz)))));
     }
     for (std::size_t l = 0; l < lane_count; ++l) {
         if (!due[l]) continue;
         auto& lane = lanes_[l];
-        // the lane's last frames are delivered now, as the new ones replace them
+        // the lane's last frames are delivered now, as the new ones replace them: the filmed ones
+        // to this step's video, the sensors' ones (taken by another camera's frame before their
+        // latency was up) to the next step's sensors
         if (lane.state == batch::posted) lane.renderer->finish(), lane.state = batch::drawn;
-        if (lane.state == batch::drawn) deliver(l);
+        if (lane.state == batch::drawn) deliver(l, l == 0);
         NEUROLOOP_ASSERT(lane.state == batch::idle);
         // each lane draws on a renderer of its own, so the filmed frames never hold up the sensors'
         if (!lane.renderer) lane.renderer = std::make_unique<render::renderer>(l, lane_count);
@@ -96,6 +105,7 @@ bool camera_rig::take(core::tick t, const world::world& w) {
             lane.members.push_back(i);
         }
         lane.taken_t = t;
+        lane.due_t = t + latency;
         lane.state = batch::taken;
     }
     return any;
@@ -103,8 +113,8 @@ bool camera_rig::take(core::tick t, const world::world& w) {
 
 void camera_rig::begin_render() {
     for (auto& c : cams_) {
-        c.delivered = c.live_ready;
-        if (c.live_ready) c.delivered_t = c.taken_t, c.live_ready = false;
+        c.delivered = c.ready;
+        if (c.ready) c.delivered_t = c.taken_t, c.ready = false;
     }
     for (std::size_t l = 0; l < lane_count; ++l) {
         auto& lane = lanes_[l];
@@ -119,8 +129,9 @@ void camera_rig::wait_for_drawing() {
         if (lane.state == batch::posted) lane.renderer->finish(), lane.state = batch::drawn;
 }
 
-void camera_rig::finish_render() {
+void camera_rig::finish_render(core::tick t) {
     auto& lane = lanes_[0];
+    if (t < lane.due_t) return;
     if (lane.state == batch::posted) lane.renderer->finish(), lane.state = batch::drawn;
     if (lane.state == batch::drawn) deliver(0);
 }
@@ -131,9 +142,13 @@ void camera_rig::finish_all() {
         if (lanes_[l].state == batch::drawn) deliver(l);
 }
 
-void camera_rig::deliver(std::size_t l) {
+void camera_rig::deliver(std::size_t l, bool next_step) {
     auto& lane = lanes_[l];
-    for (const auto i : lane.members) cams_[i].delivered = true, cams_[i].delivered_t = lane.taken_t;
+    for (const auto i : lane.members) {
+        auto& c = cams_[i];
+        if (next_step) c.ready = true, c.taken_t = lane.taken_t;
+        else c.delivered = true, c.delivered_t = lane.taken_t;
+    }
     rendered_ += lane.members.size();
     lane.state = batch::idle;
 }
@@ -150,7 +165,7 @@ void camera_rig::warm_up(const world::world& w) {
     w.visuals(visuals);
     cv::Mat scratch;
     for (auto& c : cams_) {
-        if (c.live) continue;
+        if (c.live || c.lane == lane_count) continue;
         auto& lane = lanes_[c.lane];
         if (!lane.renderer) lane.renderer = std::make_unique<render::renderer>(c.lane, lane_count);
         lane.renderer->render(visuals, c.view, scratch);

@@ -28,10 +28,17 @@ public:
 
     /// Renders every camera due at t and waits for the frames: take(), begin_render(), finish_all().
     void capture(core::tick t, const world::world& w);
-    /// Camera i's frames are wanted the step after they are taken (a sensor reads them, or they
-    /// are the video's inset); the others' are delivered when their next frame is taken, so a
-    /// large observer frame renders over many steps. Before the first take().
+    /// A frame a sensor reads reaches it this long after it was taken, at most: a 60 Hz eye's
+    /// frame renders while the world takes five steps instead of holding up one.
+    static constexpr core::tick max_latency = 5000;
+    /// Camera i's frames are wanted soon after they are taken (a sensor reads them, or they are
+    /// the video's inset): they are delivered after the camera's latency, its frame period or
+    /// max_latency, whichever is shorter, but at least one loop step. The others' are delivered
+    /// when their next frame is taken, so a large observer frame renders over many steps.
+    /// Before the first take().
     void deliver_next_step(std::size_t i);
+    /// Camera i is never rendered: nothing reads it (no sensor, and not filmed). Before the first take().
+    void ignore(std::size_t i);
     /// Notes which cameras are due at t (fresh(i)) and copies what they will draw: the world's
     /// visuals and each due camera's pose (allocation-free after the first calls). The frames
     /// this replaces are delivered first (waiting for them if need be). Live sources (video
@@ -43,8 +50,8 @@ public:
     /// Waits until begin_render()'s frames are drawn, delivering none (one thread: the work
     /// happens here, the deliveries when they would have happened with more).
     void wait_for_drawing();
-    /// Waits for the frames wanted the step after they were taken and delivers them.
-    void finish_render();
+    /// Delivers the sensors' frames whose latency is up at t (the end of the step), waiting for them.
+    void finish_render(core::tick t);
     /// Waits for every frame begun and delivers it: the end of a trial.
     void finish_all();
     /// Renders every camera once and throws the images away, so that the renderer's one-time
@@ -75,8 +82,9 @@ private:
         core::tick step = 0;  ///< the loop's
         render::camera_view view;
         cv::Mat image;
-        bool fresh = false, delivered = false, live_ready = false;
-        std::size_t lane = 1;
+        bool fresh = false, delivered = false;
+        bool ready = false;  ///< delivered at the next begin_render(): a live frame, or a frame delivered early
+        std::size_t lane = 1;  ///< 0: delivered the next step, 1: when replaced, lane_count: ignored
         core::tick taken_t = 0, delivered_t = 0;
         std::unique_ptr<sense::video_input> live;  ///< reads frames instead of rendering
         world::transform mount = world::transform::Identity();  ///< the camera in its link's frame
@@ -91,10 +99,10 @@ private:
         std::vector<render::camera_view> views;
         std::vector<cv::Mat*> outs;
         std::vector<std::size_t> members;  ///< the cameras drawn
-        core::tick taken_t = 0;
+        core::tick taken_t = 0, due_t = 0;  ///< due_t: when its frames are delivered (the sensors' lane)
     };
     batch lanes_[lane_count];
-    void deliver(std::size_t lane);
+    void deliver(std::size_t lane, bool next_step = false);
     std::size_t rendered_ = 0;
 };
 

@@ -1,13 +1,14 @@
 // The step. Loop step k ends at t = (k+1)·Δ and runs these stages, each timed:
-//   1. advance   brain by Δ/dt steps ‖ world to t ‖ the renderer draws what cameras took (with
+//   1. advance   brain by Δ/dt steps ‖ world to t ‖ the renderers draw what cameras took (with
 //                one thread, one after the other; the results are the same). Frames a sensor
-//                reads are delivered at the end of this stage; frames only filmed keep drawing
-//                over the steps to their camera's next frame
+//                reads are delivered at the end of this stage once their latency is up (their
+//                frame period, at most 5 ms, at least this one step); frames only filmed keep
+//                drawing over the steps to their camera's next frame
 //   2. check     a non-finite brain state, body or command ends the trial, naming the neuron,
 //                body or channel (exit 3)
 //   3. record    the step's spikes → counts, spikes.csv, raster; what world objects did → events.csv
-//   4. sense     sensors read the frames rendered in 1: the world at t−Δ, so a camera's picture
-//                reaches the brain one loop step after it was taken, as a real camera's does
+//   4. sense     sensors read the frames delivered in 1: a camera's picture reaches the brain
+//                after its latency, as a real camera's does
 //   5. transfer  what 1 and 4 wrote is published; due transfer functions read it and the spikes,
 //                and write brain inputs and signals
 //   6. motor     motor programs read what transfer functions published and write joint commands,
@@ -55,7 +56,7 @@ void advance(trial_state::parts& p) {
     if (!p.world.empty()) p.advance_world();
     if (beside) p.brain_thread->finish();
     p.placement.note(p.steps_done, std::chrono::duration<double>(clock_type::now() - t0).count());
-    if (cameras) p.rig->finish_render();
+    if (cameras) p.rig->finish_render(p.world_until);
 }
 
 std::optional<std::string> check(trial_state::parts& p) {

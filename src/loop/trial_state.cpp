@@ -3,6 +3,7 @@
 // functions then claim what they write.
 #include "neuroloop/loop/trial_state.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -51,6 +52,11 @@ trial_state::parts::parts(std::shared_ptr<const trial_model> m, std::size_t n_th
         sensors.emplace_back(*cam, make_sensor({x, rig->spec(*cam), bus, model->seed}));
         rig->deliver_next_step(*cam);
     }
+    // a camera nothing reads (no sensor, not filmed) costs its frames for nothing
+    for (std::size_t i = 0; i < rig->size(); ++i) {
+        const bool sensed = std::any_of(sensors.begin(), sensors.end(), [i](const auto& x) { return x.first == i; });
+        if (!sensed && i != observer && !(observer && i == inset)) rig->ignore(i);
+    }
     for (const auto& t : s.transfer_functions) declare_stage_signals(t, bus);
     for (const auto& t : s.transfer_functions) {
         const auto period = static_cast<core::tick>(std::llround(core::ticks_per_s / t.rate_hz));
@@ -87,7 +93,7 @@ void trial_state::parts::set_up_cameras() {
             if (!rig->spec(i).robot.empty()) inset = i;
     }
     // the video reads the inset when an observer frame is delivered: it must not be drawing then
-    if (inset) rig->deliver_next_step(*inset);
+    if (observer && inset) rig->deliver_next_step(*inset);
 }
 
 void trial_state::parts::log(double t_ms, std::string_view source, std::string_view what, std::string_view detail) {

@@ -77,11 +77,16 @@ sensors:
     auto t = read_traces(d / "r");
     int checked = 0;
     for (const auto& [ms, y] : t["world.ball.pos.y"]) {
-        // frames at 50 Hz; the frame taken at ms reaches the sensor's signals one loop step later
-        if (ms < 100 || ms % 20 != 0 || ms + 1 > 2000) continue;
-        ASSERT_EQ(t["sense.ball.found"][ms + 1], 1) << ms;
-        const double expected = std::atan2(y, 2.0) * 180 / M_PI;  // +y is to the left
-        EXPECT_NEAR(t["sense.ball.angle_x_deg"][ms + 1], expected, 0.5) << ms;
+        // frames at 50 Hz; the frame taken at ms reaches the sensor's signals after the camera's
+        // latency, 5 ms (its frame period, capped), and holds until the next frame's arrives
+        if (ms < 100 || ms % 20 != 0 || ms + 24 > 2000) continue;
+        for (const long later : {5, 24}) {
+            ASSERT_EQ(t["sense.ball.found"][ms + later], 1) << ms;
+            const double expected = std::atan2(y, 2.0) * 180 / M_PI;  // +y is to the left
+            EXPECT_NEAR(t["sense.ball.angle_x_deg"][ms + later], expected, 0.5) << ms << " + " << later;
+        }
+        // and not before: 4 ms after the frame, the sensor still shows the one 20 ms earlier
+        EXPECT_NEAR(t["sense.ball.angle_x_deg"][ms + 4], std::atan2(t["world.ball.pos.y"][ms - 20], 2.0) * 180 / M_PI, 0.5) << ms;
         ++checked;
     }
     EXPECT_GT(checked, 80);

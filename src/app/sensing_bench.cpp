@@ -1,4 +1,4 @@
-#include "neuroloop/loop/sensing_bench.hpp"
+#include "sensing_bench.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -9,7 +9,7 @@
 #include "neuroloop/sense/gabor_bank.hpp"
 #include "sensing_reference.hpp"
 
-namespace neuroloop::loop {
+namespace neuroloop::app {
 
 namespace {
 
@@ -126,4 +126,4 @@ std::vector<sensing_figure> measure_sensing(double seconds, int repeats) {
     return out;
 }
 
-}  // namespace neuroloop::loop
+}  // namespace neuroloop::app

@@ -9,11 +9,11 @@
 #include <fmt/format.h>
 
 #include "neuroloop/core/signal_bus.hpp"
-#include "neuroloop/loop/sensing_bench.hpp"
+#include "sensing_bench.hpp"
 #include "neuroloop/scenario/scenario.hpp"
-#include "trial_parts.hpp"
+#include "loop/trial_parts.hpp"
 
-namespace neuroloop::loop {
+namespace neuroloop::app {
 
 namespace {
 
@@ -27,9 +27,9 @@ double median(std::vector<double> v) {
 camera_figure measure_scene(const std::string& file, double simulated_s, int repeats) {
     // the trial's own cameras, the default observer among them where the scene has none to film
     const auto spec = scenario::read_scenario(file);
-    trial_state state(build_trial(spec, {}), 1);
+    loop::trial_state state(loop::build_trial(spec, {}), 1);
     const world::world& w = state.world();
-    camera_rig& rig = *state.engine().rig;
+    loop::camera_rig& rig = *state.engine().rig;
     camera_figure f;
     f.scene = file;
     for (std::size_t i = 0; i < rig.size(); ++i) {
@@ -77,4 +77,4 @@ std::vector<camera_figure> measure_cameras(const std::vector<std::string>& scene
     return out;
 }
 
-}  // namespace neuroloop::loop
+}  // namespace neuroloop::app

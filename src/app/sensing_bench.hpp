@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace neuroloop::loop {
+namespace neuroloop::app {
 
 struct sensing_figure {
     std::string name, unit;
@@ -32,4 +32,4 @@ struct camera_figure {
 /// scene films one, and measures them.
 std::vector<camera_figure> measure_cameras(const std::vector<std::string>& scenes, double simulated_s, int repeats);
 
-}  // namespace neuroloop::loop
+}  // namespace neuroloop::app
