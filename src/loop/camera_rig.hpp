@@ -93,13 +93,14 @@ private:
     /// What take() copied for one lane, and where its frames are.
     static constexpr std::size_t lane_count = 2;
     struct batch {
-        std::unique_ptr<render::renderer> renderer;
         enum { idle, taken, posted, drawn } state = idle;
         std::vector<world::visual> visuals;
         std::vector<render::camera_view> views;
         std::vector<cv::Mat*> outs;
         std::vector<std::size_t> members;  ///< the cameras drawn
         core::tick taken_t = 0, due_t = 0;  ///< due_t: when its frames are delivered (the sensors' lane)
+        /// last, so it is destroyed first: it waits for a job in flight, which reads the above
+        std::unique_ptr<render::renderer> renderer;
     };
     batch lanes_[lane_count];
     void deliver(std::size_t lane, bool next_step = false);

@@ -46,11 +46,13 @@ struct trial_state::parts {
     tf_event_sink tf_log;
 
     core::thread_team team;
-    std::optional<core::stage_thread> brain_thread;  ///< with threads ≥ 2 and a world
-    brain_placement placement;
     std::size_t threads;
     brain::brain_state brain;
     std::vector<std::uint64_t> spike_counts;
+    /// with threads ≥ 2 and a world; after what its job touches, so it is destroyed (waiting for
+    /// a job in flight) before them
+    std::optional<core::stage_thread> brain_thread;
+    brain_placement placement;
 
     std::uint64_t steps_done = 0;
     core::tick world_until = 0;                      ///< the end of the step being advanced

@@ -103,11 +103,13 @@ TEST(allocation, a_step_with_a_robot_cameras_a_dvs_and_a_motor_program_allocates
     cv::Mat::setDefaultAllocator(&mats);
     const auto spec = neuroloop::scenario::read_scenario(neuroloop::test::source("scenes/snake_slither.yaml"));
     for (const std::size_t threads : {1u, 2u}) {
-        loop::trial_state s(loop::build_trial(spec, {.duration_s = 2.0, .seed = {}, .video = true}), threads);
+        loop::trial_state s(loop::build_trial(spec, {.duration_s = 3.0, .seed = {}, .video = true}), threads);
         const auto events = s.signals().find("sense.dvs.events");
         ASSERT_TRUE(events);
         double seen = 0;
-        for (int k = 0; k < 300; ++k) ASSERT_FALSE(step(s));  // every camera has rendered, the gait has started
+        // a simulated second first: every camera has rendered, the gait has started, and the
+        // libraries' own lazily started threads (OpenCV's pool) have set themselves up
+        for (int k = 0; k < 1000; ++k) ASSERT_FALSE(step(s));
         allocations = 0;
         counting = true;
         for (int k = 0; k < 500; ++k) {
