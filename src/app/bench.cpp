@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bench_pipeline.hpp"
+#include "median.hpp"
 #include "commands.hpp"
 #include "neuroloop/core/error.hpp"
 #include "neuroloop/io/output_file.hpp"
@@ -24,11 +25,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
-
-double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    return v.empty() ? 0 : v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
 
 json run_benchmark(const json& b, const fs::path& base_dir, std::size_t repeats, const std::atomic<bool>& interrupt) {
     const std::string scene = (base_dir / b.at("scene").get<std::string>()).lexically_normal().string();

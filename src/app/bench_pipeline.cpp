@@ -7,6 +7,7 @@
 //   wall_over_physics          unfilmed at 2 threads, wall time over the world stage's own time:
 //                              physics is then the floor
 #include "bench_pipeline.hpp"
+#include "median.hpp"
 
 #include <algorithm>
 #include <fstream>
@@ -23,11 +24,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
-
-double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    return v.empty() ? 0 : v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
 
 json run_once(const scenario::scenario_spec& spec, double duration_s, std::size_t threads, bool video) {
     loop::run_options o;

@@ -12,17 +12,13 @@
 #include "sensing_bench.hpp"
 #include "neuroloop/scenario/scenario.hpp"
 #include "loop/trial_parts.hpp"
+#include "median.hpp"
 
 namespace neuroloop::app {
 
 namespace {
 
 using clock_type = std::chrono::steady_clock;
-
-double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    return v[v.size() / 2];
-}
 
 camera_figure measure_scene(const std::string& file, double simulated_s, int repeats) {
     // the trial's own cameras, the default observer among them where the scene has none to film

@@ -8,17 +8,13 @@
 #include "neuroloop/render/renderer.hpp"
 #include "neuroloop/sense/gabor_bank.hpp"
 #include "sensing_reference.hpp"
+#include "median.hpp"
 
 namespace neuroloop::app {
 
 namespace {
 
 using clock_type = std::chrono::steady_clock;
-
-double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    return v[v.size() / 2];
-}
 
 world::transform at(double x, double y, double z) {
     world::transform t = world::transform::Identity();

@@ -54,13 +54,13 @@ std::optional<std::size_t> camera_rig::find(const std::string& name) const {
     return std::nullopt;
 }
 
-void camera_rig::deliver_next_step(std::size_t i) {
-    NEUROLOOP_ASSERT(lanes_[0].state == batch::idle && lanes_[1].state == batch::idle);
+void camera_rig::deliver_to_sensors(std::size_t i) {
+    NEUROLOOP_ASSERT(idle());
     cams_[i].lane = 0;
 }
 
 void camera_rig::ignore(std::size_t i) {
-    NEUROLOOP_ASSERT(lanes_[0].state == batch::idle && lanes_[1].state == batch::idle);
+    NEUROLOOP_ASSERT(idle());
     cams_[i].lane = lane_count;
 }
 
@@ -160,7 +160,7 @@ void camera_rig::capture(core::tick t, const world::world& w) {
 }
 
 void camera_rig::warm_up(const world::world& w) {
-    NEUROLOOP_ASSERT(lanes_[0].state == batch::idle && lanes_[1].state == batch::idle);
+    NEUROLOOP_ASSERT(idle());
     std::vector<world::visual> visuals;
     w.visuals(visuals);
     cv::Mat scratch;

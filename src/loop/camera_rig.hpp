@@ -3,7 +3,7 @@
 // world as it is at the end of the step. The robots' eyes feed the sensors; the observer films.
 // take() copies what the due cameras will draw, so the frames can be rendered on the renderer's
 // thread while the world already advances: take, begin_render, (physics), finish_render. Frames
-// a sensor reads are delivered the next step; frames only filmed (the observer's) render over as
+// a sensor reads are delivered after their camera's latency; frames only filmed (the observer's) render over as
 // many steps as their camera's frame period and are delivered when its next frame is taken.
 #include <memory>
 #include <optional>
@@ -36,7 +36,7 @@ public:
     /// max_latency, whichever is shorter, but at least one loop step. The others' are delivered
     /// when their next frame is taken, so a large observer frame renders over many steps.
     /// Before the first take().
-    void deliver_next_step(std::size_t i);
+    void deliver_to_sensors(std::size_t i);
     /// Camera i is never rendered: nothing reads it (no sensor, and not filmed). Before the first take().
     void ignore(std::size_t i);
     /// Notes which cameras are due at t (fresh(i)) and copies what they will draw: the world's
@@ -73,7 +73,7 @@ public:
     std::size_t frames_rendered() const { return rendered_; }
     /// The renderer thread's own drawing time: what rendering costs, whatever overlaps it.
     double render_seconds() const { return render_seconds(0) + render_seconds(1); }
-    /// The same, for the frames delivered the next step (0) or only filmed (1).
+    /// The same, for the frames sensors read (0) or only filmed (1).
     double render_seconds(std::size_t lane) const { return lanes_[lane].renderer ? lanes_[lane].renderer->drawing_seconds() : 0; }
 
 private:
@@ -84,7 +84,7 @@ private:
         cv::Mat image;
         bool fresh = false, delivered = false;
         bool ready = false;  ///< delivered at the next begin_render(): a live frame, or a frame delivered early
-        std::size_t lane = 1;  ///< 0: delivered the next step, 1: when replaced, lane_count: ignored
+        std::size_t lane = 1;  ///< 0: delivered after its latency, 1: when replaced, lane_count: ignored
         core::tick taken_t = 0, delivered_t = 0;
         std::unique_ptr<sense::video_input> live;  ///< reads frames instead of rendering
         world::transform mount = world::transform::Identity();  ///< the camera in its link's frame
@@ -104,6 +104,7 @@ private:
     };
     batch lanes_[lane_count];
     void deliver(std::size_t lane, bool next_step = false);
+    bool idle() const { return lanes_[0].state == batch::idle && lanes_[1].state == batch::idle; }
     std::size_t rendered_ = 0;
 };
 

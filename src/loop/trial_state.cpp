@@ -50,7 +50,7 @@ trial_state::parts::parts(std::shared_ptr<const trial_model> m, std::size_t n_th
         const auto cam = rig->find(x.camera);
         if (!cam) throw core::input_error(x.camera_loc, fmt::format("sensor '{}': no camera '{}'", x.name, x.camera), "the name of a camera in cameras");
         sensors.emplace_back(*cam, make_sensor({x, rig->spec(*cam), bus, model->seed}));
-        rig->deliver_next_step(*cam);
+        rig->deliver_to_sensors(*cam);
     }
     // a camera nothing reads (no sensor, not filmed) costs its frames for nothing
     for (std::size_t i = 0; i < rig->size(); ++i) {
@@ -93,7 +93,7 @@ void trial_state::parts::set_up_cameras() {
             if (!rig->spec(i).robot.empty()) inset = i;
     }
     // the video reads the inset when an observer frame is delivered: it must not be drawing then
-    if (observer && inset) rig->deliver_next_step(*inset);
+    if (observer && inset) rig->deliver_to_sensors(*inset);
 }
 
 void trial_state::parts::log(double t_ms, std::string_view source, std::string_view what, std::string_view detail) {

@@ -1,8 +1,8 @@
 #pragma once
 // Sensors turn a camera's frames into signals (and, for a DVS, events): each frame reaches its
-// sensors one loop step after it was taken (it renders while the world moves on), before that
-// step's transfer functions. A new kind is one file in
-// src/loop/sensors/ plus a line in its registry.cpp.
+// sensors after its camera's latency (it renders while the world moves on; scenes/README.md),
+// before that step's transfer functions. A new kind is one file in src/loop/sensors/ plus a
+// line in its registry.cpp.
 //   gabor        sense.<name>.p<i>  spike probability per orientation and grid position (i =
 //                orientation · rows · cols + row · cols + col; orientations vertical,
 //                horizontal, diagonal_45, diagonal_135), sense.<name>.energy.<orientation>

@@ -59,8 +59,8 @@ private:
 /// comes back as its message (the state holds the failed step); anything else throws.
 std::optional<std::string> step(trial_state& s);
 
-/// Renders and senses what the last step's cameras saw, which step() leaves for the next step
-/// (a camera's frame reaches its sensors one loop step after it is taken): the end of a trial.
+/// Renders and senses what the cameras took but step() has not delivered yet (frames reach
+/// their sensors after a latency, filmed frames when the next is taken): the end of a trial.
 void finish_frames(trial_state& s);
 
 }  // namespace neuroloop::loop
