@@ -1,40 +1,38 @@
 """What seed 001's learning by exploration (section V-B1) shares between its behaviours: episodes
-of a scene run with one motor value each, their sensory state read from traces.csv, and the brain
-file whose NEF connection is fitted from the recorded (sensory state, motor value) pairs.
-Used by learn_turning.py and learn_passing.py. Needs PyYAML (Debian: python3-yaml).
+of a scene run with one motor value each through the neuroloop module, their sensory state read
+from the trial's traces, and the brain file whose NEF connection is fitted from the recorded
+(sensory state, motor value) pairs. Used by learn_turning.py and learn_passing.py.
+Needs PyYAML (Debian: python3-yaml) and the module built by tools/setup.sh.
 """
-import csv
 import json
-import subprocess
+import sys
 from pathlib import Path
 
 import yaml
 
 ROOT = Path(__file__).resolve().parent.parent
+SCENES = ROOT / "scenes"
+sys.path.insert(0, str(ROOT / "python"))  # this checkout's module, without setting PYTHONPATH
+import neuroloop  # noqa: E402
 
 
 def load_scene(name):
-    """scenes/<name> as a dict whose robot files are absolute, so a copy can run from anywhere."""
-    scene = yaml.safe_load((ROOT / "scenes" / name).read_text())
-    for robot in scene["world"]["robots"]:
-        robot["urdf"] = str((ROOT / "scenes" / robot["urdf"]).resolve())
-    return scene
+    """scenes/<name> as a dict; its relative paths stay relative to scenes/ (run_episode)."""
+    return yaml.safe_load((SCENES / name).read_text())
 
 
 def copy_of(scene):
     return json.loads(json.dumps(scene))
 
 
-def run_episode(neuroloop, scene, tmp, probe, from_ms, to_ms):
-    """Runs `scene` (a dict) without video; returns the mean of `probe` over [from_ms, to_ms] and
-    summary.json's metrics."""
-    path, out = Path(tmp) / "episode.yaml", Path(tmp) / "run"
-    path.write_text(yaml.safe_dump(scene, sort_keys=False))
-    subprocess.run([neuroloop, "run", str(path), "--no-video", "--out", str(out), "--overwrite"], check=True,
-                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    metrics = json.loads((out / "summary.json").read_text())["metrics"]
-    with open(out / "traces.csv") as f:
-        values = [float(r["value"]) for r in csv.DictReader(f) if r["probe"] == probe and from_ms <= float(r["t_ms"]) <= to_ms]
+def run_episode(scene, probe, from_ms, to_ms):
+    """Runs `scene` (a dict from load_scene) without video; returns the mean of `probe` over
+    [from_ms, to_ms] and summary.json's metrics."""
+    trial = neuroloop.load(scene, relative_to=SCENES, video=False)
+    trial.run()
+    metrics = trial.close()["metrics"]
+    t_ms, value = trial.traces()[probe]
+    values = value[(from_ms <= t_ms) & (t_ms <= to_ms)].tolist()
     return sum(values) / len(values), metrics
 
 

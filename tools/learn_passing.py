@@ -14,7 +14,6 @@ which scenes/snake_passing.yaml then uses to choose its amplitude. Needs PyYAML 
 import argparse
 import random
 import sys
-import tempfile
 from pathlib import Path
 
 from exploration import ROOT, copy_of, load_scene, rule_brain, run_episode
@@ -58,26 +57,24 @@ def main():
     p.add_argument("--episodes", type=int, default=3, help="episodes per gap")
     p.add_argument("--gaps", type=float, nargs="+", default=GAPS_M, help="gaps between the poles [m]")
     p.add_argument("--seed", type=int, default=1)
-    p.add_argument("--neuroloop", default=str(ROOT / "build" / "neuroloop"))
     p.add_argument("--out", default=str(ROOT / "brains" / "snake_passing.yaml"))
     a = p.parse_args()
     rng = random.Random(a.seed)
     template = load_scene("snake_pass_explore.yaml")
     log = []
     total = len(a.gaps) * a.episodes
-    with tempfile.TemporaryDirectory() as tmp:
-        for k in range(a.episodes):
-            for i, gap in enumerate(a.gaps):
-                amplitude = rng.uniform(*AMPLITUDES)
-                x, m = run_episode(a.neuroloop, episode_scene(template, gap, amplitude), tmp, "sense.dvs.spread_x", 500, 1000)
-                passed, touched = m["past.reached_s"], m["touch.reached_s"]
-                recorded = passed >= 0 and touched < 0
-                if recorded:
-                    log.append((gap, x, amplitude, passed))
-                done = k * len(a.gaps) + i + 1
-                outcome = f"touched a pole at {touched:.1f} s" if touched >= 0 else f"passed in {passed:.1f} s" if passed >= 0 else "did not get through"
-                print(f"[{done:3d}/{total}] gap {gap:.3f} m (LED spread {x:.3f}), amplitude x{amplitude:.2f}: {outcome}"
-                      + ("  → recorded" if recorded else ""), flush=True)
+    for k in range(a.episodes):
+        for i, gap in enumerate(a.gaps):
+            amplitude = rng.uniform(*AMPLITUDES)
+            x, m = run_episode(episode_scene(template, gap, amplitude), "sense.dvs.spread_x", 500, 1000)
+            passed, touched = m["past.reached_s"], m["touch.reached_s"]
+            recorded = passed >= 0 and touched < 0
+            if recorded:
+                log.append((gap, x, amplitude, passed))
+            done = k * len(a.gaps) + i + 1
+            outcome = f"touched a pole at {touched:.1f} s" if touched >= 0 else f"passed in {passed:.1f} s" if passed >= 0 else "did not get through"
+            print(f"[{done:3d}/{total}] gap {gap:.3f} m (LED spread {x:.3f}), amplitude x{amplitude:.2f}: {outcome}"
+                  + ("  → recorded" if recorded else ""), flush=True)
     if len({gap for gap, *_ in log}) < 2:
         sys.exit("fewer than two gaps were ever passed cleanly: nothing to learn from")
     Path(a.out).write_text(brain_file(log, total))

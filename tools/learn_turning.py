@@ -15,7 +15,6 @@ import argparse
 import math
 import random
 import sys
-import tempfile
 from pathlib import Path
 
 from exploration import ROOT, copy_of, load_scene, rule_brain, run_episode
@@ -54,27 +53,25 @@ def main():
     p.add_argument("--episodes", type=int, default=5, help="episodes per placement")
     p.add_argument("--bearings", type=int, nargs="+", default=BEARINGS_DEG, help="LED placements [deg, left +] at 1 m")
     p.add_argument("--seed", type=int, default=1)
-    p.add_argument("--neuroloop", default=str(ROOT / "build" / "neuroloop"))
     p.add_argument("--out", default=str(ROOT / "brains" / "snake_turning.yaml"))
     a = p.parse_args()
     rng = random.Random(a.seed)
     template = load_scene("snake_turn_explore.yaml")
     best, log = {}, []
     total = len(a.bearings) * a.episodes
-    with tempfile.TemporaryDirectory() as tmp:
-        for k in range(a.episodes):
-            for i, bearing in enumerate(a.bearings):
-                bias = rng.uniform(-BIAS_RANGE_DEG, BIAS_RANGE_DEG)
-                x, metrics = run_episode(a.neuroloop, episode_scene(template, bearing, bias), tmp, "sense.dvs.centroid_x", 300, 600)
-                t = metrics["centred.reached_s"]
-                improved = t >= 0 and (bearing not in best or t < best[bearing][2])
-                if improved:
-                    best[bearing] = (x, bias, t)
-                    log.append((bearing, x, bias, t))
-                done = k * len(a.bearings) + i + 1
-                outcome = f"centred in {t:.2f} s" if t >= 0 else "never centred"
-                print(f"[{done:3d}/{total}] LED {bearing:+3d}° (centroid {x:+.2f}), bias {bias:+6.1f}°: {outcome}"
-                      + ("  → recorded" if improved else ""), flush=True)
+    for k in range(a.episodes):
+        for i, bearing in enumerate(a.bearings):
+            bias = rng.uniform(-BIAS_RANGE_DEG, BIAS_RANGE_DEG)
+            x, metrics = run_episode(episode_scene(template, bearing, bias), "sense.dvs.centroid_x", 300, 600)
+            t = metrics["centred.reached_s"]
+            improved = t >= 0 and (bearing not in best or t < best[bearing][2])
+            if improved:
+                best[bearing] = (x, bias, t)
+                log.append((bearing, x, bias, t))
+            done = k * len(a.bearings) + i + 1
+            outcome = f"centred in {t:.2f} s" if t >= 0 else "never centred"
+            print(f"[{done:3d}/{total}] LED {bearing:+3d}° (centroid {x:+.2f}), bias {bias:+6.1f}°: {outcome}"
+                  + ("  → recorded" if improved else ""), flush=True)
     if len(best) < 2:
         sys.exit("fewer than two placements were ever centred: nothing to learn from")
     examples = sorted((x, b) for x, b, _ in best.values())

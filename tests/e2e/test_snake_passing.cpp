@@ -50,7 +50,7 @@ TEST(SnakePassing, the_learnt_amplitude_passes_a_gap_it_was_not_trained_on) {
 
 TEST(SnakePassing, exploration_records_only_clean_passes) {
     temp_dir d;
-    const auto r = run_command(source("tools/learn_passing.py") + " --gaps 0.25 0.4 --episodes 2 --seed 3 --neuroloop " + NEUROLOOP_BINARY + " --out " + d / "rule.yaml");
+    const auto r = run_command(source("tools/learn_passing.py") + " --gaps 0.25 0.4 --episodes 2 --seed 3 --out " + d / "rule.yaml");
     ASSERT_EQ(r.status, 0) << r.output;
     // every episode's line says what happened; only clean passes are recorded
     std::istringstream out(r.output);

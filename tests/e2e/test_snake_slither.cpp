@@ -43,7 +43,7 @@ TEST(SnakeSlither, the_learnt_turning_rule_reaches_leds_it_was_not_trained_on) {
 
 TEST(SnakeSlither, exploration_records_turns_toward_the_led) {
     temp_dir d;
-    const auto r = run_command(source("tools/learn_turning.py") + " --bearings -20 20 --episodes 3 --seed 7 --neuroloop " + NEUROLOOP_BINARY + " --out " + d / "rule.yaml");
+    const auto r = run_command(source("tools/learn_turning.py") + " --bearings -20 20 --episodes 3 --seed 7 --out " + d / "rule.yaml");
     ASSERT_EQ(r.status, 0) << r.output;
     // each recorded pair: "#   <bearing>°  <centroid>  <bias>°  <time> s"; an LED to the left
     // (negative centroid) is centred by a left turn (negative bias), unless the bias is too small to matter
