@@ -15,6 +15,7 @@ packages=(
   libavformat-dev libavcodec-dev libswscale-dev libavutil-dev
   ffmpeg
   python3-brian python3-numpy python3-matplotlib python3-yaml
+  python3-dev pybind11-dev python3-pytest python3-pandas python3-setuptools python3-wheel python3-pip python3-venv
 )
 
 missing=()
@@ -32,3 +33,8 @@ fi
 
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$(nproc)"
+
+# `import neuroloop` wherever Python runs: the package folder on the path of Python 3's
+# user site-packages (as `pip install -e` would; `pip install .` copies it instead)
+site=$(/usr/bin/python3 -m site --user-site)
+mkdir -p "$site" && echo "$PWD/python" > "$site/neuroloop.pth"

@@ -61,37 +61,61 @@ std::vector<std::pair<std::string, std::string>> input_files(const scenario::sce
     return unique;
 }
 
+namespace {
+using digest_context = std::unique_ptr<EVP_MD_CTX, decltype(&EVP_MD_CTX_free)>;
+
+digest_context start_sha256() {
+    digest_context ctx(EVP_MD_CTX_new(), EVP_MD_CTX_free);
+    EVP_DigestInit_ex(ctx.get(), EVP_sha256(), nullptr);
+    return ctx;
+}
+
+std::string finish_sha256(EVP_MD_CTX* ctx) {
+    unsigned char digest[EVP_MAX_MD_SIZE];
+    unsigned int n = 0;
+    EVP_DigestFinal_ex(ctx, digest, &n);
+    std::string hex;
+    for (unsigned int i = 0; i < n; ++i) hex += fmt::format("{:02x}", digest[i]);
+    return hex;
+}
+
+std::string sha256_of_text(const std::string& text) {
+    const auto ctx = start_sha256();
+    EVP_DigestUpdate(ctx.get(), text.data(), text.size());
+    return finish_sha256(ctx.get());
+}
+}  // namespace
+
 std::string sha256_of_file(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw core::input_error({path}, fmt::format("cannot read it to record its sha256: {}", std::strerror(errno)), "a readable file");
-    const std::unique_ptr<EVP_MD_CTX, decltype(&EVP_MD_CTX_free)> ctx(EVP_MD_CTX_new(), EVP_MD_CTX_free);
-    EVP_DigestInit_ex(ctx.get(), EVP_sha256(), nullptr);
+    const auto ctx = start_sha256();
     std::vector<char> block(1 << 16);
     while (in.read(block.data(), static_cast<std::streamsize>(block.size())) || in.gcount() > 0)
         EVP_DigestUpdate(ctx.get(), block.data(), static_cast<std::size_t>(in.gcount()));
     if (in.bad()) throw core::input_error({path}, "read error while recording its sha256", "a readable file");
-    unsigned char digest[EVP_MAX_MD_SIZE];
-    unsigned int n = 0;
-    EVP_DigestFinal_ex(ctx.get(), digest, &n);
-    std::string hex;
-    for (unsigned int i = 0; i < n; ++i) hex += fmt::format("{:02x}", digest[i]);
-    return hex;
+    return finish_sha256(ctx.get());
 }
 
 provenance record_provenance(const scenario::scenario_spec& spec, const std::vector<std::string>& command_line, const std::string& out_dir) {
     provenance p{command_line, {}};
     const fs::path inputs = fs::path(out_dir) / "inputs";
     for (const auto& [role, path] : input_files(spec)) {
-        input_record r{role, path, sha256_of_file(path), ""};
+        // a scene given as text, or with overrides, is recorded as it was read
+        const bool as_read = role == "scene" && !spec.text.empty();
+        input_record r{role, path, as_read ? sha256_of_text(spec.text) : sha256_of_file(path), ""};
         if (role == "scene" || role == "brain" || role == "channel_file") {
             // flat copies by file name; a second file of the same name gets a number in front
             std::string name = fs::path(path).filename().string();
             for (int k = 2; std::any_of(p.inputs.begin(), p.inputs.end(), [&](const auto& x) { return x.copy == "inputs/" + name; }); ++k)
                 name = fmt::format("{}-{}", k, fs::path(path).filename().string());
             fs::create_directories(inputs);
-            std::ifstream in(path, std::ios::binary);
-            const std::string content{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-            io::write_file((inputs / name).string(), content);
+            if (as_read) {
+                io::write_file((inputs / name).string(), spec.text);
+            } else {
+                std::ifstream in(path, std::ios::binary);
+                io::write_file((inputs / name).string(), std::string{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()});
+            }
             r.copy = "inputs/" + name;
         }
         p.inputs.push_back(std::move(r));

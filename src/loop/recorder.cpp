@@ -29,13 +29,16 @@ recorder::recorder(const std::string& dir, const brain::brain_model& m, const co
       isi_sq_(m.n_neurons, 0),
       isi_n_(m.n_neurons, 0) {
     for (const auto& p : m.populations) population_fields_.push_back(io::csv_field(p.name));
-    for (const auto& p : m.probes) probe_fields_.push_back(io::csv_field(p.name));
-    for (const auto& p : m.synapse_probes) synapse_probe_fields_.push_back(io::csv_field(p.name));
+    for (const auto& p : m.probes) probe_fields_.push_back(io::csv_field(p.name)), trace_names_.push_back(p.name);
+    for (const auto& p : m.synapse_probes) synapse_probe_fields_.push_back(io::csv_field(p.name)), trace_names_.push_back(p.name);
     for (const auto& r : m.decoded) {
         decoded_fields_.emplace_back();
-        for (std::size_t k = 0; k < r.dimensions; ++k) decoded_fields_.back().push_back(io::csv_field(fmt::format("brain.{}.decoded[{}]", r.name, k)));
+        for (std::size_t k = 0; k < r.dimensions; ++k) {
+            trace_names_.push_back(fmt::format("brain.{}.decoded[{}]", r.name, k));
+            decoded_fields_.back().push_back(io::csv_field(trace_names_.back()));
+        }
     }
-    for (const auto& n : bus.names()) signal_fields_.push_back(io::csv_field(n));
+    for (const auto& n : bus.names()) signal_fields_.push_back(io::csv_field(n)), trace_names_.push_back(n);
     spikes_.write("t_ms,population,neuron\n");
     traces_.write("t_ms,probe,value\n");
     events_.write("t_ms,source,event,detail\n");
@@ -55,6 +58,7 @@ void recorder::spike(const brain::spike& sp) {
     last_spike_ms_[sp.neuron] = t;
     if (strip_) strip_->add(t, sp.neuron);
     if (!pop.recorded) return;
+    if (log_) log_->spike_step.push_back(sp.step), log_->spike_neuron.push_back(sp.neuron);
     // t_ms from integer ticks: exact, and no float formatting on the hottest output
     spikes_.put_uint(static_cast<std::uint64_t>(t_us / core::ticks_per_ms));
     spikes_.put('.');
@@ -68,9 +72,12 @@ void recorder::spike(const brain::spike& sp) {
 }
 
 void recorder::traces(double t_ms, const brain::brain_state& s, const core::signal_bus& bus) {
+    std::uint32_t column = 0;
     const auto row = [&](const std::string& field, double value) {
         traces_.print("{:.3f},{},{:.9g}", t_ms, field, value);
         traces_.end_row();
+        if (log_) log_->trace_t_ms.push_back(t_ms), log_->trace_value.push_back(value), log_->trace_column.push_back(column);
+        ++column;
     };
     for (std::size_t i = 0; i < m_.probes.size(); ++i) row(probe_fields_[i], brain::read_probe(m_, s, m_.probes[i]));
     for (std::size_t i = 0; i < m_.synapse_probes.size(); ++i) row(synapse_probe_fields_[i], brain::read_probe(m_, s, m_.synapse_probes[i]));
@@ -87,6 +94,17 @@ void recorder::event(double t_ms, std::string_view source, std::string_view what
     events_.put(',');
     events_.put_field(detail);
     events_.end_row();
+    if (log_) {
+        log_->event_t_ms.push_back(t_ms);
+        log_->event_source.emplace_back(source);
+        log_->event_what.emplace_back(what);
+        log_->event_detail.emplace_back(detail);
+    }
+}
+
+void recorder::keep(run_log* log) {
+    log_ = log;
+    if (log_) log_->trace_names = trace_names_;
 }
 
 double recorder::isi_cv() const {

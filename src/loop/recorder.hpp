@@ -11,6 +11,7 @@
 #include "neuroloop/io/output_file.hpp"
 #include "neuroloop/io/raster.hpp"
 #include "neuroloop/io/video_frame.hpp"
+#include "neuroloop/loop/run_log.hpp"
 
 namespace neuroloop::loop {
 
@@ -26,6 +27,8 @@ public:
     void event(double t_ms, std::string_view source, std::string_view what, std::string_view detail = {});
     /// Also feeds every spike to the video's raster strip.
     void feed(io::raster_strip* strip) { strip_ = strip; }
+    /// Also keeps every row in `log`, in columns (from now on).
+    void keep(run_log* log);
 
     /// Mean over neurons with at least two intervals of CV = sd(ISI)/mean(ISI), for populations
     /// that are not spike sources; 0 when no neuron qualifies.
@@ -45,7 +48,9 @@ private:
     // CSV fields quoted once here, not per row
     std::vector<std::string> population_fields_, probe_fields_, synapse_probe_fields_, signal_fields_;
     std::vector<std::vector<std::string>> decoded_fields_;  ///< per readout, per dimension
+    std::vector<std::string> trace_names_;  ///< traces.csv's probe column, unquoted, in row order
     io::raster_strip* strip_ = nullptr;
+    run_log* log_ = nullptr;
 };
 
 }  // namespace neuroloop::loop

@@ -37,37 +37,76 @@ struct trial::impl {
     std::optional<recorder> rec;
     std::optional<trial_video> video;
     run_profile prof;
+    std::optional<progress_line> progress;
+    clock_type::time_point t_run;
+    std::string failure;
+    bool finished = false;
 
     impl(const scenario::scenario_spec& s, const run_options& o)
         : opt(o), state(build_trial(s, {o.duration_s, o.seed, o.video}), o.threads) {}
 
-    run_result run();
-    void pace(clock_type::time_point t_run, core::tick t_end);
+    void start(run_log* log);
+    bool advance();
+    run_result finish();
+    void pace(core::tick t_end);
     void fill_profile();
+    /// Writes summary.json with the error, if it can, and leaves the outputs as .part files.
+    void abandon(const std::exception& e);
+    template <typename F>
+    auto guarded(F&& f) {
+        try {
+            return f();
+        } catch (const std::exception& e) {
+            abandon(e);
+            throw;
+        }
+    }
 };
 
 trial::trial(const scenario::scenario_spec& spec, const run_options& options) : impl_(std::make_unique<impl>(spec, options)) {}
 trial::~trial() = default;
 
+
 run_result trial::run() {
-    try {
-        return impl_->run();
-    } catch (const std::exception& e) {
-        // the outputs stay <name>.part; summary.json says why, if it can still be written
-        auto& m = *impl_;
-        if (m.rec) {
-            m.fill_profile();
-            m.prof.error = e.what();
-            try {
-                write_summary(m.out_dir + "/summary.json", m.state, *m.rec, m.prof);
-            } catch (const std::exception&) {
-            }
-            m.state.engine().out = {};
-            m.video.reset();
-            m.rec.reset();
+    return impl_->guarded([&] {
+        impl_->start(nullptr);
+        while (impl_->advance()) {
         }
-        throw;
+        return impl_->finish();
+    });
+}
+
+void trial::start(run_log* log) {
+    impl_->guarded([&] { impl_->start(log); });
+}
+
+bool trial::advance() {
+    return impl_->guarded([&] { return impl_->advance(); });
+}
+
+run_result trial::finish() {
+    return impl_->guarded([&] { return impl_->finish(); });
+}
+
+bool trial::started() const { return impl_->rec.has_value() || impl_->finished; }
+bool trial::finished() const { return impl_->finished; }
+const std::string& trial::failure() const { return impl_->failure; }
+trial_state& trial::state() { return impl_->state; }
+const trial_state& trial::state() const { return impl_->state; }
+const std::string& trial::out_dir() const { return impl_->out_dir; }
+
+void trial::impl::abandon(const std::exception& e) {
+    if (!rec) return;
+    fill_profile();
+    prof.error = e.what();
+    try {
+        write_summary(out_dir + "/summary.json", state, *rec, prof);
+    } catch (const std::exception&) {
     }
+    state.engine().out = {};
+    video.reset();
+    rec.reset();
+    finished = true;
 }
 
 std::string trial::describe() const {
@@ -93,7 +132,7 @@ void trial::impl::fill_profile() {
     if (video) prof.encode_s = video->writer().encode_seconds();
 }
 
-void trial::impl::pace(clock_type::time_point t_run, core::tick t_end) {
+void trial::impl::pace(core::tick t_end) {
     const auto deadline = t_run + std::chrono::microseconds(t_end);
     const auto now = clock_type::now();
     prof.max_lag_ms = std::max(prof.max_lag_ms, std::chrono::duration<double, std::milli>(now - deadline).count());
@@ -104,56 +143,66 @@ void trial::impl::pace(clock_type::time_point t_run, core::tick t_end) {
     }
 }
 
-run_result trial::impl::run() {
+void trial::impl::start(run_log* log) {
+    if (rec || finished) throw std::logic_error("the trial was started already");
     const auto t_setup = clock_type::now();
     auto& p = state.engine();
     const auto& m = *p.model;
-    run_result result;
-    result.out_dir = opt.out_dir.empty() ? default_out_dir(m.spec.name) : opt.out_dir;
-    prepare_run_directory(result.out_dir, opt.overwrite);
-    prof.provenance = record_provenance(m.spec, opt.command_line, result.out_dir);
-    out_dir = result.out_dir;
-    rec.emplace(result.out_dir, m.brain, p.bus, m.duration_ms());
+    out_dir = opt.out_dir.empty() ? default_out_dir(m.spec.name) : opt.out_dir;
+    prepare_run_directory(out_dir, opt.overwrite);
+    prof.provenance = record_provenance(m.spec, opt.command_line, out_dir);
+    rec.emplace(out_dir, m.brain, p.bus, m.duration_ms());
+    rec->keep(log);
     if (p.observer) {
-        video.emplace(result.out_dir, *p.rig, *p.observer, p.inset, m.brain, opt.realtime);
+        video.emplace(out_dir, *p.rig, *p.observer, p.inset, m.brain, opt.realtime);
         rec->feed(&video->strip());
     }
     p.out = {&*rec, video ? &*video : nullptr};
-    for (auto& [camera, sensor] : p.sensors) sensor->start(result.out_dir);
+    for (auto& [camera, sensor] : p.sensors) sensor->start(out_dir);
     prof.seed = m.seed;
     prof.threads = p.threads;
     prof.brain_steps_per_step = m.brain_steps_per_step;
     prof.realtime = opt.realtime;
     rec->event(0, "loop", "start", fmt::format("seed={} steps={}", m.seed, m.n_steps));
     rec->traces(0, p.brain, p.bus);
-    progress_line progress(opt.progress);
+    progress.emplace(opt.progress);
     if (opt.realtime) p.rig->warm_up(p.world);
     prof.setup_s = seconds_since(t_setup);
+    t_run = clock_type::now();
+}
 
-    const auto t_run = clock_type::now();
-    std::string failure;
-    while (p.steps_done < m.n_steps) {
-        if (opt.interrupt && opt.interrupt->load(std::memory_order_relaxed)) break;
-        if (auto f = step(state)) {
-            failure = std::move(*f);
-            break;
-        }
-        const core::tick t_end = state.now();
-        // whole rows reach the disk every simulated second: a killed run keeps what it had
-        if (t_end / core::ticks_per_s != (t_end - m.step) / core::ticks_per_s) {
-            rec->flush();
-            for (auto& [camera, sensor] : p.sensors) sensor->flush();
-        }
-        if (opt.realtime) pace(t_run, t_end);
-        progress.update(core::to_s(t_end), m.duration_ms() / 1000, seconds_since(t_run));
+bool trial::impl::advance() {
+    if (!rec) throw std::logic_error(finished ? "the trial is over" : "the trial was not started");
+    auto& p = state.engine();
+    const auto& m = *p.model;
+    if (p.steps_done >= m.n_steps || !failure.empty()) return false;
+    if (opt.interrupt && opt.interrupt->load(std::memory_order_relaxed)) return false;
+    if (auto f = step(state)) {
+        failure = std::move(*f);
+        return false;
     }
+    const core::tick t_end = state.now();
+    // whole rows reach the disk every simulated second: a killed run keeps what it had
+    if (t_end / core::ticks_per_s != (t_end - m.step) / core::ticks_per_s) {
+        rec->flush();
+        for (auto& [camera, sensor] : p.sensors) sensor->flush();
+    }
+    if (opt.realtime) pace(t_end);
+    progress->update(core::to_s(t_end), m.duration_ms() / 1000, seconds_since(t_run));
+    return p.steps_done < m.n_steps;
+}
+
+run_result trial::impl::finish() {
+    if (!rec) throw std::logic_error(finished ? "the trial is over" : "the trial was not started");
+    auto& p = state.engine();
+    const auto& m = *p.model;
     if (failure.empty()) finish_frames(state);
     prof.run_s = seconds_since(t_run);
-    progress.done();
+    progress->done();
     const double sim_ms = core::to_ms(state.now());
     prof.interrupted = p.steps_done < m.n_steps && failure.empty();
     prof.failure = failure;
-    if (prof.interrupted) rec->event(sim_ms, "loop", "interrupted", "stopped by signal; outputs flushed");
+    if (prof.interrupted) rec->event(sim_ms, "loop", "interrupted", opt.interrupt && opt.interrupt->load() ? "stopped by signal; outputs flushed" : "ended before its duration; outputs flushed");
     if (!failure.empty()) rec->event(sim_ms, "loop", "numerical_failure", failure);
     if (prof.deadline_misses > 10) rec->event(sim_ms, "loop", "deadline_misses", fmt::format("{} in all", prof.deadline_misses));
     rec->event(sim_ms, "loop", "end", fmt::format("{} steps", p.steps_done));
@@ -169,9 +218,14 @@ run_result trial::impl::run() {
     fill_profile();
     for (const auto& tf : p.tfs)
         for (const auto& x : tf.fn->metrics()) prof.metrics.emplace_back(tf.name + "." + x.name, x.value);
-    write_summary(result.out_dir + "/summary.json", state, *rec, prof);
+    write_summary(out_dir + "/summary.json", state, *rec, prof);
     p.out = {};
+    video.reset();
+    rec.reset();
+    finished = true;
 
+    run_result result;
+    result.out_dir = out_dir;
     result.wall_s = prof.setup_s + prof.run_s;
     result.simulated_s = sim_ms / 1000;
     result.failure = failure;

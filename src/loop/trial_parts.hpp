@@ -35,6 +35,9 @@ struct trial_state::parts {
     std::unique_ptr<camera_rig> rig;
     std::optional<std::size_t> observer, inset;
     std::vector<std::pair<std::size_t, std::unique_ptr<sensor>>> sensors;  ///< with the camera each reads
+    std::vector<std::pair<std::size_t, sensor*>> watched;  ///< cameras watched from outside, and their keepers among the sensors
+    /// events kept for readers outside, by sensor index; each vector stays where it is, as its sensor appends to it
+    std::vector<std::pair<std::size_t, std::unique_ptr<std::vector<sense::dvs_event>>>> kept_events;
     struct scheduled_tf {
         std::string name;
         core::tick period;
@@ -61,6 +64,9 @@ struct trial_state::parts {
 
     parts(std::shared_ptr<const trial_model> m, std::size_t threads);
     void set_up_cameras();
+    /// A transfer function's period in ticks; throws input_error at `loc` unless it is a whole
+    /// number of loop steps.
+    core::tick tf_period(const std::string& name, double rate_hz, const core::source_loc& loc) const;
     /// Sends an event to the outputs, if attached: events.csv and the video's labels.
     void log(double t_ms, std::string_view source, std::string_view what, std::string_view detail);
     void advance_brain();

@@ -8,6 +8,8 @@
 
 #include <fmt/format.h>
 
+#include "neuroloop/core/suggest.hpp"
+
 #include "trial_parts.hpp"
 
 namespace neuroloop::loop {
@@ -59,11 +61,7 @@ trial_state::parts::parts(std::shared_ptr<const trial_model> m, std::size_t n_th
     }
     for (const auto& t : s.transfer_functions) declare_stage_signals(t, bus);
     for (const auto& t : s.transfer_functions) {
-        const auto period = static_cast<core::tick>(std::llround(core::ticks_per_s / t.rate_hz));
-        if (period % s.step != 0)
-            throw core::input_error(t.rate_loc,
-                                    fmt::format("{}: rate {} Hz is not a whole number of loop steps of {} ms", t.name, t.rate_hz, core::to_ms(s.step)),
-                                    fmt::format("a rate of 1000/(n · {}) Hz", core::to_ms(s.step)));
+        const auto period = tf_period(t.name, t.rate_hz, t.rate_loc);
         tfs.push_back({t.name, period, make_transfer_function({t, model->brain, bus, period})});
     }
     // events are stamped with the end of the step that produced them
@@ -71,6 +69,15 @@ trial_state::parts::parts(std::shared_ptr<const trial_model> m, std::size_t n_th
     for (const auto& [source, p] : programs)
         motor_logs.push_back([this, stamp, source = source](std::string_view what, std::string_view detail) { log(stamp(), source, what, detail); });
     tf_log = [this, stamp](const std::string& source, std::string_view what, std::string_view detail) { log(stamp(), source, what, detail); };
+}
+
+core::tick trial_state::parts::tf_period(const std::string& name, double rate_hz, const core::source_loc& loc) const {
+    const core::tick step = model->step;
+    const auto period = static_cast<core::tick>(std::llround(core::ticks_per_s / rate_hz));
+    if (!(rate_hz > 0) || period <= 0 || period % step != 0)
+        throw core::input_error(loc, fmt::format("{}: rate {} Hz is not a whole number of loop steps of {} ms", name, rate_hz, core::to_ms(step)),
+                                fmt::format("a rate of 1000/(n · {}) Hz", core::to_ms(step)));
+    return period;
 }
 
 void trial_state::parts::set_up_cameras() {
@@ -115,5 +122,74 @@ const core::signal_bus& trial_state::signals() const { return parts_->bus; }
 const world::world& trial_state::world() const { return parts_->world; }
 std::span<const std::uint64_t> trial_state::spike_counts() const { return parts_->spike_counts; }
 const stage_times& trial_state::times() const { return parts_->times; }
+
+namespace {
+/// Keeps the frames of a camera watched from outside (frames are drawn into the camera's own
+/// image, which the renderer overwrites while the world moves on).
+class frame_keeper final : public sensor {
+public:
+    void process(core::tick t, const cv::Mat& frame, core::signal_bus&) override {
+        frame.copyTo(frame_);
+        taken_ = t;
+    }
+    cv::Mat frame_;
+    core::tick taken_ = 0;
+};
+}  // namespace
+
+std::size_t trial_state::watch_camera(const std::string& name) {
+    auto& p = *parts_;
+    if (p.steps_done > 0) throw std::logic_error("cameras are watched before the first step");
+    const auto cam = p.rig->find(name);
+    if (!cam) {
+        std::vector<std::string> names;
+        for (std::size_t i = 0; i < p.rig->size(); ++i) names.push_back(p.rig->spec(i).name);
+        throw core::input_error({p.model->spec.file}, fmt::format("no camera '{}'{}", core::echo(name), core::did_you_mean(name, names)),
+                                names.empty() ? "a scene with cameras" : "one of " + core::one_of(names));
+    }
+    for (std::size_t w = 0; w < p.watched.size(); ++w)
+        if (p.watched[w].first == *cam) return w;
+    auto keeper = std::make_unique<frame_keeper>();
+    const auto& spec = p.rig->spec(*cam);
+    keeper->frame_ = cv::Mat(spec.height, spec.width, CV_8UC3, cv::Scalar(0, 0, 0));
+    p.watched.emplace_back(*cam, keeper.get());
+    p.sensors.emplace_back(*cam, std::move(keeper));
+    p.rig->deliver_to_sensors(*cam);
+    return p.watched.size() - 1;
+}
+
+const cv::Mat& trial_state::camera_frame(std::size_t watched) const { return static_cast<const frame_keeper*>(parts_->watched.at(watched).second)->frame_; }
+core::tick trial_state::camera_frame_taken(std::size_t watched) const { return static_cast<const frame_keeper*>(parts_->watched.at(watched).second)->taken_; }
+
+std::size_t trial_state::keep_events(const std::string& name) {
+    auto& p = *parts_;
+    if (p.steps_done > 0) throw std::logic_error("events are kept from before the first step");
+    const auto& specs = p.model->spec.sensors;
+    std::vector<std::string> names;
+    for (std::size_t i = 0; i < specs.size(); ++i) {
+        if (specs[i].name != name) {
+            names.push_back(specs[i].name);
+            continue;
+        }
+        for (std::size_t k = 0; k < p.kept_events.size(); ++k)
+            if (p.kept_events[k].first == i) return k;
+        auto log = std::make_unique<std::vector<sense::dvs_event>>();
+        if (!p.sensors[i].second->keep_events(log.get()))
+            throw core::input_error(specs[i].loc, fmt::format("sensor '{}' ({}) emits no events", name, specs[i].kind), "a dvs sensor");
+        p.kept_events.emplace_back(i, std::move(log));
+        return p.kept_events.size() - 1;
+    }
+    throw core::input_error({p.model->spec.file}, fmt::format("no sensor '{}'{}", core::echo(name), core::did_you_mean(name, names)),
+                            names.empty() ? "a scene with sensors" : "one of " + core::one_of(names));
+}
+
+const std::vector<sense::dvs_event>& trial_state::kept_events(std::size_t kept) const { return *parts_->kept_events.at(kept).second; }
+
+void trial_state::add_transfer_function(const std::string& name, double rate_hz, const core::source_loc& loc,
+                                        const std::function<std::unique_ptr<transfer_function>()>& make) {
+    if (parts_->steps_done > 0) throw std::logic_error("transfer functions are added before the first step");
+    const auto period = parts_->tf_period(name, rate_hz, loc);
+    parts_->tfs.push_back({name, period, make()});
+}
 
 }  // namespace neuroloop::loop

@@ -68,10 +68,7 @@ void check_trace_interval(const scenario_spec& s) {
                             "a multiple of step_ms");
 }
 
-}  // namespace
-
-scenario_spec read_scenario(const std::string& file) {
-    const auto root = yaml_value::load_file(file, {file}, "scene file");
+scenario_spec read_root(const yaml_value& root, const std::string& file) {
     scenario_spec s;
     s.file = file;
     s.name = root.string("name", std::filesystem::path(file).stem().string());
@@ -127,6 +124,26 @@ scenario_spec read_scenario(const std::string& file) {
     root.finish();
     if (!brain_file.empty()) s.brain = read_brain_file(brain_file);
     check_trace_interval(s);
+    return s;
+}
+
+}  // namespace
+
+scenario_spec read_scenario(const std::string& file) { return read_root(yaml_value::load_file(file, {file}, "scene file"), file); }
+
+scenario_spec read_scenario(const std::string& file, const std::string& overrides) {
+    const auto root = yaml_value::load_file(file, {file}, "scene file");
+    apply_overrides(root.node(), overrides, file);
+    auto s = read_root(root, file);
+    YAML::Emitter out;
+    out << root.node();
+    s.text = std::string(out.c_str()) + "\n";
+    return s;
+}
+
+scenario_spec read_scenario_text(const std::string& text, const std::string& file) {
+    auto s = read_root(yaml_value::load_text(text, file), file);
+    s.text = text;
     return s;
 }
 

@@ -25,6 +25,10 @@ world::world_spec read_world(const yaml_value& v, const std::string& file, core:
 motor::program_spec read_motor_program(const yaml_value& v, const std::string& file);
 
 render::camera_spec read_camera(const yaml_value& v);
+/// Replaces keys of a scene's root map by those of `overrides` (a YAML map; a dotted key names a
+/// key inside maps). The values carry no position, as they are in no file; throws input_error.
+void apply_overrides(YAML::Node root, const std::string& overrides, const std::string& file);
+
 /// `video: false`, or `video: {camera, inset, enabled}`.
 void read_video(const yaml_value& v, scenario_spec& s);
 

@@ -36,7 +36,10 @@ yaml_value::yaml_value(YAML::Node node, std::string file, std::string path)
 }
 
 yaml_value yaml_value::load_file(const std::string& file, const source_loc& named_at, const std::string& what) {
-    const std::string text = core::read_input_file(file, named_at, what);
+    return load_text(core::read_input_file(file, named_at, what), file);
+}
+
+yaml_value yaml_value::load_text(const std::string& text, const std::string& file) {
     try {
         return yaml_value(YAML::Load(text), file, "");
     } catch (const YAML::DeepRecursion& e) {

@@ -21,6 +21,10 @@ public:
     /// Parses `file` (a `what`, named at `named_at`); throws input_error if it is not a readable
     /// regular file or not valid YAML.
     static yaml_value load_file(const std::string& file, const source_loc& named_at, const std::string& what);
+    /// Parses `text` as if it were `file`; throws input_error if it is not valid YAML.
+    static yaml_value load_text(const std::string& text, const std::string& file);
+    /// The node itself, for those who rewrite a document before reading it.
+    YAML::Node node() const { return node_; }
 
     source_loc loc() const;
     const std::string& path() const { return path_; }

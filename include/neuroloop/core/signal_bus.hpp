@@ -67,6 +67,8 @@ public:
     double read(std::size_t i) const { return front_[i]; }
     /// Value for the end of this step.
     void write(std::size_t i, double v) { back_[i] = v; }
+    /// Sets a channel between steps, from outside them: readable at once, kept until written.
+    void set(std::size_t i, double v) { front_[i] = back_[i] = v; }
     /// Makes this step's writes readable; channels not written keep their value.
     void publish() { front_ = back_; }
 

@@ -18,6 +18,7 @@
 #include "neuroloop/core/ticks.hpp"
 #include "neuroloop/loop/sensor_spec.hpp"
 #include "neuroloop/render/camera.hpp"
+#include "neuroloop/sense/dvs_emulator.hpp"
 
 namespace neuroloop::loop {
 
@@ -32,6 +33,9 @@ public:
     virtual void flush() {}
     /// Flushes and closes it (called once, also after an interruption).
     virtual void finish() {}
+    /// Appends every event it emits to `log` from now on, for readers outside the run directory;
+    /// false for sensors that emit none (all but dvs).
+    virtual bool keep_events(std::vector<sense::dvs_event>* /*log*/) { return false; }
 };
 
 struct sensor_args {

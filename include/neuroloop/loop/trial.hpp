@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "neuroloop/core/signal_bus.hpp"
+#include "neuroloop/loop/run_log.hpp"
+#include "neuroloop/loop/trial_state.hpp"
 #include "neuroloop/scenario/scenario.hpp"
 
 namespace neuroloop::loop {
@@ -38,8 +40,25 @@ public:
     /// Builds brain, world and transfer functions; throws core::input_error.
     trial(const scenario::scenario_spec& spec, const run_options& options);
     ~trial();
-    /// Runs to the end (or to an interrupt or numerical failure) and writes the run directory.
+    /// Runs to the end (or to an interrupt or numerical failure) and writes the run directory:
+    /// start(), advance() until it says the trial is over, finish().
     run_result run();
+
+    /// Opens the run directory and records the start, keeping the rows in `log` too if given.
+    void start(run_log* log = nullptr);
+    /// One loop step; false once the trial is over: its duration done, an interrupt, or a
+    /// numerical failure (failure() says which).
+    bool advance();
+    /// Ends the run, also before its duration, and writes the rest of the run directory.
+    run_result finish();
+    bool started() const;
+    bool finished() const;
+    const std::string& failure() const;
+    const std::string& out_dir() const;
+    /// The state, to read and to extend before the start (transfer functions from outside).
+    trial_state& state();
+    const trial_state& state() const;
+
     /// One line describing what was built (neurons, synapses, signals, transfer functions).
     std::string describe() const;
     /// The trial's channels, with who writes each (what `check --wiring` prints).

@@ -3,16 +3,22 @@
 // signals, the world, the components, the threads. step() advances it by one loop step along
 // the model's schedule; tests and bindings step it and read it directly.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <span>
 #include <string>
 
+#include <opencv2/core/mat.hpp>
+
 #include "neuroloop/brain/brain_state.hpp"
 #include "neuroloop/core/signal_bus.hpp"
 #include "neuroloop/loop/trial_model.hpp"
+#include "neuroloop/sense/dvs_emulator.hpp"
 #include "neuroloop/world/world.hpp"
 
 namespace neuroloop::loop {
+
+class transfer_function;
 
 /// Wall seconds spent in each stage so far. Stages that run at once overlap: `advance` is the
 /// wall time of brain ‖ world ‖ render together; `render` is the renderer thread's drawing,
@@ -44,6 +50,26 @@ public:
     /// Spikes so far, per population.
     std::span<const std::uint64_t> spike_counts() const;
     const stage_times& times() const;
+
+    /// Keeps a copy of each frame camera `name` delivers, from the first step on (before it), as a
+    /// sensor reading it would: a camera nothing in the scene reads is then rendered too. Returns
+    /// its index for camera_frame(); throws input_error when there is no camera of that name.
+    std::size_t watch_camera(const std::string& name);
+    /// The last frame a watched camera delivered (8-bit BGR; black before the first), and when
+    /// it was taken.
+    const cv::Mat& camera_frame(std::size_t watched) const;
+    core::tick camera_frame_taken(std::size_t watched) const;
+
+    /// Keeps every event sensor `name` emits (a dvs), from the first step on (before it);
+    /// returns its index for kept_events(); throws input_error for a sensor that emits none.
+    std::size_t keep_events(const std::string& sensor);
+    const std::vector<sense::dvs_event>& kept_events(std::size_t kept) const;
+
+    /// Adds a transfer function made outside the scene (the Python module's) after the scene's,
+    /// before the first step: throws input_error at `loc` when its rate is not a whole number of
+    /// loop steps, else calls `make`, which declares what it reads and writes on signals().
+    void add_transfer_function(const std::string& name, double rate_hz, const core::source_loc& loc,
+                               const std::function<std::unique_ptr<transfer_function>()>& make);
 
     /// The components, for the engine's own stages (src/loop).
     struct parts;

@@ -18,6 +18,9 @@ namespace neuroloop::scenario {
 
 struct scenario_spec {
     std::string file;   ///< as given
+    /// the scene as read, when that is not the file's content (given as text, or with
+    /// overrides); provenance records this instead of the file
+    std::string text;
     std::string name;   ///< `name:` or the file's stem
     brain::brain_spec brain;
     world::world_spec world;
@@ -41,6 +44,15 @@ struct scenario_spec {
 
 /// Reads a scenario and the brain file it names; throws core::input_error with file:line:col.
 scenario_spec read_scenario(const std::string& file);
+
+/// Reads a scenario with `overrides` applied: a YAML map whose keys replace the scene's, where a
+/// dotted key ("world.physics.erp") names a key inside maps. Errors in an overridden value name
+/// the file and the key, without a line.
+scenario_spec read_scenario(const std::string& file, const std::string& overrides);
+
+/// Reads a scenario given as YAML text, as if it were `file`: paths in it resolve against that
+/// file's folder, and errors name it with the text's line and column.
+scenario_spec read_scenario_text(const std::string& text, const std::string& file);
 
 /// Reads a brain file; throws core::input_error with file:line:col.
 brain::brain_spec read_brain_file(const std::string& file);
