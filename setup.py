@@ -3,7 +3,7 @@ before setuptools copies the package; everything else is in pyproject.toml."""
 import os
 import subprocess
 
-from setuptools import setup
+from setuptools import Distribution, setup
 from setuptools.command.build_py import build_py
 
 ROOT = os.path.dirname(os.path.abspath(__file__))
@@ -17,4 +17,11 @@ class build_with_cmake(build_py):
         super().run()
 
 
-setup(cmdclass={"build_py": build_with_cmake})
+class with_extension(Distribution):
+    """The wheel holds a compiled module: tag it for this Python and platform."""
+
+    def has_ext_modules(self):
+        return True
+
+
+setup(cmdclass={"build_py": build_with_cmake}, distclass=with_extension)
