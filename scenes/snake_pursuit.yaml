@@ -4,7 +4,7 @@
 # r = 1/(1 + e^−α) (α in degrees) sets the two Poisson generators to 1000·r and 1000·(1 − r) Hz.
 # Neuron→robot: the eye version command is the current version plus a gain times the difference
 # of the two leaky integrators' membrane potentials. summary.json reports gain, phase lag and
-# RMS error per frequency; tools/plot_pursuit.py draws Fig. 7c.
+# RMS error per frequency; its figure (tools/plot_run.py, below) is Fig. 7c.
 name: snake_pursuit
 figure: pursuit   # tools/plot_run.py draws figure.png in the run directory
 brain: ../brains/snake_pursuit.yaml
