@@ -3,7 +3,7 @@
     import neuroloop
     trial = neuroloop.load("scenes/vnr_dog.yaml", overrides={"duration_s": 5, "seed": 2})
     trial.run(1.0)                      # simulated seconds
-    print(trial.time, trial["world.dog.base.z"])
+    print(trial.time, trial["world.dog.pos.z"])
     spikes = trial.spikes()             # NumPy arrays: t_ms, population, neuron
     trial.close()                       # ends the run: summary.json, raster.png, video.mp4
 

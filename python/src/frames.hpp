@@ -12,9 +12,6 @@ namespace neuroloop::python {
 /// An 8-bit BGR frame as a new H×W×3 uint8 array in RGB order, as Python's image tools expect.
 pybind11::array_t<std::uint8_t> rgb_array(const cv::Mat& bgr);
 
-/// Makes sense::dvs_event a NumPy dtype; once, when the module loads.
-void register_event_dtype();
-
 /// Events [from, end) as a new structured array with fields x, y, t_us, p (+1 on, −1 off).
 pybind11::array events_array(const std::vector<sense::dvs_event>& events, std::size_t from);
 

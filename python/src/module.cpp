@@ -153,7 +153,6 @@ using neuroloop::python::trial_handle;
 
 PYBIND11_MODULE(_neuroloop, m) {
     m.doc() = "NeuroLoop's engine; use the neuroloop package, which wraps it.";
-    python::register_event_dtype();
     const py::object errors = py::module_::import("neuroloop.errors");
     // kept for the life of the process: the translator may run at any time before exit
     static const py::handle py_input_error = py::object(errors.attr("InputError")).release();
