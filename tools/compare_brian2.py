@@ -4,8 +4,10 @@
     tools/compare_brian2.py [--network coba|cobahh] [--duration-s 1] [--repeats 3] [--threads 1,2] [--json]
 
 Both sides report the wall time of the simulation loop only (Brian:
-device._last_run_time, neuroloop: summary.json run_wall_s), so code
-generation, compilation, loading and network construction are not counted.
+device._last_run_time, neuroloop: summary.json run_wall_s, which the
+neuroloop module's Trial.close() returns), so code generation, compilation,
+loading and network construction are not counted. Brian runs in a
+subprocess; neuroloop runs in this process through the module.
 Repeats are interleaved (Brian, then neuroloop, in every repeat) so that
 background load hits both sides alike; medians are reported.
 """
@@ -18,6 +20,8 @@ import sys
 import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, 'python'))  # this checkout's module, without setting PYTHONPATH
+import neuroloop  # noqa: E402
 # python3-brian is installed for Debian's interpreter only, not the one on PATH.
 BRIAN_PYTHON = '/usr/bin/python3'
 BRIAN_MODEL = os.path.join(ROOT, 'tools', 'brette2007_brian2.py')
@@ -48,18 +52,14 @@ def run_brian(duration_s, threads, build_dir, method, network):
     return r['run_wall_s'], r['mean_rate_hz']
 
 
-def run_neuroloop(binary, scene, duration_s, threads, out_dir):
-    call([binary, 'run', scene, '--duration-s', str(duration_s), '--no-video',
-          '--threads', str(threads), '--out', out_dir])
-    with open(os.path.join(out_dir, 'summary.json')) as f:
-        s = json.load(f)
+def run_neuroloop(scene, duration_s, threads):
+    s = neuroloop.load(scene, {'duration_s': duration_s}, threads=threads, video=False).run().close()
     return s['run_wall_s'], s['metrics']['mean_rate_hz']
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
     ap.add_argument('--duration-s', type=float, default=1.0)
-    ap.add_argument('--neuroloop', default=os.path.join(ROOT, 'build', 'neuroloop'))
     ap.add_argument('--network', default='coba', choices=['coba', 'cobahh'])
     ap.add_argument('--scene', help='neuroloop scene (default scenes/<network>.yaml)')
     ap.add_argument('--repeats', type=int, default=3)
@@ -75,11 +75,9 @@ def main():
     threads = sorted({int(t) for t in a.threads.split(',')})
     brian_threads = sorted({1} | set(threads))      # Brian at 1 thread is the reference
 
-    for path, flag in ((a.neuroloop, '--neuroloop'), (a.scene, '--scene')):
-        if not os.path.isfile(path):
-            print(f"error: {path} not found (build/write it first, or pass {flag})",
-                  file=sys.stderr)
-            sys.exit(2)
+    if not os.path.isfile(a.scene):
+        print(f"error: {a.scene} not found (write it first, or pass --scene)", file=sys.stderr)
+        sys.exit(2)
     if not os.path.isfile(BRIAN_PYTHON):
         print(f"error: {BRIAN_PYTHON} not found (needs Debian's python3-brian)", file=sys.stderr)
         sys.exit(2)
@@ -97,9 +95,7 @@ def main():
                               a.brian_method, a.network))
             for n in threads:
                 log(f"[{k + 1}/{a.repeats}] neuroloop {n} thread(s)")
-                out_dir = os.path.join(tmp, f'neuroloop_t{n}_{k}')
-                samples['neuroloop', n].append(
-                    run_neuroloop(a.neuroloop, a.scene, a.duration_s, n, out_dir))
+                samples['neuroloop', n].append(run_neuroloop(a.scene, a.duration_s, n))
 
     rows = []
     for (engine, n), runs in samples.items():
