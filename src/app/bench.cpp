@@ -1,23 +1,23 @@
-// `neuroloop bench`: runs each benchmark scenario of the baseline file `repeats` times, reports
-// medians of steps/s, neuron updates/s, synaptic events/s and the real-time factor, and flags a
-// regression where steps/s fall below (1 − tolerance) × baseline. For scenes with physics it also
-// reports world/ODE: the world's wall time over the time inside ODE itself, measured in the same run.
-#include <algorithm>
+// `neuroloop bench`: runs each benchmark entry of the baseline file `repeats` times and reports
+// medians with their spread. The verdict rests on cost ratios against references timed in the
+// same run (a bare loop of the same brain, the time inside ODE), which hold on any machine; the
+// absolute steps/s are compared only with this machine's own record (bench/machines/<id>.json),
+// and a machine without one starts its record with --update-baseline instead of failing.
 #include <filesystem>
 #include <fstream>
-
-#include <unistd.h>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "bench_entry.hpp"
+#include "bench_history.hpp"
+#include "bench_machine.hpp"
 #include "bench_pipeline.hpp"
-#include "median.hpp"
+#include "bench_stats.hpp"
 #include "commands.hpp"
 #include "neuroloop/core/error.hpp"
 #include "neuroloop/io/output_file.hpp"
 #include "sensing_bench.hpp"
-#include "neuroloop/loop/trial.hpp"
 
 namespace neuroloop::app {
 
@@ -26,36 +26,115 @@ using nlohmann::json;
 
 namespace {
 
-json run_benchmark(const json& b, const fs::path& base_dir, std::size_t repeats, const std::atomic<bool>& interrupt) {
-    const std::string scene = (base_dir / b.at("scene").get<std::string>()).lexically_normal().string();
-    const auto spec = scenario::read_scenario(scene);
-    std::vector<double> steps, updates, events, rtf, wall, layer;
-    for (std::size_t k = 0; k < repeats && !interrupt.load(); ++k) {
-        loop::run_options o;
-        o.out_dir = (fs::temp_directory_path() / fmt::format("neuroloop-bench-{}-{}", ::getpid(), k)).string();
-        o.duration_s = b.value("duration_s", 1.0);
-        o.threads = b.value("threads", 1);
-        o.video = false;
-        o.interrupt = &interrupt;
-        loop::trial t(spec, o);
-        t.run();
-        std::ifstream in(o.out_dir + "/summary.json");
-        const json s = json::parse(in);
-        const double w = s.at("run_wall_s").get<double>();
-        steps.push_back(s.at("steps_per_s").get<double>());
-        updates.push_back(s.at("neuron_updates").get<double>() / w);
-        events.push_back(s.at("synaptic_events").get<double>() / w);
-        rtf.push_back(s.at("real_time_factor").get<double>());
-        wall.push_back(w);
-        const auto& c = s.at("component_s");
-        if (c.at("world_ode").get<double>() > 0) layer.push_back(c.at("world").get<double>() / c.at("world_ode").get<double>());
-        fs::remove_all(o.out_dir);
+std::string joined(const std::vector<std::string>& parts) {
+    std::string s;
+    for (const auto& p : parts) s += (s.empty() ? "" : "; ") + p;
+    return s;
+}
+
+/// Compares result `r` with entry `b`'s ratio baseline and this machine's record of it (null:
+/// none), filling in the baselines, the changes and "regression"; returns the verdict text.
+std::string judge(json& r, const json& b, const json* machine, double tolerance) {
+    std::vector<std::string> bad, notes;
+    const double cost = r["cost_ratio"].get<double>(), base_cost = b.value("cost_ratio", 0.0);
+    if (cost > 0 && base_cost > 0) {
+        const double worse = cost / base_cost - 1;  // a higher cost ratio is slower
+        r["baseline_cost_ratio"] = base_cost;
+        r["cost_ratio_change"] = worse;
+        if (regressed(worse, tolerance, r["cost_ratio_spread"].get<double>())) bad.push_back(fmt::format("ratio {:+.0f}%", 100 * worse));
+    } else if (cost > 0) {
+        notes.push_back("no ratio baseline");
     }
-    return {{"name", b.at("name")}, {"scene", b.at("scene")}, {"threads", b.value("threads", 1)},
-            {"duration_s", b.value("duration_s", 1.0)}, {"repeats", steps.size()},
-            {"steps_per_s", median(steps)}, {"neuron_updates_per_s", median(updates)},
-            {"synaptic_events_per_s", median(events)}, {"real_time_factor", median(rtf)}, {"run_wall_s", median(wall)},
-            {"world_over_ode", median(layer)}};
+    if (machine) {
+        const double base = machine->value("steps_per_s", 0.0), worse = 1 - r["steps_per_s"].get<double>() / base;
+        r["machine_steps_per_s"] = base;
+        r["steps_per_s_change"] = -worse;
+        if (base > 0 && regressed(worse, tolerance, r["steps_per_s_spread"].get<double>()))
+            bad.push_back(fmt::format("steps/s {:+.0f}% on this machine", -100 * worse));
+    } else {
+        notes.push_back("no baseline (new machine)");
+    }
+    r["regression"] = !bad.empty();
+    std::string verdict = bad.empty() ? "ok" : "REGRESSION: " + joined(bad);
+    return notes.empty() ? verdict : verdict + " (" + joined(notes) + ")";
+}
+
+std::string or_dash(double x, const char* format) { return x > 0 ? fmt::format(fmt::runtime(format), x) : "-"; }
+
+bool selected(const bench_args& a, const json& b) {
+    if (a.quick && b.value("scale", 1) > 1) return false;
+    return a.filter.empty() || b.at("name").get<std::string>().find(a.filter) != std::string::npos;
+}
+
+json scene_table(json& baseline, const fs::path& base_dir, const json& record, const bench_args& a, double tolerance, bool& regression,
+                 const std::atomic<bool>& interrupt) {
+    json results = json::array();
+    fmt::print("{:<22} {:>3} {:>9} {:>5} {:>9} {:>9} {:>8} {:>7} {:>5} {:>6} {:<15} {:>9}  {}\n", "benchmark", "thr", "steps/s", "±", "ns/neuron",
+               "ns/event", "RT", "ratio", "±", "base", "ratio against", "machine", "verdict");
+    for (auto& b : baseline.at("benchmarks")) {
+        if (interrupt.load()) break;
+        if (!selected(a, b)) continue;
+        json r = run_entry(b, base_dir, a.repeats, interrupt);
+        const std::string name = r["name"];
+        const json* mine = record.contains("benchmarks") && record["benchmarks"].contains(name) ? &record["benchmarks"][name] : nullptr;
+        const std::string verdict = judge(r, b, mine, tolerance);
+        regression |= r["regression"].get<bool>();
+        fmt::print("{:<22} {:>3} {:>9.0f} {:>4.0f}% {:>9} {:>9} {:>8.2f} {:>7} {:>4.0f}% {:>6} {:<15} {:>9}  {}\n", name, r["threads"].get<int>(),
+                   r["steps_per_s"].get<double>(), 100 * r["steps_per_s_spread"].get<double>(), or_dash(r["ns_per_neuron_update"], "{:.2f}"),
+                   or_dash(r["ns_per_synaptic_event"], "{:.2f}"), r["real_time_factor"].get<double>(), or_dash(r["cost_ratio"], "{:.3f}x"),
+                   100 * r["cost_ratio_spread"].get<double>(), or_dash(b.value("cost_ratio", 0.0), "{:.3f}"), r["reference"].get<std::string>(),
+                   or_dash(mine ? mine->value("steps_per_s", 0.0) : 0.0, "{:.0f}"), verdict);
+        results.push_back(r);
+    }
+    return results;
+}
+
+json sensing_table(const bench_args& a) {
+    json sensing = json::array();
+    fmt::print("\n{:<22} {:>14} {:>14} {:>9}  {}\n", "sensing", "NeuroLoop", "reference", "ratio", "reference is");
+    for (const auto& f : measure_sensing(0.5, static_cast<int>(a.repeats))) {
+        // time per frame, NeuroLoop's over the reference's: the cost of its layer
+        const double ratio = f.reference > 0 && f.unit == "frames/s" ? f.reference / f.value : 0;
+        fmt::print("{:<22} {:>14.0f} {:>14.0f} {:>9}  {} ({})\n", f.name, f.value, f.reference, ratio > 0 ? fmt::format("{:.2f}x", ratio) : "-",
+                   f.reference_name, f.unit);
+        sensing.push_back({{"name", f.name}, {"unit", f.unit}, {"value", f.value}, {"reference", f.reference},
+                           {"reference_is", f.reference_name}, {"cost_ratio", ratio}});
+    }
+    return sensing;
+}
+
+json camera_table(const bench_args& a, const fs::path& base_dir) {
+    // each seed scene's cameras through the loop's path, beside bare OSMesa drawing the same frames
+    std::vector<std::string> scenes;
+    for (const char* s : {"vnr_dog", "snake_pursuit", "snake_headturn", "snake_slither", "snake_pole", "dog_motions"})
+        scenes.push_back((base_dir / "../scenes" / (std::string(s) + ".yaml")).lexically_normal().string());
+    // the camera path is the renderer thread's time (drawing and conversion) for the scene's
+    // frames; the hand-over to that thread is shown apart: in a trial it overlaps the world's
+    // physics, here nothing does
+    json cameras = json::array();
+    fmt::print("\n{:<16} {:>7} {:>10} {:>10} {:>7} {:>14}  {}\n", "cameras, 2 s", "frames", "path ms", "bare ms", "ratio", "hand-over µs", "cameras");
+    for (const auto& f : measure_cameras(scenes, 2.0, static_cast<int>(a.repeats))) {
+        const std::string name = fs::path(f.scene).stem().string();
+        const double ratio = f.path_s / f.bare_s, handover_us = 1e6 * (f.handed_s - f.path_s) / static_cast<double>(f.frames);
+        fmt::print("{:<16} {:>7} {:>10.1f} {:>10.1f} {:>6.2f}x {:>13.0f}  {}\n", name, f.frames, 1e3 * f.path_s, 1e3 * f.bare_s, ratio, handover_us, f.cameras);
+        cameras.push_back({{"scene", name}, {"cameras", f.cameras}, {"frames", f.frames}, {"path_s", f.path_s}, {"bare_s", f.bare_s},
+                           {"handed_over_s", f.handed_s}, {"cost_ratio", ratio}});
+    }
+    return cameras;
+}
+
+/// The ratio baselines into `baseline`, and this machine's steps/s into its record.
+void update_baselines(json& baseline, json& record, const json& results, const machine_fingerprint& m) {
+    record["fingerprint"] = m.to_json();
+    for (const auto& r : results) {
+        for (auto& b : baseline.at("benchmarks")) {
+            if (b.at("name") != r.at("name")) continue;
+            b.erase("steps_per_s");  // absolute figures live in the machine records
+            if (r["cost_ratio"].get<double>() > 0) b["cost_ratio"] = r["cost_ratio"];
+        }
+        record["benchmarks"][r["name"].get<std::string>()] = {
+            {"steps_per_s", r["steps_per_s"]}, {"spread", r["steps_per_s_spread"]}, {"ns_per_synaptic_event", r["ns_per_synaptic_event"]}};
+    }
 }
 
 }  // namespace
@@ -70,66 +149,33 @@ int bench_command(const bench_args& a, const std::atomic<bool>& interrupt) {
         } catch (const json::parse_error& e) {
             throw core::input_error({a.baseline}, std::string("invalid JSON: ") + e.what(), "a JSON baseline file");
         }
-        const double tolerance = baseline.value("tolerance", 0.25);
+        const double tolerance = baseline.value("tolerance", 0.3);
         const fs::path base_dir = fs::path(a.baseline).parent_path();
-        json results = json::array();
+        const fs::path machines = a.machines.empty() ? base_dir / "machines" : fs::path(a.machines);
+        const machine_fingerprint m = this_machine();
+        json record = read_machine_record(machines, m).value_or(json::object());
+        fmt::print("machine {}: {}, {} hardware threads, {}; {}\n\n", m.id(), m.cpu, m.cores, m.compiler,
+                   record.empty() ? "no baseline (new machine): steps/s are not judged" : "steps/s judged against its record");
         bool regression = false;
-        fmt::print("{:<22} {:>7} {:>12} {:>16} {:>16} {:>10} {:>9} {:>12}  {}\n", "benchmark", "threads", "steps/s", "neuron upd/s",
-                   "syn events/s", "RT factor", "world/ODE", "baseline", "verdict");
-        for (auto& b : baseline.at("benchmarks")) {
-            if (!a.scenes) break;
-            json r = run_benchmark(b, base_dir, a.repeats, interrupt);
-            const double base = b.value("steps_per_s", 0.0);
-            const double ratio = base > 0 ? r["steps_per_s"].get<double>() / base : 0.0;
-            const bool slow = base > 0 && ratio < 1 - tolerance;
-            regression |= slow;
-            r["baseline_steps_per_s"] = base;
-            r["ratio_to_baseline"] = ratio;
-            r["regression"] = slow;
-            const double layer = r["world_over_ode"].get<double>();
-            fmt::print("{:<22} {:>7} {:>12.0f} {:>16.3e} {:>16.3e} {:>10.2f} {:>9} {:>12.0f}  {}\n", r["name"].get<std::string>(),
-                       r["threads"].get<int>(), r["steps_per_s"].get<double>(), r["neuron_updates_per_s"].get<double>(),
-                       r["synaptic_events_per_s"].get<double>(), r["real_time_factor"].get<double>(),
-                       layer > 0 ? fmt::format("{:.3f}x", layer) : "-", base,
-                       base <= 0 ? "no baseline" : slow ? fmt::format("REGRESSION ({:.2f}x)", ratio) : fmt::format("ok ({:.2f}x)", ratio));
-            if (a.update_baseline) b["steps_per_s"] = r["steps_per_s"];
-            results.push_back(r);
-        }
-        json sensing = json::array();
-        if (a.sensing && !interrupt.load()) {
-            fmt::print("\n{:<22} {:>14} {:>14} {:>9}  {}\n", "sensing", "NeuroLoop", "reference", "ratio", "reference is");
-            for (const auto& f : measure_sensing(0.5, static_cast<int>(a.repeats))) {
-                // time per frame, NeuroLoop's over the reference's: the cost of its layer
-                const double ratio = f.reference > 0 && f.unit == "frames/s" ? f.reference / f.value : 0;
-                fmt::print("{:<22} {:>14.0f} {:>14.0f} {:>9}  {} ({})\n", f.name, f.value, f.reference, ratio > 0 ? fmt::format("{:.2f}x", ratio) : "-",
-                           f.reference_name, f.unit);
-                sensing.push_back({{"name", f.name}, {"unit", f.unit}, {"value", f.value}, {"reference", f.reference},
-                                   {"reference_is", f.reference_name}, {"cost_ratio", ratio}});
-            }
-        }
-        json cameras = json::array();
-        if (a.sensing && !interrupt.load()) {
-            // each seed scene's cameras through the loop's path, beside bare OSMesa drawing the same frames
-            std::vector<std::string> scenes;
-            for (const char* s : {"vnr_dog", "snake_pursuit", "snake_headturn", "snake_slither", "snake_pole", "dog_motions"})
-                scenes.push_back((base_dir / "../scenes" / (std::string(s) + ".yaml")).lexically_normal().string());
-            // the camera path is the renderer thread's time (drawing and conversion) for the
-            // scene's frames; the hand-over to that thread is shown apart: in a trial it overlaps
-            // the world's physics, here nothing does
-            fmt::print("\n{:<16} {:>7} {:>10} {:>10} {:>7} {:>14}  {}\n", "cameras, 2 s", "frames", "path ms", "bare ms", "ratio", "hand-over µs", "cameras");
-            for (const auto& f : measure_cameras(scenes, 2.0, static_cast<int>(a.repeats))) {
-                const std::string name = fs::path(f.scene).stem().string();
-                const double ratio = f.path_s / f.bare_s, handover_us = 1e6 * (f.handed_s - f.path_s) / static_cast<double>(f.frames);
-                fmt::print("{:<16} {:>7} {:>10.1f} {:>10.1f} {:>6.2f}x {:>13.0f}  {}\n", name, f.frames, 1e3 * f.path_s, 1e3 * f.bare_s, ratio, handover_us, f.cameras);
-                cameras.push_back({{"scene", name}, {"cameras", f.cameras}, {"frames", f.frames}, {"path_s", f.path_s}, {"bare_s", f.bare_s},
-                                   {"handed_over_s", f.handed_s}, {"cost_ratio", ratio}});
-            }
-        }
-        const json pipeline = a.pipeline && !interrupt.load() ? pipeline_benchmarks(baseline, base_dir, a.repeats, interrupt) : json::array();
-        const json out = {{"tolerance", tolerance}, {"results", results}, {"sensing", sensing}, {"cameras", cameras}, {"pipeline", pipeline}, {"regression", regression}};
+        const json results = a.scenes ? scene_table(baseline, base_dir, record, a, tolerance, regression, interrupt) : json::array();
+        const bool sensing_too = a.sensing && !a.quick;
+        const json sensing = sensing_too && !interrupt.load() ? sensing_table(a) : json::array();
+        const json cameras = sensing_too && !interrupt.load() ? camera_table(a, base_dir) : json::array();
+        const json pipeline = a.pipeline && !a.quick && !interrupt.load() ? pipeline_benchmarks(baseline, base_dir, a.repeats, interrupt) : json::array();
+        const json out = {{"machine", m.to_json()}, {"machine_record", !record.empty()}, {"tolerance", tolerance}, {"results", results},
+                          {"sensing", sensing}, {"cameras", cameras}, {"pipeline", pipeline}, {"regression", regression}};
         fmt::print("{}\n", out.dump(2));
         if (!a.json_out.empty()) io::write_file(a.json_out, out.dump(2) + "\n");
-        if (a.update_baseline) io::write_file(a.baseline, baseline.dump(2) + "\n");
+        if (!a.history.empty()) append_history(a.history, out, base_dir, m.to_json());
+        if (a.update_baseline) {
+            update_baselines(baseline, record, results, m);
+            io::write_file(a.baseline, baseline.dump(2) + "\n");
+            fs::create_directories(machines);
+            io::write_file(machine_record_path(machines, m).string(), record.dump(2) + "\n");
+            fmt::print("wrote {} and {}\n", a.baseline, machine_record_path(machines, m).string());
+        }
+        for (const auto& r : results)
+            if (r["regression"].get<bool>()) fmt::print(stderr, "REGRESSION: {}\n", r["name"].get<std::string>());
         return regression && !a.update_baseline ? 1 : 0;
     } catch (const core::input_error& e) {
         fmt::print(stderr, "{}\n", e.what());

@@ -89,8 +89,12 @@ int main(int argc, char** argv) {
     auto* bench = cli.add_subcommand("bench", "run the benchmark scenarios and compare with the baseline");
     bench->add_option("--baseline", b.baseline, "baseline file listing the benchmarks");
     bench->add_option("--json", b.json_out, "also write the results as JSON to this file");
-    bench->add_option("--repeats", b.repeats, "runs per benchmark; the median is reported")->check(CLI::Range(1, 50));
-    bench->add_flag("--update-baseline", b.update_baseline, "store this run's medians as the new baseline");
+    bench->add_option("--repeats", b.repeats, "runs per benchmark; the median and the spread are reported")->check(CLI::Range(1, 50));
+    bench->add_flag("--update-baseline", b.update_baseline, "store this run's cost ratios as the baseline and its steps/s as this machine's record");
+    bench->add_option("--machines", b.machines, "folder of the per-machine records (default: machines/ beside the baseline)");
+    bench->add_option("--history", b.history, "append this run's JSON, with commit and date, as one line to this file");
+    bench->add_option("--filter", b.filter, "run only the entries whose name contains this text");
+    bench->add_flag("--quick", b.quick, "the scene entries at their own size only: no scaled brains, sensing or pipeline");
     bench->add_flag("!--no-sensing", b.sensing, "skip the camera, Gabor and DVS measurements");
     bench->add_flag("!--no-scenes", b.scenes, "skip the scenario benchmarks");
     bench->add_flag("!--no-pipeline", b.pipeline, "skip the seed scenes filmed at 1 and 2 threads");

@@ -21,7 +21,11 @@ struct run_args {
 struct bench_args {
     std::string baseline = "bench/baseline.json";
     std::string json_out;
+    std::string machines;  ///< the machine records' folder; empty: machines/ beside the baseline
+    std::string history;   ///< a file each run's JSON is appended to, one line a run
+    std::string filter;    ///< only the entries whose name contains it
     bool update_baseline = false;
+    bool quick = false;    ///< the scene entries at their own size only: no scaling, sensing or pipeline
     std::size_t repeats = 3;
     bool scenes = true, sensing = true, pipeline = true;  ///< which parts to run
 };
