@@ -16,6 +16,7 @@ option(NEUROLOOP_TSAN "Build with ThreadSanitizer" OFF)
 option(NEUROLOOP_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; implies the sanitizers)" OFF)
 option(NEUROLOOP_WERROR "Treat warnings as errors" OFF)
 option(NEUROLOOP_NATIVE "Tune for the build machine's CPU (-march=native)" ON)
+option(NEUROLOOP_BENCH_SLOWDOWN "Test build: the brain step takes half again its time, which neuroloop bench must flag" OFF)
 # the module loads into an interpreter built without the sanitizers' runtimes
 if(NEUROLOOP_SANITIZE OR NEUROLOOP_TSAN OR NEUROLOOP_FUZZ)
   set(python_default OFF)
@@ -84,6 +85,9 @@ add_library(neuroloop_engine STATIC ${engine_sources} ${PROJECT_BINARY_DIR}/gene
 # the Hodgkin–Huxley membranes spend their time in exp: fast math lets the compiler call the
 # vector exp of glibc's libmvec (contraction stays off, as everywhere)
 set_source_files_properties(src/brain/neurons/hh.cpp PROPERTIES COMPILE_OPTIONS "-ffast-math;-ffp-contract=off")
+if(NEUROLOOP_BENCH_SLOWDOWN)
+  set_property(SOURCE src/brain/advance.cpp APPEND PROPERTY COMPILE_DEFINITIONS NEUROLOOP_BENCH_SLOWDOWN=1)
+endif()
 # a scene's figure is drawn by the project's own script, wherever the build is
 set_source_files_properties(src/app/run_check_info.cpp PROPERTIES COMPILE_DEFINITIONS NEUROLOOP_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
 target_include_directories(neuroloop_engine PUBLIC include PRIVATE src)

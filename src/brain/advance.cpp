@@ -11,6 +11,7 @@
 // step in between, i.e. after everyone has finished reading it.
 #include <algorithm>
 #include <bit>
+#include <chrono>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -175,6 +176,18 @@ void check_partition(const brain_model& m, const brain_state& s, partition& part
 }  // namespace
 
 void advance(const brain_model& m, brain_state& s, core::thread_team& team, std::uint64_t n_steps) {
+#ifdef NEUROLOOP_BENCH_SLOWDOWN
+    // a test build only: the advance waits half as long again as it took, so that the benchmark
+    // harness can be shown to flag a slower brain step (CMake option NEUROLOOP_BENCH_SLOWDOWN)
+    const auto slowdown_start = std::chrono::steady_clock::now();
+    struct slowdown {
+        std::chrono::steady_clock::time_point start;
+        ~slowdown() {
+            const auto end = std::chrono::steady_clock::now();
+            while (std::chrono::steady_clock::now() - end < (end - start) / 2) {}
+        }
+    } const slowdown_hook{slowdown_start};
+#endif
     NEUROLOOP_ASSERT(s.partitions.size() == team.size());
     NEUROLOOP_ASSERT(n_steps <= s.max_steps_per_advance);
     const std::uint64_t first = s.step;
