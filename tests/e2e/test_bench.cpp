@@ -1,0 +1,95 @@
+// `neuroloop bench` on a tiny COBA entry: the ratio fields, the per-machine record, and a
+// verdict that flags a cost ratio above its baseline and names the entry.
+#include <filesystem>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "../test_util.hpp"
+#include "app/bench_stats.hpp"
+
+using namespace neuroloop::test;
+using nlohmann::json;
+
+namespace {
+
+// one entry of 50 ms of COBA; a wide tolerance, as a 50 ms run on a shared machine is noisy
+std::string write_baseline(const temp_dir& d, const std::string& extra, int scale = 1) {
+    json entry = {{"name", "coba_tiny"}, {"scene", source("scenes/coba.yaml")}, {"duration_s", 0.05}, {"threads", 1}, {"scale", scale}};
+    if (!extra.empty()) entry.update(json::parse(extra));
+    return d.file("baseline.json", json{{"tolerance", 0.9}, {"benchmarks", json::array({entry})}}.dump(2));
+}
+
+command_result bench(const temp_dir& d, const std::string& more = "") {
+    return run_neuroloop("bench --baseline " + d / "baseline.json" + " --no-sensing --no-pipeline --repeats 1 --json " + d / "out.json" + " " + more);
+}
+
+}  // namespace
+
+TEST(bench, fresh_machine_passes_and_starts_its_record) {
+    temp_dir d;
+    write_baseline(d, "");
+    auto r = bench(d);
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("no baseline (new machine)"), std::string::npos) << r.output;
+    const json out = json::parse(read_file(d / "out.json"));
+    const json& e = out["results"][0];
+    EXPECT_EQ(e["reference"], "bare brain loop");
+    EXPECT_GT(e["cost_ratio"].get<double>(), 0.05);
+    EXPECT_LT(e["cost_ratio"].get<double>(), 20.0);
+    EXPECT_EQ(e["reference_synaptic_events"], e["synaptic_events"]) << "the bare loop is not the same network";
+    for (const char* key : {"cost_ratio_spread", "steps_per_s_spread", "ns_per_neuron_update", "ns_per_synaptic_event"}) EXPECT_TRUE(e.contains(key)) << key;
+    EXPECT_FALSE(out["machine_record"].get<bool>());
+
+    r = bench(d, "--update-baseline");
+    ASSERT_EQ(r.status, 0) << r.output;
+    ASSERT_TRUE(std::filesystem::exists(d / ("machines/" + out["machine"]["id"].get<std::string>() + ".json"))) << r.output;
+    EXPECT_GT(json::parse(read_file(d / "baseline.json"))["benchmarks"][0]["cost_ratio"].get<double>(), 0);
+
+    r = bench(d, "--history " + d / "history.jsonl");
+    ASSERT_EQ(r.status, 0) << r.output;
+    const json again = json::parse(read_file(d / "out.json"));
+    EXPECT_TRUE(again["machine_record"].get<bool>());
+    EXPECT_GT(again["results"][0]["machine_steps_per_s"].get<double>(), 0);
+    const json line = json::parse(read_file(d / "history.jsonl"));
+    EXPECT_FALSE(line["commit"].get<std::string>().empty());
+    EXPECT_EQ(line["results"][0]["name"], "coba_tiny");
+}
+
+TEST(bench, a_cost_ratio_above_its_baseline_fails_naming_the_entry) {
+    temp_dir d;
+    write_baseline(d, R"({"cost_ratio": 0.01})");  // as if the engine had been 100 times cheaper
+    auto r = bench(d);
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_NE(r.output.find("REGRESSION: coba_tiny"), std::string::npos) << r.output;
+    write_baseline(d, R"({"cost_ratio": 100})");  // cheaper than the baseline is no regression
+    r = bench(d);
+    EXPECT_EQ(r.status, 0) << r.output;
+}
+
+TEST(bench, a_scaled_brain_keeps_each_neurons_activity) {
+    temp_dir d;
+    write_baseline(d, "", 4);
+    const auto r = bench(d);
+    ASSERT_EQ(r.status, 0) << r.output;
+    const json four = json::parse(read_file(d / "out.json"));
+    write_baseline(d, "", 1);
+    ASSERT_EQ(bench(d).status, 0);
+    const json one = json::parse(read_file(d / "out.json"));
+    // four times the neurons at the same in-degree: about four times the synaptic events
+    const double events = four["results"][0]["synaptic_events"].get<double>() / one["results"][0]["synaptic_events"].get<double>();
+    EXPECT_GT(events, 3.0);
+    EXPECT_LT(events, 5.0);
+}
+
+TEST(bench, a_change_counts_only_beyond_tolerance_and_spread) {
+    using neuroloop::app::measure;
+    using neuroloop::app::regressed;
+    const auto m = measure({1.0, 3.0, 2.0});
+    EXPECT_DOUBLE_EQ(m.median, 2.0);
+    EXPECT_DOUBLE_EQ(m.spread, 1.0);
+    EXPECT_DOUBLE_EQ(measure({5.0}).spread, 0.0);
+    EXPECT_TRUE(regressed(0.5, 0.3, 0.1));
+    EXPECT_FALSE(regressed(0.5, 0.3, 0.6));  // within the noise the runs showed
+    EXPECT_FALSE(regressed(0.2, 0.3, 0.0));  // within the tolerance
+}
