@@ -61,8 +61,10 @@ def main():
                     spreads.append(e.get("cost_ratio_spread", 0) * (e.get("cost_ratio", 0) or 0))
         style = dict(color=colours(k % 20), marker="o", markersize=4, linestyle="-" if k < 20 else "--", label=name)
         top.plot(xs, steps, **style)
-        # the bar is the run's own spread (max − min over its repeats), around the median
-        bottom.errorbar(xs, ratios, yerr=[s / 2 for s in spreads], capsize=2, **style)
+        # the bar is the run's own spread (max − min over its repeats), around the median; an
+        # entry without an in-run reference has no ratio to draw
+        if any(r == r for r in ratios):
+            bottom.errorbar(xs, ratios, yerr=[s / 2 for s in spreads], capsize=2, **style)
     top.set_yscale("log")
     top.set_ylabel("steps/s (this machine)")
     top.set_title("neuroloop bench over commits")
