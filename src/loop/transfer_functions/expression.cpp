@@ -2,7 +2,7 @@
 // variables are signal names, e.g. the eye version command of seed 001's pursuit,
 //   world.snake.eye_version.angle + 0.02 * (brain.left.v - brain.right.v)
 #include "settings_lookup.hpp"
-#include "signal_expression.hpp"
+#include "neuroloop/core/signal_expression.hpp"
 #include "transfer_functions.hpp"
 
 namespace neuroloop::loop {
@@ -20,7 +20,7 @@ public:
     void run(tf_context& c) override { c.signals.write(out_, expression_->evaluate(c.signals)); }
 
 private:
-    std::optional<signal_expression> expression_;
+    std::optional<core::signal_expression> expression_;
     std::size_t out_;
 };
 

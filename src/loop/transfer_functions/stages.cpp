@@ -8,7 +8,7 @@
 
 #include <fmt/format.h>
 
-#include "signal_expression.hpp"
+#include "neuroloop/core/signal_expression.hpp"
 #include "transfer_functions.hpp"
 
 namespace neuroloop::loop {
@@ -38,13 +38,13 @@ public:
                 throw core::input_error(until->second.loc, fmt::format("{}: the last stage '{}' has an until, but no stage follows it", owner, s.name),
                                         "no until on the last stage, which lasts to the end of the trial");
             if (until != st.end())
-                s.until = std::make_unique<signal_expression>(until->second.text, until->second.loc, owner, a.signals, a.who, locals);
+                s.until = std::make_unique<core::signal_expression>(until->second.text, until->second.loc, owner, a.signals, a.who, locals);
             else if (k + 1 < a.spec.stages.size())
                 throw core::input_error(named->second.loc, fmt::format("{}: stage '{}' never ends", owner, s.name), "until: <condition>, on every stage but the last");
             for (const auto& [key, value] : st)
                 if (key != "stage" && key != "until")
                     s.holds.emplace_back(a.signals.declare_output(key, a.who, 0, value.loc),
-                                         std::make_unique<signal_expression>(value.text, value.loc, owner, a.signals, a.who, locals));
+                                         std::make_unique<core::signal_expression>(value.text, value.loc, owner, a.signals, a.who, locals));
             stages_.push_back(std::move(s));
         }
     }
@@ -70,8 +70,8 @@ public:
 private:
     struct stage {
         std::string name;
-        std::unique_ptr<signal_expression> until;  ///< null: the last stage, which lasts
-        std::vector<std::pair<std::size_t, std::unique_ptr<signal_expression>>> holds;
+        std::unique_ptr<core::signal_expression> until;  ///< null: the last stage, which lasts
+        std::vector<std::pair<std::size_t, std::unique_ptr<core::signal_expression>>> holds;
         double began_s = -1;
     };
 
