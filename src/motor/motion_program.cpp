@@ -1,7 +1,8 @@
 // A motion program: the robot plays one key-framed sequence at a time. The sequence changes
 // when the published input `motor.<name>.sequence` changes, when a trigger
 // `motor.<name>.play.<sequence>` is set (a behaviour chosen by a transfer function), or when the
-// script says `play`.
+// script says `play`. `motor.<name>.playing.<sequence>` is 1 while that sequence plays and 0
+// otherwise, so that others (an actor's `when`) can answer what the robot does.
 #include <cmath>
 
 #include "program_support.hpp"
@@ -20,6 +21,8 @@ public:
             if (!e.play.empty()) index_of(e.play, e.loc);
         input_ = bus.declare_input(fmt::format("motor.{}.sequence", s.name), me, initial);
         for (const auto& n : names_) play_.push_back(bus.declare_input(fmt::format("motor.{}.play.{}", s.name, n), me));
+        for (std::size_t i = 0; i < names_.size(); ++i)
+            playing_channels_.push_back(bus.declare_output(fmt::format("motor.{}.playing.{}", s.name, names_[i]), me, static_cast<int>(i) == initial));
         script_ = std::make_unique<script_player>(s, bus, std::vector<std::string>{"sequence"});
         for (std::size_t j = 0; j < commands_.size(); ++j) targets_[j] = bus.read(commands_[j]);
     }
@@ -36,9 +39,12 @@ public:
             wanted = index_of(*play, {});
             bus.write(input_, wanted);
         }
-        if (wanted != playing_ && wanted >= 0 && wanted < static_cast<int>(names_.size())) {
+        const auto known = [this](int i) { return i >= 0 && i < static_cast<int>(names_.size()); };
+        if (wanted != playing_ && known(playing_)) bus.write(playing_channels_[playing_], 0);
+        if (wanted != playing_ && known(wanted)) {
             player_.start(names_[wanted], t_s, targets_);
             log("sequence", names_[wanted]);
+            bus.write(playing_channels_[wanted], 1);
         }
         playing_ = wanted;
         if (playing_ < 0) return;
@@ -60,7 +66,7 @@ private:
     std::vector<double> targets_;
     std::vector<std::string> names_;
     std::size_t input_;
-    std::vector<std::size_t> play_;
+    std::vector<std::size_t> play_, playing_channels_;
     std::unique_ptr<script_player> script_;
     int playing_ = -1;
 };
