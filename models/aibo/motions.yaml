@@ -6,6 +6,7 @@
 # <leg>_j3 + = knee bent (front knees point backward, hind knees forward).
 # tools/check_aibo_poses.py checks every pose and sequence against the URDF.
 robot: aibo
+sounds: sounds/sounds.yaml   # what the keyframes' `sound:` events sound like
 poses:                 # named joint configurations; joints not listed keep their current target
   # standing: every foot 0.1 mm from straight under its hip, body level, body origin 0.145 m above the ground
   stand: {neck_tilt: -10, head_pan: 0, head_tilt: 10, mouth: 3, tail_pan: 0, tail_tilt: 30, fl_j1: -15, fl_j2: 0, fl_j3: 30.5, fr_j1: -15, fr_j2: 0, fr_j3: 30.5, hl_j1: -15, hl_j2: 0, hl_j3: 30.5, hr_j1: -15, hr_j2: 0, hr_j3: 30.5}
@@ -43,7 +44,7 @@ sequences:
                        # under the hips) and the head nods 2 deg with them
     keyframes:
       - {at_s: 1.5, pose: stand}
-      - {at_s: 1.75, joints: {tail_pan: 30, neck_tilt: -10, fl_j1: -15, fl_j3: 30.5, fr_j1: -15, fr_j3: 30.5, hl_j1: -15, hl_j3: 30.5, hr_j1: -15, hr_j3: 30.5}}
+      - {at_s: 1.75, joints: {tail_pan: 30, neck_tilt: -10, fl_j1: -15, fl_j3: 30.5, fr_j1: -15, fr_j3: 30.5, hl_j1: -15, hl_j3: 30.5, hr_j1: -15, hr_j3: 30.5}, sound: breathe}
       - {at_s: 2.00, joints: {tail_pan: -30, neck_tilt: -8.6, fl_j1: -13.6, fl_j3: 27.6, fr_j1: -13.6, fr_j3: 27.6, hl_j1: -13.6, hl_j3: 27.6, hr_j1: -13.6, hr_j3: 27.6}}
       - {at_s: 2.25, joints: {tail_pan: 30, neck_tilt: -8, fl_j1: -13, fl_j3: 26.4, fr_j1: -13, fr_j3: 26.4, hl_j1: -13, hl_j3: 26.4, hr_j1: -13, hr_j3: 26.4}}
       - {at_s: 2.50, joints: {tail_pan: -30, neck_tilt: -8.6, fl_j1: -13.6, fl_j3: 27.6, fr_j1: -13.6, fr_j3: 27.6, hl_j1: -13.6, hl_j3: 27.6, hr_j1: -13.6, hr_j3: 27.6}}

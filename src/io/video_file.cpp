@@ -1,17 +1,12 @@
 #include "video_file.hpp"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstring>
 
 #include <fmt/format.h>
 
-#include "neuroloop/io/output_file.hpp"
+#include "av_output.hpp"
 
 extern "C" {
 #include <libavcodec/avcodec.h>
@@ -24,29 +19,6 @@ namespace neuroloop::io {
 
 const video_codec video_file::codecs[2] = {{".mp4", "H.264"}, {".avi", "MJPG"}};
 
-namespace {
-// the muxer writes through our own descriptor, so that the part file is created as every
-// output is: never through a link or over a file this run did not make
-int write_bytes(void* fd, std::uint8_t* bytes, int n) {
-    for (int done = 0; done < n;) {
-        const ssize_t w = ::write(*static_cast<int*>(fd), bytes + done, static_cast<std::size_t>(n - done));
-        if (w < 0 && errno == EINTR) continue;
-        if (w < 0) return AVERROR(errno);
-        done += static_cast<int>(w);
-    }
-    return n;
-}
-
-std::int64_t seek_bytes(void* fd, std::int64_t offset, int whence) {
-    if (whence == AVSEEK_SIZE) {
-        struct stat st {};
-        return ::fstat(*static_cast<int*>(fd), &st) == 0 ? st.st_size : AVERROR(errno);
-    }
-    const off_t at = ::lseek(*static_cast<int*>(fd), offset, whence & ~AVSEEK_FORCE);
-    return at < 0 ? AVERROR(errno) : at;
-}
-}  // namespace
-
 struct video_file::impl {
     AVFormatContext* out = nullptr;
     AVCodecContext* enc = nullptr;
@@ -54,8 +26,7 @@ struct video_file::impl {
     AVFrame* picture = nullptr;
     AVPacket* packet = nullptr;
     SwsContext* to_yuv = nullptr;
-    AVIOContext* bytes = nullptr;
-    int fd = -1;
+    av_output file;
     std::int64_t next_pts = 0;
     std::size_t frames = 0;
     bool started = false;  ///< the header is written: the file must be finished with a trailer
@@ -68,19 +39,6 @@ struct video_file::impl {
         av_packet_free(&packet);
         avcodec_free_context(&enc);
         avformat_free_context(out);
-        close_file();
-    }
-
-    /// Flushes and closes the part file; false if the last bytes did not reach it.
-    bool close_file() {
-        if (!bytes) return true;
-        avio_flush(bytes);
-        bool ok = bytes->error >= 0;
-        av_freep(&bytes->buffer);
-        avio_context_free(&bytes);
-        ok = ::close(fd) == 0 && ok;
-        fd = -1;
-        return ok;
     }
 
     bool fail(const char* doing, int err) {
@@ -102,8 +60,7 @@ struct video_file::impl {
             av_packet_rescale_ts(packet, enc->time_base, stream->time_base);
             packet->stream_index = stream->index;
             if (const int w = av_interleaved_write_frame(out, packet); w < 0) return fail("writing the video", w);
-            // the muxer may report a full disk only through the byte stream's sticky error
-            if (bytes->error < 0) return fail("writing the video", bytes->error);
+            if (file.error() < 0) return fail("writing the video", file.error());
             ++frames;
         }
     }
@@ -148,20 +105,7 @@ struct video_file::impl {
         if (r < 0) return (void)fail("opening the encoder", r);
         if ((r = avcodec_parameters_from_context(stream->codecpar, enc)) < 0) return (void)fail("setting up the stream", r);
         stream->time_base = enc->time_base;
-        // O_EXCL with O_CREAT never follows a link at the name
-        fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
-        if (fd < 0) {
-            if (errno == EEXIST) throw write_error(fmt::format("cannot create {}: it exists already (a file or link this run did not write)", path));
-            return (void)fail("creating the file", AVERROR(errno));
-        }
-        constexpr int buffer_bytes = 1 << 16;
-        auto* buffer = static_cast<std::uint8_t*>(av_malloc(buffer_bytes));
-        bytes = buffer ? avio_alloc_context(buffer, buffer_bytes, 1, &fd, nullptr, write_bytes, seek_bytes) : nullptr;
-        if (!bytes) {
-            av_free(buffer);
-            return (void)fail("setting up the file", AVERROR(ENOMEM));
-        }
-        out->pb = bytes;
+        if ((r = file.open(out, path)) < 0) return (void)fail("creating the file", r);
         AVDictionary* muxer_options = nullptr;
         if (h264) av_dict_set(&muxer_options, "movflags", "frag_keyframe+empty_moov+default_base_moof", 0);
         av_dict_set(&muxer_options, "flush_packets", "1", 0);  // each finished fragment goes to disk at once
@@ -208,7 +152,7 @@ bool video_file::finish() {
         ok = r >= 0 ? m.drain() : m.fail("encoding", r);
     }
     if (const int r = av_write_trailer(m.out); r < 0) ok = m.fail("finishing the video", r);
-    if (!m.close_file()) ok = m.fail("closing the video", AVERROR(EIO));
+    if (!m.file.close()) ok = m.fail("closing the video", AVERROR(EIO));
     m.open = false;
     return ok;
 }

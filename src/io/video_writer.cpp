@@ -12,6 +12,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "sound_track.hpp"
 #include "video_file.hpp"
 
 namespace neuroloop::io {
@@ -36,14 +37,18 @@ std::optional<std::string> video_writer::size_problem(int width, int height) {
 }
 
 struct video_writer::impl {
+    /// Replaces the finished part file by one with the sound track beside its frames.
+    bool add_sound(const pcm& sound);
+
     std::string part, final_path, codec, error;
     std::unique_ptr<video_file> file;
     video_options options;
     cv::Size size;
+    double fps = 0;
     std::vector<cv::Mat> slots;        // each with its own pixels
     std::size_t head = 0, count = 0;  // queue of filled slots: [head, head + count)
     std::size_t queued = 0, frames = 0, dropped = 0, lost = 0;
-    double encode_s = 0;
+    double encode_s = 0, sound_s = 0;
     bool closing = false, closed = false;
     mutable std::mutex m;
     std::condition_variable cv;
@@ -70,10 +75,25 @@ struct video_writer::impl {
     }
 };
 
+bool video_writer::impl::add_sound(const pcm& sound) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::string with_sound = final_path.substr(0, final_path.size() - 4) + ".part.sound.mp4";
+    error = add_sound_track(part, with_sound, sound, static_cast<double>(frames) / fps);
+    sound_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (!error.empty()) {
+        error = "adding the sound: " + error;
+        std::filesystem::remove(with_sound);
+        return false;
+    }
+    std::filesystem::rename(with_sound, part);
+    return true;
+}
+
 video_writer::video_writer(const std::string& stem, int width, int height, double fps, video_options options) : impl_(std::make_unique<impl>()) {
     auto& w = *impl_;
     if (const auto problem = size_problem(width, height)) throw std::runtime_error(*problem);
     w.options = options;
+    w.fps = fps;
     // H.264 and its 4:2:0 chroma want even sides: an odd last row or column is left out
     w.size = {width & ~1, height & ~1};
     std::string why;
@@ -123,7 +143,7 @@ bool video_writer::push(const cv::Mat& frame, double budget_ms) {
     return true;
 }
 
-void video_writer::close() {
+void video_writer::close(const pcm* sound) {
     auto& w = *impl_;
     {
         std::lock_guard lock(w.m);
@@ -132,11 +152,12 @@ void video_writer::close() {
     }
     w.cv.notify_all();
     w.encoder.join();
-    const bool ok = w.file->finish();
+    bool ok = w.file->finish();
     w.error = w.file->error();
     w.frames = ok ? w.file->frames() : decodable_frames(w.part);
     w.lost = w.queued - std::min(w.queued, w.frames);
     w.file.reset();
+    if (ok && sound && w.codec == video_file::codecs[0].name) ok = w.add_sound(*sound);
     // a video that failed keeps its part name, as every output of a failed run does
     if (ok) std::filesystem::rename(w.part, w.final_path);
     else w.final_path = w.part;
@@ -157,6 +178,7 @@ std::size_t video_writer::lost() const {
     return impl_->lost;
 }
 const std::string& video_writer::error() const { return impl_->error; }
+double video_writer::sound_seconds() const { return impl_->sound_s; }
 double video_writer::encode_seconds() const {
     std::lock_guard lock(impl_->m);
     return impl_->encode_s;

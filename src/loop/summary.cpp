@@ -10,7 +10,6 @@ namespace neuroloop::loop {
 std::string run_status(const run_profile& p) {
     if (!p.error.empty()) return "failed";
     if (!p.failure.empty()) return "numerical_failure";
-    if (p.stopped) return "stopped";
     return p.interrupted ? "interrupted" : "completed";
 }
 
@@ -71,18 +70,14 @@ void write_summary(const std::string& path, const trial_state& state, const reco
         {"video", p.video.path.empty() ? nlohmann::json(nullptr)
                                        : nlohmann::json{{"file", std::filesystem::path(p.video.path).filename().string()}, {"codec", p.video.codec},
                                                         {"frames", p.video.frames}, {"dropped_frames", p.video.dropped},
-                                                        {"lost_frames", p.video.lost}, {"error", p.video.error}}},
+                                                        {"lost_frames", p.video.lost}, {"error", p.video.error},
+                                                        {"start_s", p.video.start_s}, {"sound", p.video.sound}, {"sound_s", p.video.sound_s}}},
         {"deadline_misses", p.deadline_misses},
         {"max_lag_ms", p.max_lag_ms},
         {"realtime", p.realtime},
         {"spikes", spikes},
         {"rates_hz", rates},
         {"interrupted", p.interrupted},
-        {"stopped", p.stopped},
-        // what the live page cost: snapshots published, those a client polled too slowly for
-        {"live", p.live ? nlohmann::json{{"published", p.live->published}, {"dropped_snapshots", p.live->dropped},
-                                         {"max_clients", p.live->max_clients}, {"paused_s", p.live->paused_s}}
-                        : nlohmann::json(nullptr)},
         {"failure", p.failure},
         {"metrics", metrics},
         {"error", p.error},

@@ -11,6 +11,7 @@
 #include "neuroloop/core/suggest.hpp"
 
 #include "trial_parts.hpp"
+#include "trial_sound.hpp"
 
 namespace neuroloop::loop {
 
@@ -27,6 +28,7 @@ std::shared_ptr<const trial_model> build_trial(const scenario::scenario_spec& sp
                                 fmt::format("loop step {} ms is not a whole number of brain steps of {} ms", core::to_ms(spec.step), m->brain.dt_ms),
                                 "step_ms a multiple of the brain's dt_ms");
     m->brain_steps_per_step = static_cast<std::uint64_t>(spec.step / m->brain.dt_ticks);
+    if (m->video) m->sounds = load_sounds(spec);
     const core::tick interval = spec.trace_interval.value_or(m->brain.trace_interval);
     m->trace_period = std::max(spec.step, (interval + spec.step - 1) / spec.step * spec.step);
     return m;
@@ -64,8 +66,6 @@ trial_state::parts::parts(std::shared_ptr<const trial_model> m, std::size_t n_th
         const auto period = tf_period(t.name, t.rate_hz, t.rate_loc);
         tfs.push_back({t.name, period, make_transfer_function({t, model->brain, bus, period})});
     }
-    // every channel is declared now: the world's objects may read any of them
-    world.connect(bus);
     // events are stamped with the end of the step that produced them
     const auto stamp = [this] { return core::to_ms(static_cast<core::tick>(steps_done + 1) * model->step); };
     for (const auto& [source, p] : programs)
@@ -107,7 +107,8 @@ void trial_state::parts::set_up_cameras() {
 
 void trial_state::parts::log(double t_ms, std::string_view source, std::string_view what, std::string_view detail) {
     if (out.rec) out.rec->event(t_ms, source, what, detail);
-    if (out.video) out.video->note(source, what, detail);
+    if (!out.video) return;
+    if (const auto warning = out.video->note(t_ms, source, what, detail)) log(t_ms, "video", "warning", *warning);
 }
 
 trial_state::trial_state(std::shared_ptr<const trial_model> model, std::size_t threads) : parts_(std::make_unique<parts>(std::move(model), threads)) {}

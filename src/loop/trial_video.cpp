@@ -1,5 +1,7 @@
 #include "trial_video.hpp"
 
+#include <chrono>
+
 #include <fmt/format.h>
 
 namespace neuroloop::loop {
@@ -24,21 +26,38 @@ void trial_video::check_size(const render::camera_spec& observer, const brain::b
 }
 
 trial_video::trial_video(const std::string& dir, const camera_rig& rig, std::size_t observer, std::optional<std::size_t> inset,
-                         const brain::brain_model& brain, bool realtime)
+                         const brain::brain_model& brain, std::shared_ptr<const sound_library> sounds, bool realtime)
     : brain_(brain),
       observer_(observer),
       inset_(inset),
       realtime_(realtime),
+      rate_hz_(rig.spec(observer).rate_hz),
       writer_(dir + "/video", rig.spec(observer).width, frame_height(rig.spec(observer), brain), rig.spec(observer).rate_hz),
-      strip_(groups_of(brain), 2000) {}
+      strip_(groups_of(brain), 2000) {
+    if (sounds) sound_.emplace(std::move(sounds));
+}
 
-void trial_video::note(std::string_view source, std::string_view event, std::string_view detail) {
+std::optional<std::string> trial_video::note(double t_ms, std::string_view source, std::string_view event, std::string_view detail) {
     if (source.starts_with("actor.")) labels_.action = event;
     if (event == "sequence") labels_.behaviour = detail;
+    return sound_ ? sound_->note(t_ms, source, event, detail) : std::nullopt;
+}
+
+void trial_video::close() {
+    if (!sound_ || !first_frame_) return writer_.close();
+    // one frame's time past the last frame: the writer cuts the track to the video's length
+    const double frame_s = 1 / rate_hz_;
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto track = sound_->mix(core::to_s(*first_frame_), core::to_s(last_frame_ - *first_frame_) + frame_s);
+    const double mixing_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    writer_.close(&track);
+    sound_s_ = mixing_s + writer_.sound_seconds();
 }
 
 void trial_video::frame(core::tick t, const camera_rig& rig) {
     labels_.t_s = core::to_s(t);
+    if (!first_frame_) first_frame_ = t;
+    last_frame_ = t;
     const cv::Mat* inset = inset_ ? &rig.image(*inset_) : nullptr;
     io::compose_frame(rig.image(observer_), inset, labels_, brain_.n_neurons ? &strip_ : nullptr, frame_);
     writer_.push(frame_, realtime_ ? realtime_budget_ms : -1);

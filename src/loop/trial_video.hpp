@@ -2,12 +2,16 @@
 // video.mp4 of a trial: the observer camera's frames with the robot-eye inset, labels for the
 // robot's behaviour and the actor's action, and the spike-raster strip, handed to the encoder
 // thread. Without --realtime the loop waits for a free slot so every frame is kept; with it, a
-// frame that finds the queue full for longer than the budget is dropped and counted.
+// frame that finds the queue full for longer than the budget is dropped and counted. With the
+// scene's sounds (trial_sound.hpp), close() gives the file a sound track whose time 0 is the
+// first frame's: the file's frames are evenly spaced at the camera's rate, so the track keeps
+// time with the trial unless frames were dropped.
 #include <optional>
 #include <string>
 #include <string_view>
 
 #include "camera_rig.hpp"
+#include "trial_sound.hpp"
 #include "neuroloop/brain/brain.hpp"
 #include "neuroloop/io/video_frame.hpp"
 #include "neuroloop/io/video_writer.hpp"
@@ -24,23 +28,37 @@ public:
     static void check_size(const render::camera_spec& observer, const brain::brain_model& brain);
 
     trial_video(const std::string& dir, const camera_rig& rig, std::size_t observer, std::optional<std::size_t> inset,
-                const brain::brain_model& brain, bool realtime);
+                const brain::brain_model& brain, std::shared_ptr<const sound_library> sounds, bool realtime);
     io::raster_strip& strip() { return strip_; }
-    /// Keeps the latest behaviour (a motor program's sequence) and actor action for the labels.
-    void note(std::string_view source, std::string_view event, std::string_view detail);
+    /// Keeps the latest behaviour (a motor program's sequence) and actor action for the labels,
+    /// and the sound an event plays; returns a warning for events.csv if it should play one but
+    /// has none (trial_sound::note).
+    std::optional<std::string> note(double t_ms, std::string_view source, std::string_view event, std::string_view detail);
     /// Composes and queues the observer's frame taken at t.
     void frame(core::tick t, const camera_rig& rig);
-    void close() { writer_.close(); }
+    /// Finishes the file, with the sound track mixed from the events noted.
+    void close();
     const io::video_writer& writer() const { return writer_; }
+    /// The trial time of the first frame, which is the file's time 0 (0 before any frame).
+    double start_s() const { return first_frame_ ? core::to_s(*first_frame_) : 0; }
+    /// Whether close() gave the file a sound track.
+    bool has_sound() const { return sound_ && first_frame_ && writer_.codec() == "H.264"; }
+    /// Wall time close() spent mixing the sound track and adding it to the file.
+    double sound_seconds() const { return sound_s_; }
 
 private:
     const brain::brain_model& brain_;
     std::size_t observer_;
     std::optional<std::size_t> inset_;
     bool realtime_;
+    double rate_hz_;  ///< the observer's frames per second
     io::video_writer writer_;
     io::raster_strip strip_;
     io::frame_labels labels_;
+    std::optional<trial_sound> sound_;
+    std::optional<core::tick> first_frame_;  ///< the trial time of the video's time 0
+    core::tick last_frame_ = 0;
+    double sound_s_ = 0;
     cv::Mat frame_;
 };
 

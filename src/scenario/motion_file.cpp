@@ -103,6 +103,7 @@ motor::motion_file read_motion_file(const std::string& file) {
     if (const auto p = root.get("poses"))
         for (const auto& [name, joints] : p->entries()) poses.emplace_back(name, read_joints(joints));
     for (const auto& [name, seq] : root.at("sequences").entries()) m.sequences.push_back(read_sequence(name, seq, poses));
+    if (const auto sounds = root.get("sounds")) m.sounds = read_sound_file(sounds->as_input_file(file, "sound file", core::max_text_bytes), sounds->loc());
     root.finish();
     return m;
 }

@@ -12,6 +12,8 @@
 
 #include <opencv2/core/mat.hpp>
 
+#include "neuroloop/io/audio.hpp"
+
 namespace neuroloop::io {
 
 struct video_options {
@@ -39,8 +41,9 @@ public:
     /// none freed up in time. Allocates nothing.
     bool push(const cv::Mat& frame, double budget_ms);
     /// Encodes what is queued, finishes the file and gives it its name; after a failure (see
-    /// error()) the file keeps its part name.
-    void close();
+    /// error()) the file keeps its part name. With `sound` (time 0 at the first frame), the
+    /// file also gets it as an AAC track as long as the video (H.264 only: an AVI has none).
+    void close(const pcm* sound = nullptr);
 
     const std::string& path() const;   ///< the final file name, video.mp4 or video.avi (video.part.* after a failure)
     const std::string& codec() const;  ///< "H.264" or "MJPG"
@@ -49,6 +52,7 @@ public:
     std::size_t lost() const;          ///< queued but refused by the encoder or the file
     const std::string& error() const;  ///< the first encoding or writing failure, empty if none (valid after close)
     double encode_seconds() const;     ///< wall time the encoder thread spent encoding and writing
+    double sound_seconds() const;      ///< wall time close() spent adding the sound track (valid after close)
 
 private:
     struct impl;

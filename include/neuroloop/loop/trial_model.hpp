@@ -12,6 +12,8 @@
 
 namespace neuroloop::loop {
 
+struct sound_library;
+
 struct trial_options {
     std::optional<double> duration_s;    ///< overrides the scenario's
     std::optional<std::uint64_t> seed;   ///< overrides the scenario's
@@ -27,6 +29,9 @@ struct trial_model {
     core::tick trace_period = 1000;         ///< traces.csv rows every this many ticks (a whole number of steps)
     bool video = true;
     brain::brain_model brain;
+    /// the clips of the scene's sound files when the trial is filmed (nullptr: none); the
+    /// video's sound track is mixed from them
+    std::shared_ptr<const sound_library> sounds;
 
     double duration_ms() const { return static_cast<double>(n_steps) * core::to_ms(step); }
 };

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "neuroloop/core/error.hpp"
+#include "neuroloop/motor/sound_spec.hpp"
 
 namespace neuroloop::motor {
 
@@ -34,6 +35,7 @@ struct motion_sequence {
 struct motion_file {
     std::string robot;
     std::vector<motion_sequence> sequences;
+    std::optional<sound_bank_spec> sounds;  ///< what its sounds sound like, if it says
 };
 
 /// Plays one sequence at a time onto a robot's joint targets.

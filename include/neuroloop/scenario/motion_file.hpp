@@ -7,7 +7,10 @@
 
 namespace neuroloop::scenario {
 
-/// Reads a motor file; throws core::input_error with file:line:col.
+/// Reads a motor file, and the sound file it names; throws core::input_error with file:line:col.
 motor::motion_file read_motion_file(const std::string& file);
+
+/// Reads a sound file (named at `named_at`); throws core::input_error with file:line:col.
+motor::sound_bank_spec read_sound_file(const std::string& file, const core::source_loc& named_at);
 
 }  // namespace neuroloop::scenario
