@@ -6,6 +6,7 @@
 # the one it slithers with. past.reached_s says when its centre of mass was 0.2 m past the poles,
 # touch.reached_s when it first touched one (−1: never).
 name: snake_passing
+figure: passing   # tools/plot_run.py draws figure.png in the run directory
 brain: ../brains/snake_passing.yaml
 duration_s: 40
 seed: 1
@@ -24,8 +25,8 @@ world:
     - {name: floor, kind: ground}
     - {name: left_pole, kind: pole, x_m: 0.3, y_m: 0.175, radius_m: 0.03, height_m: 0.3, touch: true}
     - {name: right_pole, kind: pole, x_m: 0.3, y_m: -0.175, radius_m: 0.03, height_m: 0.3, touch: true}
-    - {name: left_led, kind: blinker, frequency_hz: 50, xyz_m: "0.255 0.175 0.1", radius_m: 0.015}
-    - {name: right_led, kind: blinker, frequency_hz: 50, xyz_m: "0.255 -0.175 0.1", radius_m: 0.015}
+    - {name: left_led, kind: blinker, frequency_hz: 50, xyz_m: [0.255, 0.175, 0.1], radius_m: 0.015}
+    - {name: right_led, kind: blinker, frequency_hz: 50, xyz_m: [0.255, -0.175, 0.1], radius_m: 0.015}
 cameras:
   - {name: observer, xyz_m: [-0.5, -0.9, 0.6], look_at_m: [0.25, 0, 0.05], width: 640, height: 480, fov_deg: 60, rate_hz: 25}
   - {name: dvs, robot: snake, link: dvs, width: 64, height: 64, fov_deg: 120, rate_hz: 200, floor: false}

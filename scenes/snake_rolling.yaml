@@ -2,6 +2,7 @@
 # into a coil that cannot roll on a plane (that amplitude is for wrapping a pole); 8 degrees
 # bend it into a shallow arc that rolls.
 name: snake_rolling
+figure: gait   # tools/plot_run.py draws figure.png in the run directory (seed 001 Fig. 6)
 duration_s: 10
 trace_interval_ms: 10             # joint angles, IMU and poses into traces.csv
 world:

@@ -1,6 +1,7 @@
 # The NeuroSnake slithers on flat ground with the gait of seed 001 (eq. 7, Table II), generated
 # by the chain CPG (eqs. 2-5). Its skin slides along the body more easily than across it.
 name: snake_slithering
+figure: gait   # tools/plot_run.py draws figure.png in the run directory (seed 001 Fig. 6)
 duration_s: 25.2                   # four cycles of the lateral wave (ω = 1 rad/s)
 trace_interval_ms: 10             # joint angles, IMU and poses into traces.csv
 world:
