@@ -1,5 +1,7 @@
 #include <unistd.h>
 
+#include <chrono>
+#include <optional>
 #include <thread>
 
 #include <cstdlib>
@@ -12,6 +14,7 @@
 #include "neuroloop/core/interrupt.hpp"
 #include "neuroloop/core/suggest.hpp"
 #include "neuroloop/core/wiring.hpp"
+#include "neuroloop/loop/live_server.hpp"
 #include "neuroloop/loop/trial.hpp"
 #include "neuroloop/scenario/scenario.hpp"
 #include "neuroloop/loop/sensor.hpp"
@@ -78,9 +81,25 @@ int run_command(const run_args& a, const std::atomic<bool>& interrupt) {
         o.video = !a.no_video && spec.video;
         o.progress = isatty(STDERR_FILENO);
         o.interrupt = &interrupt;
+        // a bad address is found before the trial is built
+        const auto address = a.serve.empty() ? std::pair<std::string, int>{} : loop::parse_serve_address(a.serve, {"--serve"});
         loop::trial t(spec, o);
         warn_unread_outputs(t);
+        std::optional<loop::live_view> live;
+        std::optional<loop::live_server> server;
+        if (!a.serve.empty()) {
+            const auto& [host, port] = address;
+            live.emplace(t.state(), o.realtime, &interrupt);
+            t.watch(*live);
+            server.emplace(*live, host, port);
+            // the address on a line of its own, at once: a script or test waits for it
+            fmt::print("serving {} live at http://{}:{}/\n", spec.name, host.find(':') == std::string::npos ? host : "[" + host + "]", server->port());
+            std::fflush(stdout);
+        }
         const auto r = t.run();
+        // a page polling now sees that the run is over before the server goes
+        if (server && live->stats().max_clients > 0) std::this_thread::sleep_for(std::chrono::milliseconds(600));
+        server.reset();
         if (r.exit_code == core::exit_numerical)
             fmt::print(stderr, "neuroloop: {}; outputs up to it in {}\n", r.failure, r.out_dir);
         else if (r.exit_code == core::exit_interrupted)
