@@ -45,6 +45,8 @@ pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom tinyxml)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+# the live page's server (run --serve); Debian builds it as a library, whose flags the .pc gives
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
 # the revision summary.json records, taken when the build is configured
 execute_process(COMMAND git describe --always --dirty WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
@@ -81,7 +83,13 @@ add_compile_options(-ffp-contract=off)
 # the engine is everything but the command line and its benchmark harness (src/app)
 file(GLOB_RECURSE engine_sources CONFIGURE_DEPENDS src/*.cpp)
 list(FILTER engine_sources EXCLUDE REGEX "/src/app/")
-add_library(neuroloop_engine STATIC ${engine_sources} ${PROJECT_BINARY_DIR}/generated/revision.cpp)
+# the live page's files, built into the binary: the server reads nothing from disk
+file(GLOB live_page_files CONFIGURE_DEPENDS src/loop/live/page/*)
+add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/generated/live_page.cpp
+  COMMAND ${CMAKE_COMMAND} "-DFILES=${live_page_files}" -DOUT=${PROJECT_BINARY_DIR}/generated/live_page.cpp
+          -P ${PROJECT_SOURCE_DIR}/src/loop/live/embed_page.cmake
+  DEPENDS ${live_page_files} src/loop/live/embed_page.cmake VERBATIM)
+add_library(neuroloop_engine STATIC ${engine_sources} ${PROJECT_BINARY_DIR}/generated/revision.cpp ${PROJECT_BINARY_DIR}/generated/live_page.cpp)
 # the Hodgkin–Huxley membranes spend their time in exp: fast math lets the compiler call the
 # vector exp of glibc's libmvec (contraction stays off, as everywhere)
 set_source_files_properties(src/brain/neurons/hh.cpp PROPERTIES COMPILE_OPTIONS "-ffast-math;-ffp-contract=off")
@@ -94,7 +102,7 @@ target_include_directories(neuroloop_engine PUBLIC include PRIVATE src)
 target_compile_definitions(neuroloop_engine PUBLIC NEUROLOOP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(neuroloop_engine
   PUBLIC fmt::fmt Threads::Threads Eigen3::Eigen PkgConfig::ODE ${OpenCV_LIBS}
-  PRIVATE neuroloop_warnings yaml-cpp nlohmann_json::nlohmann_json muparser::muparser PkgConfig::URDFDOM PkgConfig::OSMESA PkgConfig::LIBAV assimp::assimp OpenSSL::Crypto)
+  PRIVATE neuroloop_warnings yaml-cpp nlohmann_json::nlohmann_json muparser::muparser PkgConfig::URDFDOM PkgConfig::OSMESA PkgConfig::LIBAV assimp::assimp OpenSSL::Crypto PkgConfig::HTTPLIB)
 target_include_directories(neuroloop_engine SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 
 file(GLOB app_sources CONFIGURE_DEPENDS src/app/*.cpp)

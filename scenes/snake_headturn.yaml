@@ -20,8 +20,8 @@ world:
   objects:
     - {name: floor, kind: ground}
     # at 1 m and ±22°, each LED stays in its half of the 90° field while the head turns 0.2 rad (11°)
-    - {name: led_left, kind: blinker, frequency_hz: 300, switch_every_s: 1, xyz_m: "1 0.4 0.05", radius_m: 0.03}
-    - {name: led_right, kind: blinker, frequency_hz: 300, switch_every_s: 1, xyz_m: "1 -0.4 0.05", radius_m: 0.03}
+    - {name: led_left, kind: blinker, frequency_hz: 300, switch_every_s: 1, xyz_m: [1, 0.4, 0.05], radius_m: 0.03}
+    - {name: led_right, kind: blinker, frequency_hz: 300, switch_every_s: 1, xyz_m: [1, -0.4, 0.05], radius_m: 0.03}
 cameras:
   - {name: dvs, robot: snake, link: dvs, width: 128, height: 128, fov_deg: 90, rate_hz: 1000, floor: false}
 sensors:

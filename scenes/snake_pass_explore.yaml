@@ -24,8 +24,8 @@ world:
     - {name: floor, kind: ground}
     - {name: left_pole, kind: pole, x_m: 0.3, y_m: 0.155, radius_m: 0.03, height_m: 0.3, touch: true}
     - {name: right_pole, kind: pole, x_m: 0.3, y_m: -0.155, radius_m: 0.03, height_m: 0.3, touch: true}
-    - {name: left_led, kind: blinker, frequency_hz: 50, xyz_m: "0.255 0.155 0.1", radius_m: 0.015}
-    - {name: right_led, kind: blinker, frequency_hz: 50, xyz_m: "0.255 -0.155 0.1", radius_m: 0.015}
+    - {name: left_led, kind: blinker, frequency_hz: 50, xyz_m: [0.255, 0.155, 0.1], radius_m: 0.015}
+    - {name: right_led, kind: blinker, frequency_hz: 50, xyz_m: [0.255, -0.155, 0.1], radius_m: 0.015}
 cameras:
   - {name: dvs, robot: snake, link: dvs, width: 64, height: 64, fov_deg: 120, rate_hz: 200, floor: false}
 sensors:

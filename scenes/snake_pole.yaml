@@ -34,7 +34,7 @@ world:
   objects:
     - {name: floor, kind: ground}
     - {name: pole, kind: pole, x_m: 1.0, y_m: 0.45, radius_m: 0.07, height_m: 1.5}
-    - {name: led, kind: blinker, frequency_hz: 50, xyz_m: "0.909 0.409 0.07", radius_m: 0.03}
+    - {name: led, kind: blinker, frequency_hz: 50, xyz_m: [0.909, 0.409, 0.07], radius_m: 0.03}
 cameras:
   - {name: observer, xyz_m: [-0.2, -1.8, 0.9], look_at_m: [0.5, 0.2, 0.4], width: 640, height: 480, fov_deg: 60, rate_hz: 25}
   - {name: dvs, robot: snake, link: dvs, width: 64, height: 64, fov_deg: 60, rate_hz: 200, floor: false}

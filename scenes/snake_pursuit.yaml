@@ -26,9 +26,9 @@ world:
         eye_vergence: {eye_pan_left: 0.5, eye_pan_right: -0.5}
   objects:
     - {name: floor, kind: ground}
-    - {name: screen, kind: box, size_m: "0.02 3 1.2", xyz_m: "2.06 0 0.6", colour: "0.1 0.2 0.9"}
+    - {name: screen, kind: box, size_m: [0.02, 3, 1.2], xyz_m: [2.06, 0, 0.6], colour: [0.1, 0.2, 0.9]}
     # 1.963 m before the left eye, ±0.638 m is ±18°
-    - {name: ball, kind: oscillator, axis: y, amplitude_m: 0.638, offset_m: 0.015, frequencies_hz: "0.1 0.2 0.3", cycles_each: 2, xyz_m: "2.0 0 0.031", radius_m: 0.06}
+    - {name: ball, kind: oscillator, axis: y, amplitude_m: 0.638, offset_m: 0.015, frequencies_hz: [0.1, 0.2, 0.3], cycles_each: 2, xyz_m: [2.0, 0, 0.031], radius_m: 0.06}
 cameras:
   - {name: observer, xyz_m: [-0.6, -0.9, 0.5], look_at_m: [1.0, 0, 0.1], width: 640, height: 480, fov_deg: 60, rate_hz: 25}
   - {name: eye_left, robot: snake, link: camera_left, width: 320, height: 240, fov_deg: 60, rate_hz: 60}

@@ -20,7 +20,7 @@ world:
       axial_friction: 0.05
   objects:
     - {name: floor, kind: ground}
-    - {name: led, kind: blinker, frequency_hz: 50, xyz_m: "1.0 0.3 0.05", radius_m: 0.05}
+    - {name: led, kind: blinker, frequency_hz: 50, xyz_m: [1.0, 0.3, 0.05], radius_m: 0.05}
 cameras:
   - {name: dvs, robot: snake, link: dvs, width: 64, height: 64, fov_deg: 60, rate_hz: 200, floor: false}
 sensors:

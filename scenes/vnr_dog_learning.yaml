@@ -24,10 +24,10 @@ world:
       touch: [body, head]
   objects:
     - {name: floor, kind: ground}
-    - {name: street, kind: image, file: assets/suburban_street.png, width_m: 9.6, height_m: 5.4, xyz_m: "6 0 2.4", yaw_deg: 180}
+    - {name: street, kind: image, file: assets/suburban_street.png, width_m: 9.6, height_m: 5.4, xyz_m: [6, 0, 2.4], yaw_deg: 180}
     - name: actor
       kind: actor
-      xyz_m: "4.5 0.4 0"
+      xyz_m: [4.5, 0.4, 0]
       script:
         - {at_s: 0.5, do: walk_to, x_m: 1.8, y_m: 0}
         - {at_s: 3, do: offer_bone}

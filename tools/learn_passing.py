@@ -32,8 +32,8 @@ def episode_scene(template, gap_m, amplitude):
         if side and obj["kind"] == "pole":
             obj["y_m"] = round(side * y, 4)
         elif side:
-            x, _, z = obj["xyz_m"].split()
-            obj["xyz_m"] = f"{x} {side * y:.4f} {z}"
+            x, _, z = obj["xyz_m"]
+            obj["xyz_m"] = [x, round(side * y, 4), z]
     scene["motor"][0]["script"][1]["set"]["amplitude_scale"] = round(amplitude, 3)
     return scene
 

@@ -29,7 +29,7 @@ def episode_scene(template, bearing_deg, bias_deg):
     b = math.radians(bearing_deg)
     for obj in scene["world"]["objects"]:
         if obj["name"] == "led":
-            obj["xyz_m"] = f"{DISTANCE_M * math.cos(b):.4f} {DISTANCE_M * math.sin(b):.4f} 0.05"
+            obj["xyz_m"] = [round(DISTANCE_M * math.cos(b), 4), round(DISTANCE_M * math.sin(b), 4), 0.05]
     scene["motor"][0]["script"] = [{"at_s": 0, "set": {"bias_deg": round(bias_deg, 2)}}]
     return scene
 

@@ -76,6 +76,8 @@ int main(int argc, char** argv) {
     run->add_flag("--realtime", r.realtime, "pace steps to the wall clock and count deadline misses");
     run->add_flag("--no-video", r.no_video, "do not render video.mp4");
     run->add_flag("--overwrite", r.overwrite, "--out may hold an earlier run: delete what it wrote first (nothing else)");
+    run->add_option("--serve", r.serve,
+                    "watch and drive the trial in a web page served at [HOST:]PORT while it runs (host 127.0.0.1 unless named; port 0: any free one, printed)");
     run->add_option("--camera", r.camera,
                     "feed a video file or camera device (a number) to the robot's camera instead of rendering it; NAME=SOURCE picks the camera");
 

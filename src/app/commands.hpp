@@ -16,6 +16,7 @@ struct run_args {
     bool overwrite = false;         ///< --out may hold an earlier run, deleted first
     std::vector<std::string> argv;  ///< the whole command line, for summary.json
     std::string camera;  ///< "SOURCE" or "CAMERA=SOURCE": live input in place of a rendered camera
+    std::string serve;   ///< "[HOST:]PORT": serve the live page there while the trial runs
 };
 
 struct bench_args {

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "neuroloop/io/csv.hpp"
+#include "neuroloop/loop/live_view.hpp"
 
 namespace neuroloop::loop {
 
@@ -94,6 +95,7 @@ void recorder::event(double t_ms, std::string_view source, std::string_view what
     events_.put(',');
     events_.put_field(detail);
     events_.end_row();
+    if (live_) live_->event(t_ms, source, what, detail);
     if (log_) {
         log_->event_t_ms.push_back(t_ms);
         log_->event_source.emplace_back(source);

@@ -15,6 +15,8 @@
 
 namespace neuroloop::loop {
 
+class live_view;
+
 class recorder {
 public:
     recorder(const std::string& dir, const brain::brain_model& m, const core::signal_bus& bus, double duration_ms);
@@ -29,6 +31,8 @@ public:
     void feed(io::raster_strip* strip) { strip_ = strip; }
     /// Also keeps every row in `log`, in columns (from now on).
     void keep(run_log* log);
+    /// Also hands every events.csv row to `view` as it is written (from now on).
+    void tell(live_view* view) { live_ = view; }
 
     /// Mean over neurons with at least two intervals of CV = sd(ISI)/mean(ISI), for populations
     /// that are not spike sources; 0 when no neuron qualifies.
@@ -51,6 +55,7 @@ private:
     std::vector<std::string> trace_names_;  ///< traces.csv's probe column, unquoted, in row order
     io::raster_strip* strip_ = nullptr;
     run_log* log_ = nullptr;
+    live_view* live_ = nullptr;
 };
 
 }  // namespace neuroloop::loop

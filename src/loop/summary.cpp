@@ -10,6 +10,7 @@ namespace neuroloop::loop {
 std::string run_status(const run_profile& p) {
     if (!p.error.empty()) return "failed";
     if (!p.failure.empty()) return "numerical_failure";
+    if (p.stopped) return "stopped";
     return p.interrupted ? "interrupted" : "completed";
 }
 
@@ -78,6 +79,11 @@ void write_summary(const std::string& path, const trial_state& state, const reco
         {"spikes", spikes},
         {"rates_hz", rates},
         {"interrupted", p.interrupted},
+        {"stopped", p.stopped},
+        // what the live page cost: snapshots published, those a client polled too slowly for
+        {"live", p.live ? nlohmann::json{{"published", p.live->published}, {"dropped_snapshots", p.live->dropped},
+                                         {"max_clients", p.live->max_clients}, {"paused_s", p.live->paused_s}}
+                        : nlohmann::json(nullptr)},
         {"failure", p.failure},
         {"metrics", metrics},
         {"error", p.error},

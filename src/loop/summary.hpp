@@ -5,9 +5,11 @@
 #include <utility>
 #include <vector>
 
+#include <optional>
 #include <span>
 
 #include "neuroloop/brain/brain_state.hpp"
+#include "neuroloop/loop/live_view.hpp"
 #include "neuroloop/loop/trial_state.hpp"
 #include "neuroloop/scenario/scenario.hpp"
 #include "provenance.hpp"
@@ -32,13 +34,15 @@ struct run_profile {
         double sound_s = 0;  ///< wall time spent mixing the track and adding it to the file
     } video;
     bool realtime = false, interrupted = false;
+    bool stopped = false;  ///< ended early from the live page (its outputs are complete up to then)
+    std::optional<live_stats> live;  ///< served with --serve
     std::string failure;  ///< the numerical failure that ended the run (its outputs are complete up to it)
     std::string error;    ///< the write or internal error that broke the run off (its outputs stay .part)
     std::vector<std::pair<std::string, double>> metrics;  ///< the scenario's own measures, by name
     struct provenance provenance;
 };
 
-/// "completed", "interrupted", "numerical_failure" (both with complete outputs up to their end)
+/// "completed", "interrupted", "stopped", "numerical_failure" (all with complete outputs up to their end)
 /// or "failed" (an error broke the run off; its CSV files are left as .part).
 std::string run_status(const run_profile& p);
 

@@ -1,6 +1,7 @@
 // A run: the loop around step() (step.cpp) that owns the run directory — provenance, the
 // recorder and the video attached as the state's outputs, rows flushed every simulated second,
-// --realtime pacing, Ctrl-C, and summary.json at the end, also when the run breaks off.
+// --realtime pacing, Ctrl-C, the live view between steps (--serve), and summary.json at the end,
+// also when the run breaks off.
 #include "neuroloop/loop/trial.hpp"
 
 #include <chrono>
@@ -9,6 +10,7 @@
 #include <fmt/chrono.h>
 #include <fmt/format.h>
 
+#include "neuroloop/loop/live_view.hpp"
 #include "progress.hpp"
 #include "provenance.hpp"
 #include "run_directory.hpp"
@@ -39,8 +41,13 @@ struct trial::impl {
     run_profile prof;
     std::optional<progress_line> progress;
     clock_type::time_point t_run;
+    // real-time pacing keeps step k's end at t_pace + k·Δ; it starts afresh after a pause or
+    // when the live view switches it on
+    clock_type::time_point t_pace;
+    bool paced = false;
     std::string failure;
-    bool finished = false;
+    bool finished = false, stopped = false;
+    live_view* live = nullptr;
 
     impl(const scenario::scenario_spec& s, const run_options& o)
         : opt(o), state(build_trial(s, {o.duration_s, o.seed, o.video}), o.threads) {}
@@ -78,6 +85,11 @@ run_result trial::run() {
 
 void trial::start(run_log* log) {
     impl_->guarded([&] { impl_->start(log); });
+}
+
+void trial::watch(live_view& view) {
+    if (started()) throw std::logic_error("a trial is watched from before its start");
+    impl_->live = &view;
 }
 
 bool trial::advance() {
@@ -133,7 +145,8 @@ void trial::impl::fill_profile() {
 }
 
 void trial::impl::pace(core::tick t_end) {
-    const auto deadline = t_run + std::chrono::microseconds(t_end);
+    if (!paced) t_pace = clock_type::now() - std::chrono::microseconds(t_end - state.model().step), paced = true;
+    const auto deadline = t_pace + std::chrono::microseconds(t_end);
     const auto now = clock_type::now();
     prof.max_lag_ms = std::max(prof.max_lag_ms, std::chrono::duration<double, std::milli>(now - deadline).count());
     if (now > deadline + std::chrono::microseconds(state.model().step)) {
@@ -153,6 +166,7 @@ void trial::impl::start(run_log* log) {
     prof.provenance = record_provenance(m.spec, opt.command_line, out_dir);
     rec.emplace(out_dir, m.brain, p.bus, m.duration_ms());
     rec->keep(log);
+    if (live) rec->tell(live);
     if (p.observer) {
         video.emplace(out_dir, *p.rig, *p.observer, p.inset, m.brain, m.sounds, opt.realtime);
         rec->feed(&video->strip());
@@ -168,7 +182,8 @@ void trial::impl::start(run_log* log) {
     progress.emplace(opt.progress);
     if (opt.realtime) p.rig->warm_up(p.world);
     prof.setup_s = seconds_since(t_setup);
-    t_run = clock_type::now();
+    t_run = t_pace = clock_type::now();
+    paced = true;
 }
 
 bool trial::impl::advance() {
@@ -187,8 +202,14 @@ bool trial::impl::advance() {
         rec->flush();
         for (auto& [camera, sensor] : p.sensors) sensor->flush();
     }
-    if (opt.realtime) pace(t_end);
+    if (live ? live->realtime() : opt.realtime) pace(t_end);
+    else paced = false;
     progress->update(core::to_s(t_end), m.duration_ms() / 1000, seconds_since(t_run));
+    if (live) switch (live->between_steps(state)) {
+        case live_view::verdict::stop: return stopped = true, false;
+        case live_view::verdict::held: paced = false; break;
+        case live_view::verdict::go: break;
+    }
     return p.steps_done < m.n_steps;
 }
 
@@ -198,10 +219,18 @@ run_result trial::impl::finish() {
     const auto& m = *p.model;
     if (failure.empty()) finish_frames(state);
     prof.run_s = seconds_since(t_run);
+    if (live) {
+        live->finish();
+        prof.live = live->stats();
+        prof.live->stopped = stopped && p.steps_done < m.n_steps;
+        prof.run_s -= prof.live->paused_s;  // the loop's own time: a held loop does no work
+    }
     progress->done();
     const double sim_ms = core::to_ms(state.now());
-    prof.interrupted = p.steps_done < m.n_steps && failure.empty();
+    prof.stopped = prof.live && prof.live->stopped;
+    prof.interrupted = p.steps_done < m.n_steps && failure.empty() && !prof.stopped;
     prof.failure = failure;
+    if (prof.stopped) rec->event(sim_ms, "loop", "stopped", "stopped from the live page; outputs flushed");
     if (prof.interrupted) rec->event(sim_ms, "loop", "interrupted", opt.interrupt && opt.interrupt->load() ? "stopped by signal; outputs flushed" : "ended before its duration; outputs flushed");
     if (!failure.empty()) rec->event(sim_ms, "loop", "numerical_failure", failure);
     if (prof.deadline_misses > 10) rec->event(sim_ms, "loop", "deadline_misses", fmt::format("{} in all", prof.deadline_misses));
@@ -229,6 +258,7 @@ run_result trial::impl::finish() {
     result.wall_s = prof.setup_s + prof.run_s;
     result.simulated_s = sim_ms / 1000;
     result.failure = failure;
+    // a run stopped from the page ended as asked: exit 0, and summary.json says "stopped"
     result.exit_code = !failure.empty() ? core::exit_numerical : prof.interrupted ? core::exit_interrupted : core::exit_ok;
     return result;
 }

@@ -66,6 +66,8 @@ trial_state::parts::parts(std::shared_ptr<const trial_model> m, std::size_t n_th
         const auto period = tf_period(t.name, t.rate_hz, t.rate_loc);
         tfs.push_back({t.name, period, make_transfer_function({t, model->brain, bus, period})});
     }
+    // every channel is declared now: the world's objects may read any of them
+    world.connect(bus);
     // events are stamped with the end of the step that produced them
     const auto stamp = [this] { return core::to_ms(static_cast<core::tick>(steps_done + 1) * model->step); };
     for (const auto& [source, p] : programs)

@@ -13,6 +13,21 @@
 
 namespace neuroloop::scenario {
 
+namespace {
+// Free-form settings hold text, and their lists (a position, population names) are written with
+// spaces between items; a YAML list of scalars is read as that text, so both spellings work.
+std::string joined_list(const yaml_value& list) {
+    std::string text;
+    for (const auto& item : list.items()) {
+        const std::string s = item.as_string();
+        if (s.empty() || s.find_first_of(" \t\n") != std::string::npos)
+            item.fail(fmt::format("list item '{}' is empty or holds spaces", core::echo(s)), "a number or a name");
+        text += (text.empty() ? "" : " ") + s;
+    }
+    return text;
+}
+}  // namespace
+
 core::settings read_settings(const yaml_value& v, std::initializer_list<const char*> reserved) {
     core::settings s;
     s.loc = v.loc();
@@ -20,7 +35,7 @@ core::settings read_settings(const yaml_value& v, std::initializer_list<const ch
         bool skip = false;
         for (const char* r : reserved) skip |= key == r;
         if (skip) continue;
-        s[key] = {value.as_string(), value.loc()};
+        s[key] = {value.is_sequence() ? joined_list(value) : value.as_string(), value.loc()};
     }
     return s;
 }

@@ -81,6 +81,48 @@ world::robot_spec read_robot(const yaml_value& v, const std::string& file) {
     return r;
 }
 
+// a script's times: at_s from t = 0 while the timeline is known, after_s from the previous
+// entry's start; after an entry that waits (`when`), only after_s, as its start is not known
+world::timed_action read_script_entry(const yaml_value& e, double& last, bool& waited) {
+    world::timed_action a;
+    a.loc = e.loc();
+    a.action = e.at("do").as_string();
+    const auto at = e.get("at_s"), after = e.get("after_s"), when = e.get("when");
+    const std::string times = "at_s (from the start) or after_s (from the previous entry's start)";
+    if (at && after) after->fail("an entry with both at_s and after_s", times);
+    if (at && waited) at->fail("at_s after an entry that waits (when): when that one starts is not known", "after_s, from the previous entry's start");
+    if (at) {
+        a.at_s = read_script_time(e, last);
+    } else if (after || when) {
+        a.after = true;
+        a.at_s = after ? after->as_number(0, 1e7) : 0;
+        last += a.at_s;
+    } else {
+        e.fail("an entry without a time", times + ", or when");
+    }
+    if (when) {
+        a.when = when->as_string(), a.when_loc = when->loc();
+        waited = true;
+        const auto timeout = e.get("timeout_s"), within = e.get("within_s");
+        if (timeout && within) within->fail("an entry with both timeout_s and within_s", "timeout_s (then act anyway) or within_s (then skip it)");
+        if (timeout) a.timeout_s = timeout->as_number(0, 1e7);
+        if (within) a.within_s = within->as_number(0, 1e7);
+    } else {
+        for (const char* key : {"timeout_s", "within_s"})
+            if (auto k = e.get(key)) k->fail(fmt::format("{} of an entry that does not wait", key), "when: a condition, with it");
+    }
+    a.settings = read_settings(e, {"at_s", "after_s", "do", "when", "timeout_s", "within_s"});
+    return a;
+}
+
+std::vector<world::timed_action> read_script(const yaml_value& v) {
+    std::vector<world::timed_action> out;
+    double last = 0;
+    bool waited = false;
+    for (const auto& e : v.items()) out.push_back(read_script_entry(e, last, waited));
+    return out;
+}
+
 }  // namespace
 
 world::world_spec read_world(const yaml_value& v, const std::string& file, core::tick loop_step) {
@@ -101,17 +143,7 @@ world::world_spec read_world(const yaml_value& v, const std::string& file, core:
             // a setting that names a file is resolved like every other path, against this file
             for (auto& [key, value] : os.settings)
                 if (key == "file" || key.ends_with("_file")) value.text = resolve_path(value.text, file);
-            if (auto script = o.get("script")) {
-                double last = 0;
-                for (const auto& e : script->items()) {
-                    world::timed_action a;
-                    a.loc = e.loc();
-                    a.at_s = read_script_time(e, last);
-                    a.action = e.at("do").as_string();
-                    a.settings = read_settings(e, {"at_s", "do"});
-                    os.script.push_back(a);
-                }
-            }
+            if (auto script = o.get("script")) os.script = read_script(*script);
             w.objects.push_back(os);
         }
     v.finish();

@@ -1,8 +1,10 @@
 #include "yaml_value.hpp"
 
+#include <sstream>
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <sstream>
 #include <unordered_map>
 #include <utility>
 
@@ -184,6 +186,15 @@ std::string resolve_path(const std::string& path, const std::string& relative_to
 }
 
 std::array<double, 3> yaml_value::as_triple(double lo, double hi) const {
+    if (node_.IsScalar()) {  // the spelling of free-form settings, "x y z", read the same
+        std::istringstream in(as_string());
+        std::array<double, 3> t{};
+        if (!(in >> t[0] >> t[1] >> t[2]) || !(in >> std::ws).eof())
+            fail(fmt::format("got '{}'", core::echo(as_string())), "a list of three numbers, e.g. [0, 0, 0.5]");
+        for (const double x : t)
+            if (!(x >= lo && x <= hi)) fail(fmt::format("{} is outside {} .. {}", x, lo, hi), "a list of three numbers, e.g. [0, 0, 0.5]");
+        return t;
+    }
     const auto xs = items();
     if (xs.size() != 3) fail(fmt::format("{} numbers given", xs.size()), "a list of three numbers, e.g. [0, 0, 0.5]");
     return {xs[0].as_number(lo, hi), xs[1].as_number(lo, hi), xs[2].as_number(lo, hi)};

@@ -1,8 +1,9 @@
 // The scripted actor: a human figure of boxes, cylinders and balls that walks, raises and swings
-// a bat, squats and offers a bone, following its script. Each action starts at its at_s from the
-// pose the figure has then and eases into its end pose over its duration, so a script can
-// interrupt one action with the next. It always faces look_at_m (the robot). It is drawn and
-// publishes its state; it does not collide.
+// a bat, squats and offers a bone, following its script. Each action starts when its entry does
+// (at its time, or once its `when` holds: script_timeline.hpp) from the pose the figure has then
+// and eases into its end pose over its duration, so a script can interrupt one action with the
+// next. It always faces look_at_m (the robot). It is drawn and publishes its state; it does not
+// collide.
 //   world.<name>.pos.x / .y   where it stands (m)
 //   world.<name>.bat          arm raise with the bat held, 0 (down) … 1 (bat overhead)
 //   world.<name>.bone         0 … 1 as the bone is offered
@@ -11,12 +12,14 @@
 //                             given, e.g. {do: say, text: good dog, reward: 1}); 0 otherwise
 #include <cmath>
 #include <functional>
+#include <optional>
 
 #include <fmt/format.h>
 
 #include "neuroloop/core/suggest.hpp"
 #include "object_settings.hpp"
 #include "scene_object.hpp"
+#include "script_timeline.hpp"
 
 namespace neuroloop::world {
 
@@ -27,8 +30,19 @@ struct pose_state {
     bool bat = false, bone = false;
 };
 
+// an action of the script as read: what it changes of the pose it starts from
+struct action {
+    std::string name, detail;
+    double duration_s = 0, swing_hz = 0, swing_rad = 0, reward = 0;  // swing_hz > 0: an arm swings about its pose
+    bool swing_left = false;
+    double speed_mps = 0, back_m = 0;  // > 0 for walk_to and step_back, which walks back_m away
+    std::optional<Eigen::Vector2d> walk_to;
+    std::optional<bool> bat, bone;
+    std::optional<double> arm, offer, squat;
+};
+
 struct segment {
-    double at_s = 0, duration_s = 0, swing_hz = 0;  // swing_hz > 0: an arm swings about its pose
+    double at_s = 0, duration_s = 0, swing_hz = 0;
     double swing_rad = 0, reward = 0;
     bool swing_left = false;
     std::string action, detail;
@@ -53,7 +67,8 @@ transform at(const Eigen::Vector3d& p, double pitch = 0, const Eigen::Vector3d& 
 
 class actor final : public scene_object {
 public:
-    actor(const object_spec& s, core::signal_bus& bus, core::signal_bus::component who) : name_(s.name) {
+    actor(const object_spec& s, core::signal_bus& bus, core::signal_bus::component who)
+        : name_(s.name), who_(who), timeline_(s.script, "actor." + s.name) {
         core::settings_reader r(s.settings, s.name);
         const Eigen::Vector3d start = vector3_setting(r, "xyz_m", "3 0 0");
         const Eigen::Vector3d look = vector3_setting(r, "look_at_m", "0 0 0");
@@ -63,21 +78,24 @@ public:
         p.x = start.x(), p.y = start.y();
         segment initial_pose;
         initial_pose.from = initial_pose.to = p;
+        segments_.reserve(s.script.size() + 1);  // started during the trial, where the step allocates nothing
         segments_.push_back(initial_pose);
-        for (const auto& a : s.script) add(a);
+        for (const auto& a : s.script) actions_.push_back(read(a));
         const std::string base = fmt::format("world.{}.", s.name);
         const std::pair<const char*, double> initial[] = {{"pos.x", p.x}, {"pos.y", p.y}, {"bat", 0}, {"bone", 0}, {"squat", 0}, {"reward", 0}};
         for (const auto& [q, v] : initial) channels_.push_back(bus.declare_output(base + q, who, v));
     }
 
+    void connect(core::signal_bus& bus) override { timeline_.connect(bus, who_, fmt::format("{}.script", name_)); }
+
     void publish(core::tick t, core::signal_bus& bus, std::vector<world_event>& events) override {
         const double ts = core::to_s(t);
         double reward = 0;
-        for (; next_ < segments_.size() && segments_[next_].at_s <= ts + 1e-9; ++next_) {
-            const segment& s = segments_[next_];
-            if (!s.action.empty()) events.push_back({1000 * s.at_s, "actor." + name_, s.action, s.detail});
+        timeline_.advance(ts, bus, events, [&](std::size_t i, double at_s) {
+            const segment& s = segments_.emplace_back(begin(actions_[i], at_s));
+            events.push_back({1000 * s.at_s, "actor." + name_, s.action, s.detail});
             reward += s.reward;
-        }
+        });
         const pose_state p = state(ts);
         const double values[] = {p.x, p.y, p.bat ? p.arm : 0, p.bone ? p.offer : 0, p.squat, reward};
         for (std::size_t i = 0; i < channels_.size(); ++i) bus.write(channels_[i], values[i]);
@@ -116,51 +134,45 @@ public:
     }
 
 private:
-    void add(const timed_action& a) {
+    action read(const timed_action& a) const {
         const std::vector<std::string> actions{"walk_to", "step_back",  "raise_bat",     "swing_bat", "lower_bat", "drop_bat", "squat",
                                                "stand_up", "offer_bone", "wave_bone", "withdraw_bone", "pet",       "say",      "wait"};
         core::settings_reader r(a.settings, fmt::format("{}.script", name_));
-        segment s;
-        s.at_s = a.at_s;
-        s.action = a.action;
-        s.from = state(a.at_s);
-        s.to = s.from;
+        action s;
+        s.name = a.action;
         s.duration_s = r.number("duration_s", 0.6, 0, 1e6);
         if (a.action == "walk_to" || a.action == "step_back") {
-            const double speed = r.number("speed_mps", a.action == "walk_to" ? 1.0 : 0.7, 1e-3, 100);
+            s.speed_mps = r.number("speed_mps", a.action == "walk_to" ? 1.0 : 0.7, 1e-3, 100);
             if (a.action == "walk_to") {
-                s.to.x = r.number("x_m", -1e4, 1e4), s.to.y = r.number("y_m", -1e4, 1e4);
+                const double x = r.number("x_m", -1e4, 1e4);
+                s.walk_to = Eigen::Vector2d(x, r.number("y_m", -1e4, 1e4));
             } else {
-                const Eigen::Vector2d away = (Eigen::Vector2d(s.from.x, s.from.y) - look_).normalized();
-                const double d = r.number("distance_m", 0.5, 0, 1e4);
-                s.to.x += away.x() * d, s.to.y += away.y() * d;
+                s.back_m = r.number("distance_m", 0.5, 0, 1e4);
             }
-            s.duration_s = std::hypot(s.to.x - s.from.x, s.to.y - s.from.y) / speed;
-            s.detail = fmt::format("to {:.2f} {:.2f}", s.to.x, s.to.y);
         } else if (a.action == "raise_bat") {
-            s.to.bat = true, s.to.arm = 1;
+            s.bat = true, s.arm = 1;
         } else if (a.action == "swing_bat") {
-            s.to.bat = true, s.to.arm = 1;
+            s.bat = true, s.arm = 1;
             s.duration_s = r.number("duration_s", 2, 0, 1e6);
             s.swing_hz = r.number("frequency_hz", 1.5, 0.01, 20);
             s.swing_rad = 0.6;  // a downward chop and back
         } else if (a.action == "wave_bone") {
-            s.to.bone = true, s.to.offer = 1;
+            s.bone = true, s.offer = 1;
             s.duration_s = r.number("duration_s", 2, 0, 1e6);
             s.swing_hz = r.number("frequency_hz", 1.5, 0.01, 20);
             s.swing_rad = 0.25;  // the bone bobs up and down, held out
             s.swing_left = true;
         } else if (a.action == "lower_bat") {
-            s.to.arm = 0;
+            s.arm = 0;
         } else if (a.action == "drop_bat") {
-            s.to.bat = false, s.to.arm = 0, s.duration_s = 0;
+            s.bat = false, s.arm = 0, s.duration_s = 0;
         } else if (a.action == "squat" || a.action == "stand_up") {
-            s.to.squat = a.action == "squat" ? 1 : 0;
+            s.squat = a.action == "squat" ? 1 : 0;
             s.duration_s = r.number("duration_s", 0.8, 0, 1e6);
         } else if (a.action == "offer_bone") {
-            s.to.bone = true, s.to.offer = 1;
+            s.bone = true, s.offer = 1;
         } else if (a.action == "withdraw_bone") {
-            s.to.offer = 0;
+            s.offer = 0;
         } else if (a.action == "pet" || a.action == "say" || a.action == "wait") {
             s.detail = r.text(a.action == "say" ? "text" : "what", a.action == "say" ? "good dog" : "");
             if (a.action != "wait") s.reward = r.number("reward", a.action == "pet" ? 1 : 0, -1e6, 1e6);
@@ -169,7 +181,29 @@ private:
             throw core::input_error(a.loc, fmt::format("{}: unknown action '{}'{}", name_, a.action, core::did_you_mean(a.action, actions)), core::one_of(actions));
         }
         r.finish();
-        segments_.push_back(s);
+        return s;
+    }
+
+    // the segment of an action that starts at at_s, from the pose the actor has then
+    segment begin(const action& a, double at_s) const {
+        segment s;
+        s.at_s = at_s, s.action = a.name, s.detail = a.detail;
+        s.duration_s = a.duration_s, s.swing_hz = a.swing_hz, s.swing_rad = a.swing_rad, s.swing_left = a.swing_left, s.reward = a.reward;
+        s.from = state(at_s);
+        s.to = s.from;
+        if (a.speed_mps > 0) {  // walk_to or step_back
+            Eigen::Vector2d to = a.walk_to.value_or(Eigen::Vector2d(s.from.x, s.from.y));
+            if (!a.walk_to) to += (Eigen::Vector2d(s.from.x, s.from.y) - look_).normalized() * a.back_m;
+            s.to.x = to.x(), s.to.y = to.y();
+            s.duration_s = std::hypot(s.to.x - s.from.x, s.to.y - s.from.y) / a.speed_mps;
+            s.detail = fmt::format("to {:.2f} {:.2f}", s.to.x, s.to.y);
+        }
+        if (a.bat) s.to.bat = *a.bat;
+        if (a.bone) s.to.bone = *a.bone;
+        if (a.arm) s.to.arm = *a.arm;
+        if (a.offer) s.to.offer = *a.offer;
+        if (a.squat) s.to.squat = *a.squat;
+        return s;
     }
 
     const segment& current(double t) const {
@@ -198,9 +232,11 @@ private:
     }
 
     std::string name_;
+    core::signal_bus::component who_;
     Eigen::Vector2d look_;
-    std::vector<segment> segments_;
-    std::size_t next_ = 1;
+    script_timeline timeline_;
+    std::vector<action> actions_;    // the script's, in its order
+    std::vector<segment> segments_;  // those started, in order
     std::vector<std::size_t> channels_;
     const double leg_ = 0.45;
     const shape limb_ = make_shape(shape_kind::box, {0.12, 0.12, 0.45}), torso_ = make_shape(shape_kind::box, {0.24, 0.4, 0.6}),

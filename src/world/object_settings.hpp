@@ -1,5 +1,6 @@
 #pragma once
-// Settings shared by the object kinds: vectors and colours written as space-separated numbers.
+// Settings shared by the object kinds: vectors and colours, given as lists of three numbers (the
+// scenario reads a YAML list [x, y, z] as the text "x y z", which is also accepted).
 #include <array>
 #include <sstream>
 
@@ -15,7 +16,7 @@ inline Eigen::Vector3d vector3_setting(core::settings_reader& r, const std::stri
     std::istringstream in(text);
     Eigen::Vector3d v;
     if (!(in >> v.x() >> v.y() >> v.z()) || !(in >> std::ws).eof())
-        throw core::input_error(r.loc(key), fmt::format("{}: got '{}'", key, text), "three numbers separated by spaces, e.g. \"0 0 0.5\"");
+        throw core::input_error(r.loc(key), fmt::format("{}: got '{}'", key, text), "a list of three numbers, e.g. [0, 0, 0.5]");
     return v;
 }
 
@@ -23,7 +24,7 @@ inline Eigen::Vector3d vector3_setting(core::settings_reader& r, const std::stri
 inline std::array<float, 4> colour_setting(core::settings_reader& r, const std::string& key, const std::string& fallback) {
     const Eigen::Vector3d c = vector3_setting(r, key, fallback);
     if (c.minCoeff() < 0 || c.maxCoeff() > 1)
-        throw core::input_error(r.loc(key), fmt::format("{}: components must lie in [0, 1]", key), "\"r g b\", e.g. \"0.1 0.8 0.2\"");
+        throw core::input_error(r.loc(key), fmt::format("{}: components must lie in [0, 1]", key), "[r, g, b], e.g. [0.1, 0.8, 0.2]");
     return {static_cast<float>(c.x()), static_cast<float>(c.y()), static_cast<float>(c.z()), 1.0f};
 }
 

@@ -15,6 +15,8 @@ namespace neuroloop::world {
 class scene_object {
 public:
     virtual ~scene_object() = default;
+    /// Binds what the object reads of other components' signals, once all are declared.
+    virtual void connect(core::signal_bus& /*bus*/) {}
     /// Writes the object's channels for time t and reports what it started doing.
     virtual void publish(core::tick /*t*/, core::signal_bus& /*bus*/, std::vector<world_event>& /*events*/) {}
     /// Appends how the object looks at time t.

@@ -53,6 +53,10 @@ world::world(const world_spec& spec, core::tick loop_step, std::uint64_t seed, c
 
 world::~world() = default;
 
+void world::connect(core::signal_bus& bus) {
+    for (const auto& o : impl_->objects) o->connect(bus);
+}
+
 void world::advance(core::tick t, core::signal_bus& bus) {
     auto& w = *impl_;
     if (!w.failure.empty()) return;

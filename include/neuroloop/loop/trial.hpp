@@ -15,6 +15,8 @@
 
 namespace neuroloop::loop {
 
+class live_view;
+
 struct run_options {
     std::string out_dir;                 ///< empty: runs/<scene>-<UTC time>; must be new or empty
     bool overwrite = false;              ///< out_dir may hold an earlier run, which is deleted first
@@ -46,6 +48,9 @@ public:
 
     /// Opens the run directory and records the start, keeping the rows in `log` too if given.
     void start(run_log* log = nullptr);
+    /// Hands the state to `view` after every step from now on (before start()): it can pause,
+    /// single-step, stop (exit 0, summary.json's status "stopped") and switch real-time pacing.
+    void watch(live_view& view);
     /// One loop step; false once the trial is over: its duration done, an interrupt, or a
     /// numerical failure (failure() says which).
     bool advance();

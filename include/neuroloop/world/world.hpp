@@ -34,6 +34,11 @@ public:
     world(const world&) = delete;
     world& operator=(const world&) = delete;
 
+    /// Binds what objects read of the signals other components publish (an actor's `when`
+    /// conditions): called once every component has declared its channels, before the first
+    /// advance. Throws input_error naming the scene's file:line:col.
+    void connect(core::signal_bus& bus);
+
     /// Advances from the previous time to t (the end of the step) and writes the sensor channels.
     /// A blow-up stops the physics and is reported by failure(), as it runs on a worker thread.
     void advance(core::tick t, core::signal_bus& bus);

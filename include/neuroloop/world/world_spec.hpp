@@ -58,12 +58,18 @@ struct robot_spec {
     double axial_friction = -1;  ///< μ along each link's x axis (the body axis of a snake); < 0: isotropic
 };
 
-/// One entry of an object's timeline (the actor's script): from at_s, do `action`.
+/// One entry of an object's timeline (the actor's script): from at_s, do `action`; or, with
+/// `when`, wait from at_s until a condition over the published signals holds and do it then.
 struct timed_action {
-    double at_s = 0;
+    double at_s = 0;  ///< from t = 0, or with `after` from when the previous entry began [s]
     std::string action;
     core::settings settings;
     core::source_loc loc;
+    bool after = false;
+    std::string when;  ///< a muparser condition over signal names, true when not 0; empty: none
+    core::source_loc when_loc;
+    double timeout_s = 1e300;  ///< waited this long, the action starts anyway
+    double within_s = 1e300;   ///< waited this long, the entry is skipped
 };
 
 struct object_spec {

@@ -1,0 +1,166 @@
+// Routes of the live page. A client is a page, named by the random id it sends with every
+// request; one unseen for client_timeout_s is gone. The server counts, per client, the
+// snapshots published between two it took: those it dropped.
+#include "neuroloop/loop/live_server.hpp"
+
+#include <chrono>
+#include <map>
+#include <mutex>
+#include <thread>
+
+#include <fmt/format.h>
+#include <httplib.h>
+
+#include "live_page.hpp"
+
+namespace neuroloop::loop {
+
+namespace {
+using clock_type = std::chrono::steady_clock;
+constexpr double client_timeout_s = 3;
+// one thread per client's request in flight, and a few over for those refused
+constexpr std::size_t server_threads = live_server::max_clients + 4;
+
+bool valid_client_id(const std::string& id) {
+    return !id.empty() && id.size() <= 32 && id.find_first_not_of("0123456789abcdefghijklmnopqrstuvwxyz") == std::string::npos;
+}
+}  // namespace
+
+struct live_server::impl {
+    live_view& view;
+    std::string host;
+    int port = 0;
+    httplib::Server svr;
+    std::thread thread;
+
+    struct client {
+        clock_type::time_point seen;
+        std::uint64_t seq = 0;  ///< the last snapshot it took
+    };
+    std::mutex clients_m;
+    std::map<std::string, client> clients;
+
+    impl(live_view& v, std::string h) : view(v), host(std::move(h)) {}
+
+    /// Registers or refreshes the request's client; false when it is new and the page is full.
+    bool admit(const httplib::Request& req, std::string* id_out = nullptr, bool page = false);
+    void routes();
+};
+
+bool live_server::impl::admit(const httplib::Request& req, std::string* id_out, bool page) {
+    const auto now = clock_type::now();
+    std::lock_guard lk(clients_m);
+    std::erase_if(clients, [&](const auto& c) { return std::chrono::duration<double>(now - c.second.seen).count() > client_timeout_s; });
+    if (page) return clients.size() < max_clients;  // the page itself registers with its first request
+    const std::string id = req.get_param_value("client");
+    if (!valid_client_id(id)) return false;
+    auto it = clients.find(id);
+    if (it == clients.end()) {
+        if (clients.size() >= max_clients) return false;
+        it = clients.emplace(id, client{now, 0}).first;
+    }
+    it->second.seen = now;
+    view.note_clients(clients.size());
+    view.note_client();
+    if (id_out) *id_out = id;
+    return true;
+}
+
+void live_server::impl::routes() {
+    const auto refuse = [](httplib::Response& res) {
+        res.status = 503;
+        res.set_content(fmt::format("at most {} pages at once, each with its client id\n", max_clients), "text/plain");
+    };
+    for (const auto& a : live_page::assets()) {
+        // the route is a regular expression: its dots must match only dots
+        std::string route;
+        for (char c : a.path) route += c == '.' ? std::string("\\.") : std::string(1, c);
+        svr.Get(route, [this, a, refuse](const httplib::Request& req, httplib::Response& res) {
+            if (a.path == "/" && !admit(req, nullptr, true)) return refuse(res);
+            res.set_content(a.body.data(), a.body.size(), std::string(a.type).c_str());
+        });
+    }
+    svr.Get("/api/info", [this, refuse](const httplib::Request& req, httplib::Response& res) {
+        if (!admit(req)) return refuse(res);
+        res.set_content(view.info_json(), "application/json");
+    });
+    svr.Get("/api/state", [this, refuse](const httplib::Request& req, httplib::Response& res) {
+        std::string id;
+        if (!admit(req, &id)) return refuse(res);
+        const auto number = [&](const char* key, double fallback) {
+            try {
+                return req.has_param(key) ? std::stod(req.get_param_value(key)) : fallback;
+            } catch (const std::exception&) {
+                return fallback;
+            }
+        };
+        std::uint64_t seq = 0;
+        res.set_content(view.state_json(number("spikes_after", -1), static_cast<std::int64_t>(number("events_after", -1)), seq), "application/json");
+        std::lock_guard lk(clients_m);
+        if (auto it = clients.find(id); it != clients.end()) {
+            if (it->second.seq && seq > it->second.seq + 1) view.note_dropped(seq - it->second.seq - 1);
+            it->second.seq = std::max(it->second.seq, seq);
+        }
+    });
+    svr.Get(R"(/api/pane/(\d{1,3})\.jpg)", [this, refuse](const httplib::Request& req, httplib::Response& res) {
+        if (!admit(req)) return refuse(res);
+        const auto jpeg = view.pane_jpeg(std::stoul(req.matches[1].str()));
+        if (!jpeg) {
+            res.status = 404;
+            return;
+        }
+        res.set_header("Cache-Control", "no-store");
+        res.set_content(*jpeg, "image/jpeg");
+    });
+    const auto control = [this, refuse](const char* path, auto action) {
+        svr.Post(path, [this, refuse, action](const httplib::Request& req, httplib::Response& res) {
+            if (!admit(req)) return refuse(res);
+            action(req);
+            res.set_content("{}", "application/json");
+        });
+    };
+    control("/api/pause", [this](const httplib::Request&) { view.pause(); });
+    control("/api/resume", [this](const httplib::Request&) { view.resume(); });
+    control("/api/step", [this](const httplib::Request&) { view.step_once(); });
+    control("/api/stop", [this](const httplib::Request&) { view.stop(); });
+    control("/api/realtime", [this](const httplib::Request& req) { view.set_realtime(req.get_param_value("on") == "1"); });
+    svr.set_error_handler([](const httplib::Request&, httplib::Response& res) {
+        if (res.body.empty()) res.set_content(fmt::format("{}\n", res.status == 404 ? "not found" : "error"), "text/plain");
+    });
+}
+
+live_server::live_server(live_view& view, const std::string& host, int port) : impl_(std::make_unique<impl>(view, host)) {
+    auto& s = impl_->svr;
+    s.new_task_queue = [] { return new httplib::ThreadPool(server_threads); };
+    // a client that stops reading holds a thread for this long at most
+    s.set_read_timeout(5, 0);
+    s.set_write_timeout(2, 0);
+    s.set_keep_alive_timeout(2);
+    s.set_payload_max_length(1 << 16);
+    impl_->routes();
+    impl_->port = port == 0 ? s.bind_to_any_port(host) : (s.bind_to_port(host, port) ? port : -1);
+    if (impl_->port <= 0) throw core::input_error({"--serve"}, fmt::format("cannot listen on {}:{}", host, port), "a free port on an address of this machine");
+    impl_->thread = std::thread([this] { impl_->svr.listen_after_bind(); });
+}
+
+live_server::~live_server() {
+    impl_->svr.stop();
+    if (impl_->thread.joinable()) impl_->thread.join();
+}
+
+int live_server::port() const { return impl_->port; }
+const std::string& live_server::host() const { return impl_->host; }
+
+std::pair<std::string, int> parse_serve_address(const std::string& text, const core::source_loc& loc) {
+    const auto colon = text.rfind(':');
+    std::string host = colon == std::string::npos ? "127.0.0.1" : text.substr(0, colon);
+    const std::string port = colon == std::string::npos ? text : text.substr(colon + 1);
+    // [::1]:8080 names an IPv6 host
+    if (host.size() >= 2 && host.front() == '[' && host.back() == ']') host = host.substr(1, host.size() - 2);
+    const bool digits = !port.empty() && port.size() <= 5 && port.find_first_not_of("0123456789") == std::string::npos;
+    if (!digits || std::stoi(port) > 65535 || host.empty())
+        throw core::input_error(loc, fmt::format("'{}' is not an address to serve on", text), "[HOST:]PORT with a port in 0..65535 (0: any free port)");
+    return {host, std::stoi(port)};
+}
+
+}  // namespace neuroloop::loop
