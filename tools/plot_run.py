@@ -26,18 +26,22 @@ from figures.snake_nef import headturn, pursuit
 figures = {"pursuit": pursuit, "headturn": headturn, "vnr_dog": vnr_dog, "learning": learning, "path": path, "climb": climb, "gait": gait, "passing": passing}
 
 
+DPI = 110  # legible at this resolution
+
+
 def draw(kind, run):
-    """The figure of a run directory, as a matplotlib Figure."""
-    return figures[kind](run, traces(run))
+    """The figure of a run directory, as a matplotlib Figure laid out as figure.png is saved."""
+    fig = figures[kind](run, traces(run))
+    fig.set_dpi(DPI)
+    fig.tight_layout()
+    return fig
 
 
 def main():
     if len(sys.argv) != 3 or sys.argv[1] not in figures:
         sys.exit(__doc__)
     run = Path(sys.argv[2])
-    fig = draw(sys.argv[1], run)
-    fig.tight_layout()
-    fig.savefig(run / "figure.png", dpi=110)
+    draw(sys.argv[1], run).savefig(run / "figure.png", dpi=DPI)
     print(f"figure → {run / 'figure.png'}")
 
 
