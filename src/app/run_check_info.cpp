@@ -14,6 +14,7 @@
 #include "neuroloop/core/interrupt.hpp"
 #include "neuroloop/core/suggest.hpp"
 #include "neuroloop/core/wiring.hpp"
+#include "neuroloop/io/report_html.hpp"
 #include "neuroloop/loop/live_server.hpp"
 #include "neuroloop/loop/trial.hpp"
 #include "neuroloop/scenario/scenario.hpp"
@@ -56,7 +57,16 @@ void draw_figure(const std::string& kind, const std::string& out_dir) {
     // the script itself, so its #! picks the system Python that has matplotlib (not a python3 on PATH)
     const std::string line = fmt::format("{} {} {}", quoted(NEUROLOOP_TOOLS_DIR "/plot_run.py"), quoted(kind), quoted(out_dir));
     std::fflush(stdout);  // the run's line before the script's
-    if (std::system(line.c_str()) != 0) fmt::print(stderr, "neuroloop: warning: the figure script failed: {}\n", line);
+    if (std::system(line.c_str()) != 0) {
+        fmt::print(stderr, "neuroloop: warning: the figure script failed: {}\n", line);
+        return;
+    }
+    // the trial wrote report.html before there was a figure to show in it
+    try {
+        io::write_run_report(out_dir);
+    } catch (const std::exception& e) {
+        fmt::print(stderr, "neuroloop: warning: {}\n", e.what());
+    }
 }
 
 // a warning, never a failure: an output left unread may be meant for traces.csv

@@ -16,8 +16,8 @@ namespace neuroloop::loop {
 namespace fs = std::filesystem;
 
 namespace {
-constexpr std::array<std::string_view, 9> run_files = {"summary.json", "spikes.csv", "traces.csv", "events.csv", "raster.png",
-                                                       "figure.png",   "video.mp4",  "video.avi",  "dvs_events.csv"};
+constexpr std::array<std::string_view, 10> run_files = {"summary.json", "spikes.csv", "traces.csv", "events.csv",     "raster.png",
+                                                        "figure.png",   "video.mp4",  "video.avi",  "dvs_events.csv", "report.html"};
 constexpr std::string_view inputs_dir = "inputs";  // the provenance copies of the scene and brain files
 
 std::string listed(const std::vector<std::string>& names) {

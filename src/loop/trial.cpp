@@ -10,6 +10,7 @@
 #include <fmt/chrono.h>
 #include <fmt/format.h>
 
+#include "neuroloop/io/report_html.hpp"
 #include "neuroloop/loop/live_view.hpp"
 #include "progress.hpp"
 #include "provenance.hpp"
@@ -119,6 +120,10 @@ void trial::impl::abandon(const std::exception& e) {
     video.reset();
     rec.reset();
     finished = true;
+    try {
+        io::write_run_report(out_dir);  // says how the run broke off, with the events it had
+    } catch (const std::exception&) {
+    }
 }
 
 std::string trial::describe() const {
@@ -248,6 +253,7 @@ run_result trial::impl::finish() {
     for (const auto& tf : p.tfs)
         for (const auto& x : tf.fn->metrics()) prof.metrics.emplace_back(tf.name + "." + x.name, x.value);
     write_summary(out_dir + "/summary.json", state, *rec, prof);
+    io::write_run_report(out_dir);  // last: it shows the files above
     p.out = {};
     video.reset();
     rec.reset();
