@@ -41,7 +41,7 @@ sequences:
     loop_s: [2.0, 4.8]
   stand_wag_breathe:   # stand, then wag the tail +-30 deg at 2 Hz while breathing once every 2 s:
                        # the legs crouch and rise 1.2 mm (J1 -15 +-2, knees kept so the feet stay
-                       # under the hips) and the head nods 2 deg with them
+                       # under the hips) and the head nods 2 deg with them; sound `breathe` as each breath begins
     keyframes:
       - {at_s: 1.5, pose: stand}
       - {at_s: 1.75, joints: {tail_pan: 30, neck_tilt: -10, fl_j1: -15, fl_j3: 30.5, fr_j1: -15, fr_j3: 30.5, hl_j1: -15, hl_j3: 30.5, hr_j1: -15, hr_j3: 30.5}, sound: breathe}

@@ -22,9 +22,8 @@ pcm read_wav(const std::string& path) {
     } close_in{in};
     const AVCodecParameters* a = in->nb_streams == 1 ? in->streams[0]->codecpar : nullptr;
     if (!a || a->codec_type != AVMEDIA_TYPE_AUDIO || a->codec_id != AV_CODEC_ID_PCM_S16LE || a->ch_layout.nb_channels != 1)
-        throw std::runtime_error(fmt::format("{}: {} (expected a WAV file of mono 16-bit PCM)", path,
-                                             a ? fmt::format("{} with {} channels", avcodec_get_name(a->codec_id), a->ch_layout.nb_channels)
-                                               : "not one audio stream"));
+        throw std::runtime_error(fmt::format("{}: {}", path, a ? fmt::format("{} with {} channels", avcodec_get_name(a->codec_id), a->ch_layout.nb_channels)
+                                                                : "not one audio stream"));
     pcm clip;
     clip.rate_hz = a->sample_rate;
     // PCM packets are the samples themselves: no decoder needed

@@ -16,7 +16,7 @@ struct pcm {
 };
 
 /// Reads a WAV file of mono 16-bit PCM (through FFmpeg's demuxer); throws std::runtime_error
-/// saying what the file holds instead.
+/// naming the file and saying what it holds instead.
 pcm read_wav(const std::string& path);
 
 /// A clip to start at t_s (negative: its beginning is cut), scaled by gain.
