@@ -58,15 +58,15 @@ def vnr_dog(run, tr):
     sensor = next((k.split(".")[1] for k in tr if k.startswith("sense.") and ".energy." in k), "v1")
     moments = cue_moments(cues, spans, end)
     rows = max(1, -(-len(moments) // TILES_PER_ROW))
-    fig = plt.figure(figsize=(13, 3.1 * rows + 9))
-    grid = fig.add_gridspec(rows + 5, TILES_PER_ROW, height_ratios=[3.1] * rows + [0.6, 1.3, 1.5, 2.2, 1.2])
+    fig = plt.figure(figsize=(13, 2.7 * rows + 9))
+    grid = fig.add_gridspec(rows + 5, TILES_PER_ROW, height_ratios=[2.7] * rows + [0.6, 1.3, 1.5, 2.2, 1.2])
     tiles = [fig.add_subplot(grid[k // TILES_PER_ROW, k % TILES_PER_ROW]) for k in range(max(1, len(moments)))]
     snapshots(tiles, run, moments, "observer's view with the robot's eye")
     ax = [fig.add_subplot(grid[rows, :])]
     ax += [fig.add_subplot(grid[rows + i, :], sharex=ax[0]) for i in range(1, 5)]
-    for t, cue in cues:
+    for k, (t, cue) in enumerate(cues):
         ax[0].axvline(t, color="tab:orange", lw=0.8)
-        ax[0].text(t, 0.5, f" {cue}", fontsize=7, va="center")
+        ax[0].text(t, (0.75, 0.45, 0.15)[k % 3], f" {cue}", fontsize=7, va="center")  # staggered: cues come close together
     ax[0].set_yticks([])
     ax[0].set_ylabel("actor")
     gabor_panels(ax[1], ax[2], tr, sensor)

@@ -42,8 +42,9 @@ def joint_traces(ax, tr, robot):
     ax.legend(loc="upper right", fontsize=7, ncol=3, bbox_to_anchor=(1, 1.07))
 
 
-def cpg_parameters(ax, tr):
-    """Seed 001 Fig. 6, bottom: the parameters the loop gives the CPG over time."""
+def cpg_parameters(ax, tr, settings):
+    """Seed 001 Fig. 6, bottom: the parameters the loop gives the CPG over time, on top of the
+    scene's own gait_settings."""
     for k, label, style in (("motor.gait.amplitude_scale", "amplitude scale", "-"), ("motor.gait.frequency_scale", "frequency scale", "--")):
         if k in tr:
             ax.plot(tr[k][0] / 1000, tr[k][1], style, label=label, lw=1.4)
@@ -54,13 +55,14 @@ def cpg_parameters(ax, tr):
         twin.plot(tr["motor.gait.bias_deg"][0] / 1000, tr["motor.gait.bias_deg"][1], color="tab:red", lw=0.9)
         twin.set_ylabel("turning bias [°]", color="tab:red")
     ax.legend(loc="upper left", fontsize=7)
-    ax.set_title("CPG parameters", fontsize=10)
+    own = ", ".join(f"{k} {v:g}" for k, v in settings.items())
+    ax.set_title("CPG parameters" + (f"\n(gait_settings: {own})" if own else " (the gait's own settings)"), fontsize=9)
 
 
 def gait(run, tr):
     """A gait on the ground: its CPG outputs per joint, the parameters over time and the path."""
     robot = snake_robot(tr)
-    name = next((m["gait"] for m in scene(run).get("motor", []) if m.get("kind") == "cpg"), "CPG")
+    cpg = next((m for m in scene(run).get("motor", []) if m.get("kind") == "cpg"), {})
     fig = plt.figure(figsize=(13, 7.5))
     grid = fig.add_gridspec(2, 2, width_ratios=[1.7, 1], height_ratios=[1.2, 1])
     joint_traces(fig.add_subplot(grid[:, 0]), tr, robot)
@@ -76,8 +78,8 @@ def gait(run, tr):
     ax.legend(fontsize=7)
     moved = np.hypot(x[-1] - x[0], y[-1] - y[0])
     ax.set_title(f"centre of mass from above: {moved:.2f} m in {summary(run)['simulated_s']:.1f} s", fontsize=10)
-    cpg_parameters(fig.add_subplot(grid[1, 1]), tr)
-    fig.suptitle(f"NeuroSnake {name} gait: CPG output waves per joint (seed 001, Fig. 6)")
+    cpg_parameters(fig.add_subplot(grid[1, 1]), tr, cpg.get("gait_settings", {}))
+    fig.suptitle(f"NeuroSnake {cpg.get('gait', 'CPG')} gait: CPG output waves per joint (seed 001, Fig. 6)")
     return fig
 
 
@@ -127,9 +129,9 @@ def passing(run, tr):
     _, cy = after_start(tr, f"world.{robot}.com.y")
     t = t / 1000
     colours = plt.cm.tab10(np.arange(max(1, len(stages))) % 10)
-    fig = plt.figure(figsize=(13, 6.5))
-    grid = fig.add_gridspec(2, 2, width_ratios=[1, 1.2])
-    ax = fig.add_subplot(grid[:, 0])
+    fig = plt.figure(figsize=(13, 6.8))
+    grid = fig.add_gridspec(2, 2, height_ratios=[0.6, 1])
+    ax = fig.add_subplot(grid[0, :])
     ax.plot(after_start(tr, f"world.{robot}.pos.x")[1], after_start(tr, f"world.{robot}.pos.y")[1], color="0.75", lw=0.6, label="head")
     for k, (start, name) in enumerate(stages):
         end = stages[k + 1][0] if k + 1 < len(stages) else t[-1]
@@ -144,12 +146,12 @@ def passing(run, tr):
                             label=f"{p['name']}" + (" (touched)" if touched else "")))
     if poles:
         ax.axvline(poles[0]["x_m"] + 0.2, color="tab:green", ls="--", lw=0.8, label="0.2 m past the poles")
-    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_aspect("equal")
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
-    ax.legend(fontsize=7, loc="lower left")
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1))
     ax.set_title("from above", fontsize=10)
-    ax = fig.add_subplot(grid[0, 1])
+    ax = fig.add_subplot(grid[1, 0])
     for k, label in (("pass.rule_amplitude", "rule's amplitude (decoded, scaled)"), ("pass.amplitude", "amplitude chosen"),
                      ("motor.gait.amplitude_scale", "gait amplitude scale")):
         if k in tr:
@@ -164,10 +166,13 @@ def passing(run, tr):
     for start, name in stages:
         ax.axvline(start, color="0.3", lw=0.6, ls=":")
         ax.text(start, 1.0, f" {name}", fontsize=7, va="top", transform=ax.get_xaxis_transform())
-    ax.legend(fontsize=7, loc="lower center", ncol=3)
+    if stages:  # the look, the choice and the first seconds of the gait it chose
+        ax.set_xlim(0, min(t[-1], stages[-1][0] + 3))
+    ax.set_xlabel("time [s]")
+    ax.legend(fontsize=7, loc="lower right")
     chosen = tr["pass.amplitude"][1][-1] if "pass.amplitude" in tr else float("nan")
     ax.set_title(f"the look and the learnt rule: amplitude {chosen:.2f}", fontsize=10)
-    ax = fig.add_subplot(grid[1, 1], sharex=ax)
+    ax = fig.add_subplot(grid[1, 1])
     if "pass.behind_m" in tr:
         ts, v = after_start(tr, "pass.behind_m")
         ax.plot(ts / 1000, v, color="tab:blue", label="centre of mass: distance still to go along x")
