@@ -4,7 +4,6 @@
 #include <cctype>
 #include <cmath>
 #include <fstream>
-#include <iterator>
 
 #include <fmt/format.h>
 #include <openssl/evp.h>
@@ -53,10 +52,12 @@ std::string base64(std::string_view bytes) {
 std::string data_uri(std::string_view mime, std::string_view bytes) { return fmt::format("data:{};base64,{}", mime, base64(bytes)); }
 
 std::optional<std::string> read_bytes(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return std::nullopt;
-    std::string s{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-    if (in.bad()) return std::nullopt;
+    std::ifstream in(path, std::ios::binary | std::ios::ate);
+    const auto size = in.tellg();
+    if (!in || size < 0) return std::nullopt;  // (a directory opens, but has no size)
+    std::string s(static_cast<std::size_t>(size), '\0');
+    in.seekg(0);
+    if (!in.read(s.data(), static_cast<std::streamsize>(s.size()))) return std::nullopt;
     return s;
 }
 

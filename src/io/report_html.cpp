@@ -31,7 +31,10 @@ std::string text_of(const json& j, const char* key) {
     return it != j.end() && it->is_string() ? it->get<std::string>() : "";
 }
 
-std::string megabytes(std::size_t bytes) { return fmt::format("{:.1f} MB", static_cast<double>(bytes) / (1 << 20)); }
+std::string file_size_text(std::size_t bytes) {
+    const auto b = static_cast<double>(bytes);
+    return bytes < (1 << 20) ? fmt::format("{:.0f} kB", b / 1024) : fmt::format("{:.1f} MB", b / (1 << 20));
+}
 
 // why the run is not a whole one, in the words of summary.json's status
 std::string status_notice(const report_inputs& in) {
@@ -68,16 +71,16 @@ std::string video_section(const report_inputs& in) {
     const std::string link = fmt::format(R"(<a href="{}">{}</a>)", html_escape(url_path(name)), html_escape(name));
     if (!name.ends_with(".mp4"))
         return fmt::format("<p class=\"note\">The video is {} ({}, {}), which browsers do not play: open it with a video player.</p>\n", link,
-                           html_escape(text_of(*v, "codec")), megabytes(size));
+                           html_escape(text_of(*v, "codec")), file_size_text(size));
     const char* attrs = R"(id="run-video" controls autoplay muted loop playsinline)";
     if (size > in.video_embed_max_bytes)
         return fmt::format("<video {} src=\"{}\"></video>\n<p class=\"note\">{} is {}, more than the {} this page embeds: it is linked, so it plays "
                            "only beside this file in the run directory.</p>\n",
-                           attrs, html_escape(url_path(name)), link, megabytes(size), megabytes(in.video_embed_max_bytes));
+                           attrs, html_escape(url_path(name)), link, file_size_text(size), file_size_text(in.video_embed_max_bytes));
     const auto bytes = read_bytes(file_in(in, name));
     if (!bytes) return fmt::format("<p class=\"note\">The video {} could not be read.</p>\n", link);
     return fmt::format("<video {} src=\"{}\"></video>\n<p class=\"note\">{}, {} frames, {}, embedded.</p>\n", attrs, data_uri("video/mp4", *bytes), link,
-                       v->value("frames", 0), megabytes(size));
+                       v->value("frames", 0), file_size_text(size));
 }
 
 std::string images_section(const report_inputs& in) {
