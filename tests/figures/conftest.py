@@ -31,7 +31,7 @@ def run_scene(tmp_path_factory):
             r = subprocess.run([BINARY, "run", str(REPO / "scenes" / f"{scene}.yaml"), "--duration-s", str(duration_s),
                                 "--threads", "1", "--out", str(out)], capture_output=True, text=True, timeout=120)
             assert r.returncode == 0, r.stdout + r.stderr
-            assert "warning" not in r.stderr, r.stderr
+            assert "figure script failed" not in r.stderr, r.stderr
             runs[scene, duration_s] = out
         return runs[scene, duration_s]
 

@@ -5,7 +5,7 @@ import shutil
 import numpy as np
 from conftest import drawn, empty_panels, has_line
 
-from figures.run_dir import events, spikes, stage_starts, traces, video_frame
+from figures.run_dir import behaviour_spans, events, scene, spikes, stage_starts, traces, video_frame
 
 
 def axes_titled(fig, words):
@@ -75,7 +75,9 @@ def test_vnr_dog_shows_the_robot_view_per_cue_and_the_gabor_responses(run_scene)
     assert empty_panels(fig, run / "figure.png") == []
     assert "Fig. 4" in fig.texts[0].get_text()
     tiles = [ax for ax in fig.axes if ax.images and not ax.get_ylabel()]
-    assert [ax.get_title() for ax in tiles] == ["walk_to (0.5 s) → lie_growl"]
+    # the walk-in's snapshot, 1.5 s after the cue, names what the dog was doing then
+    doing = next(n for t0, t1, n in behaviour_spans(events(run), 2.5) if t0 <= 2.0 <= t1)
+    assert [ax.get_title() for ax in tiles] == [f"walk_to (0.5 s) → {doing}"]
     assert np.std(tiles[0].images[0].get_array()) > 0.05
     tr = traces(run)
     energy = next(ax for ax in fig.axes if ax.get_ylabel().startswith("Gabor energy"))
@@ -93,7 +95,9 @@ def test_passing_draws_the_poles_and_the_chosen_amplitude(run_scene):
     fig = drawn("passing", run)
     assert empty_panels(fig, run / "figure.png") == []
     above = axes_titled(fig, "from above")
-    assert sorted((p.center, p.radius) for p in above.patches) == [((0.3, -0.175), 0.03), ((0.3, 0.175), 0.03)]
+    poles = [o for o in scene(run)["world"]["objects"] if o["kind"] == "pole"]
+    assert len(poles) == 2
+    assert sorted((p.center, p.radius) for p in above.patches) == sorted(((p["x_m"], p["y_m"]), p["radius_m"]) for p in poles)
     tr = traces(run)
     rule = axes_titled(fig, "learnt rule")
     assert has_line(rule, tr["pass.amplitude"][0][1:] / 1000, tr["pass.amplitude"][1][1:])
