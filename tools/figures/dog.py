@@ -4,7 +4,7 @@ and reward learning over trials."""
 import matplotlib.pyplot as plt
 import numpy as np
 
-from .run_dir import behaviour_spans, events, raster, snapshots, spikes, summary
+from .run_dir import behaviour_spans, events, frame_time, raster, snapshots, spikes, summary
 
 ORIENTATIONS = ("vertical", "horizontal", "diagonal_45", "diagonal_135")
 TILES_PER_ROW = 4
@@ -12,7 +12,7 @@ MAX_TILES = 8
 RESPONSE_S = 1.5  # how long after a cue its snapshot is taken: the dog has answered by then
 
 
-def cue_moments(cues, spans, end_s):
+def cue_moments(run, cues, spans, end_s):
     """(t_s, caption) per actor cue, taken before the next cue and after the dog's answer; at most
     MAX_TILES, spread over the run when there are more cues."""
     cues = [(t, c) for t, c in cues if t < end_s - 0.1]  # a cue the run ended on had no answer
@@ -21,7 +21,7 @@ def cue_moments(cues, spans, end_s):
     for k in picks:
         t, cue = cues[k]
         nxt = cues[k + 1][0] if k + 1 < len(cues) else end_s
-        at = max(t, min(t + RESPONSE_S, nxt - 0.05, end_s - 0.05))
+        at = frame_time(run, max(t, min(t + RESPONSE_S, nxt - 0.05, end_s - 0.05)))
         doing = next((n for t0, t1, n in spans if t0 <= at <= t1), "?")
         moments.append((at, f"{cue} ({t:.1f} s) → {doing}"))
     return moments
@@ -56,7 +56,7 @@ def vnr_dog(run, tr):
     spans = behaviour_spans(ev, end)
     cues = [(float(e["t_ms"]) / 1000, e["event"]) for e in ev if e["source"].startswith("actor.")]
     sensor = next((k.split(".")[1] for k in tr if k.startswith("sense.") and ".energy." in k), "v1")
-    moments = cue_moments(cues, spans, end)
+    moments = cue_moments(run, cues, spans, end)
     rows = max(1, -(-len(moments) // TILES_PER_ROW))
     fig = plt.figure(figsize=(13, 2.7 * rows + 9))
     grid = fig.add_gridspec(rows + 5, TILES_PER_ROW, height_ratios=[2.7] * rows + [0.6, 1.3, 1.5, 2.2, 1.2])

@@ -1,7 +1,10 @@
 """What a run directory holds, read for the figures: traces, events, spikes, summary and video frames."""
 import csv
+import fractions
+import functools
 import io
 import json
+import math
 import subprocess
 from collections import defaultdict
 
@@ -70,14 +73,37 @@ def stage_starts(ev):
     return [(float(e["t_ms"]) / 1000, e["detail"]) for e in ev if e["event"] == "stage"]
 
 
-def video_frame(run, t_s):
-    """The frame of the run's video.mp4 shown at simulated time t_s (an RGB array), or None when the
-    run has no video. The video's first frame shows summary.json's video.start_s."""
+@functools.lru_cache
+def video_timing(run):
+    """(first frame's simulated time [s], frames per second) of the run's video.mp4, or None when
+    the run has none."""
     video = summary(run).get("video") or {}
     if not (run / "video.mp4").exists() or video.get("frames", 0) == 0:
         return None
-    seek = max(0.0, t_s - video.get("start_s", 0.0))
-    png = subprocess.run(["ffmpeg", "-v", "error", "-ss", f"{seek:.3f}", "-i", str(run / "video.mp4"), "-frames:v", "1",
+    rate = subprocess.run(["ffprobe", "-v", "error", "-select_streams", "v:0", "-show_entries", "stream=r_frame_rate",
+                           "-of", "csv=p=0", str(run / "video.mp4")], capture_output=True, text=True, check=True).stdout
+    return video.get("start_s", 0.0), float(fractions.Fraction(rate.strip()))
+
+
+def frame_time(run, t_s):
+    """The simulated time shown by the video's last frame at or before t_s (its first frame's time
+    when t_s is earlier): what a snapshot taken at t_s shows."""
+    timing = video_timing(run)
+    if timing is None:
+        return t_s
+    start, fps = timing
+    return start + max(0, math.floor((t_s - start) * fps + 1e-6)) / fps
+
+
+def video_frame(run, t_s):
+    """The frame of the run's video.mp4 that frame_time(run, t_s) names (an RGB array), or None when
+    the run has no video."""
+    timing = video_timing(run)
+    if timing is None:
+        return None
+    start, fps = timing
+    seek = max(0.0, frame_time(run, t_s) - start - 0.25 / fps)  # ffmpeg keeps the first frame at or after it
+    png = subprocess.run(["ffmpeg", "-v", "error", "-ss", f"{seek:.4f}", "-i", str(run / "video.mp4"), "-frames:v", "1",
                           "-f", "image2pipe", "-vcodec", "png", "-"], capture_output=True, check=True).stdout
     return plt.imread(io.BytesIO(png), format="png") if png else None
 
