@@ -101,7 +101,9 @@ int main(int argc, char** argv) {
     bench->add_flag("!--no-scenes", b.scenes, "skip the scenario benchmarks");
     bench->add_flag("!--no-pipeline", b.pipeline, "skip the seed scenes filmed at 1 and 2 threads");
 
-    cli.add_subcommand("info", "version, neuron models, transfer functions, world objects");
+    std::string info_name;
+    auto* info = cli.add_subcommand("info", "version and what is registered by name; with NAME, a neuron model's parameters, units, defaults and state variables");
+    info->add_option("name", info_name, "a neuron model (or any registered name)");
 
     try {
         cli.parse(argc, argv);
@@ -115,7 +117,7 @@ int main(int argc, char** argv) {
     if (*run) return status_after(run_command(r, interrupted));
     if (*check) return status_after(check_command(scenes, wiring, interrupted));
     if (*bench) return status_after(bench_command(b, interrupted));
-    return info_command();
+    return info_command(info_name);
 }
 
 }  // namespace neuroloop::app

@@ -35,6 +35,7 @@ int run_command(const run_args& a, const std::atomic<bool>& interrupt);
 /// `wiring`: also print each scene's channels with their writer, readers and rate.
 int check_command(const std::vector<std::string>& scenes, bool wiring, const std::atomic<bool>& interrupt);
 int bench_command(const bench_args& a, const std::atomic<bool>& interrupt);
-int info_command();
+/// Everything registered by name, or what the one called `name` takes (exit 2 if none is).
+int info_command(const std::string& name);
 
 }  // namespace neuroloop::app

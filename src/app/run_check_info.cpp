@@ -9,7 +9,6 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
-#include "neuroloop/brain/neuron_model.hpp"
 #include "neuroloop/core/error.hpp"
 #include "neuroloop/core/interrupt.hpp"
 #include "neuroloop/core/suggest.hpp"
@@ -18,10 +17,6 @@
 #include "neuroloop/loop/live_server.hpp"
 #include "neuroloop/loop/trial.hpp"
 #include "neuroloop/scenario/scenario.hpp"
-#include "neuroloop/loop/sensor.hpp"
-#include "neuroloop/loop/transfer_function.hpp"
-#include "neuroloop/motor/program.hpp"
-#include "neuroloop/world/world.hpp"
 
 namespace neuroloop::app {
 
@@ -158,22 +153,6 @@ int check_command(const std::vector<std::string>& scenes, bool wiring, const std
         }
     }
     return status;
-}
-
-int info_command() {
-    auto list = [](const std::vector<std::string>& v) {
-        std::string s;
-        for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
-        return s;
-    };
-    fmt::print("neuroloop {}\n", NEUROLOOP_VERSION);
-    fmt::print("neuron models:       {}\n", list(brain::neuron_model_names()));
-    fmt::print("transfer functions:  {}\n", list(loop::transfer_function_types()));
-    fmt::print("world objects:       {}\n", list(world::object_kinds()));
-    fmt::print("motor programs:      {} (gaits: {})\n", list(motor::program_kinds()), list(motor::gait_presets()));
-    fmt::print("sensors:             {}\n", list(loop::sensor_kinds()));
-    fmt::print("hardware threads:    {}\n", std::thread::hardware_concurrency());
-    return 0;
 }
 
 }  // namespace neuroloop::app

@@ -10,6 +10,7 @@ namespace neuroloop::brain {
 
 double param_reader::get(const std::string& name, double fallback, double lo, double hi) {
     known_.push_back(name);
+    if (describing) describing->parameters.push_back({name, fallback, lo, hi});
     const auto it = params_.find(name);
     if (it == params_.end()) return fallback;
     const double v = it->second.value;

@@ -5,8 +5,13 @@
 #include <vector>
 
 #include "neuroloop/brain/brain_spec.hpp"
+#include "neuroloop/brain/model_info.hpp"
 
 namespace neuroloop::brain {
+
+/// While set (by describe_neuron_model, on its own thread), readers note every parameter asked
+/// for and pick_integrator the integrators offered.
+inline thread_local neuron_model_info* describing = nullptr;
 
 class param_reader {
 public:

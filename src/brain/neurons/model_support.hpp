@@ -10,6 +10,7 @@
 
 #include "neuroloop/brain/neuron_model.hpp"
 #include "neuroloop/core/suggest.hpp"
+#include "../param_reader.hpp"
 
 namespace neuroloop::brain {
 
@@ -17,12 +18,14 @@ namespace neuroloop::brain {
 /// input_error at the key for a name the model does not offer.
 template <class Method>
 Method pick_integrator(const population_spec& spec, std::initializer_list<std::pair<const char*, Method>> offered, Method fallback) {
-    if (spec.integrator.empty()) return fallback;
     std::vector<std::string> names;
     for (const auto& [name, method] : offered) {
-        if (spec.integrator == name) return method;
+        if (!spec.integrator.empty() && spec.integrator == name) return method;
         names.emplace_back(name);
+        if (describing && method == fallback) describing->default_integrator = name;
     }
+    if (describing) describing->integrators = names;
+    if (spec.integrator.empty()) return fallback;
     throw core::input_error(spec.integrator_loc,
                             fmt::format("unknown integrator '{}' for {}{}", spec.integrator, spec.model, core::did_you_mean(spec.integrator, names)),
                             core::one_of(names));
