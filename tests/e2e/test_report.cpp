@@ -1,8 +1,13 @@
 // report.html through the real executable: it holds the summary's values, every event, the run's
 // own raster, figure and video bytes, escapes what the scene says, and tells of a run that did
 // not complete.
+#include <signal.h>
+#include <sys/wait.h>
+
+#include <chrono>
 #include <filesystem>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -165,4 +170,26 @@ TEST(report_html, a_run_broken_off_by_a_write_error_says_so_with_the_events_writ
     EXPECT_NE(html.find("File too large"), std::string::npos);
     EXPECT_NE(html.find("The events below are those written to events.csv.part before it stopped."), std::string::npos);
     EXPECT_NE(html.find("<td>loop</td><td>start</td>"), std::string::npos);
+}
+
+TEST(report_html, an_interrupted_run_says_where_it_stopped) {
+    temp_dir d;
+    const std::string out = d / "r";
+    const auto scene = d.file("s.yaml", "name: long\nduration_s: 500\nvideo: false\nworld:\n  robots:\n    - name: snake\n      urdf: " +
+                                            source("models/neurosnake/neurosnake.urdf") + "\n");
+    const pid_t pid = start_neuroloop({"run", scene, "--out", out});
+    ASSERT_GE(pid, 0);
+    // interrupted once it is running: the start row is on disk after its first simulated second
+    for (int i = 0; i < 300 && read_file(out + "/events.csv.part").find("loop,start") == std::string::npos; ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    ASSERT_EQ(::kill(pid, SIGINT), 0);
+    int status = 0;
+    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    ASSERT_TRUE(WIFEXITED(status));
+    ASSERT_EQ(WEXITSTATUS(status), 130);
+    const std::string html = read_file(out + "/report.html");
+    EXPECT_NE(html.find("<span id=\"status\">interrupted</span>"), std::string::npos) << html.substr(0, 3000);
+    EXPECT_NE(html.find("<p id=\"status-notice\" class=\"notice\">This run was interrupted at "), std::string::npos);
+    EXPECT_NE(html.find("<td>loop</td><td>interrupted</td><td>stopped by signal; outputs flushed</td>"), std::string::npos);
+    EXPECT_EQ(html.find("events.csv.part"), std::string::npos);  // its events were published whole
 }
