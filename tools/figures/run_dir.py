@@ -27,9 +27,10 @@ def traces(run):
 
 def after_start(tr, key):
     """A trace without its first sample, which the recorder takes before the first world step and
-    transfer function ran (a robot's centre of mass at the origin, a transfer output at 0)."""
+    transfer function ran (a robot's centre of mass at the origin, a transfer output at 0); a run
+    too short for a second sample keeps it, so its figure still draws."""
     t, v = tr[key]
-    return t[1:], v[1:]
+    return (t[1:], v[1:]) if len(t) > 1 else (t, v)
 
 
 def events(run):
