@@ -1,12 +1,14 @@
 #!/usr/bin/python3
 """What serving the live page costs a trial, measured side by side.
 
-    bench/live_overhead.py [--scene vnr_dog.yaml] [--duration-s 8] [--repeats 3]
+    bench/live_overhead.py [--scene vnr_dog.yaml] [--duration-s 8] [--repeats 3] [--reader] [-- RUN ARGS]
 
 (a) As fast as possible: the scene without --serve, and with --serve and a client that keeps
     asking for the camera and never reads an answer (a stalled or vanished browser: its socket
     fills, the server's thread for it blocks until its write timeout, the client asks again).
-    Compared: summary.json's real_time_factor. Target: served / plain ≥ 0.95.
+    Compared: summary.json's real_time_factor. Target: served / plain ≥ 0.95. With --reader, a
+    second client polls as the page does (state and the newest pane, 20 times a second), so the
+    loop publishes all along (the stalled one alone lets the view lapse while its thread blocks).
 (b) Under --realtime, the same two: summary.json's deadline_misses and max_lag_ms.
 
 Repeats are interleaved, so that background load hits each variant alike; medians are reported.
@@ -41,13 +43,29 @@ def stalled_client(url, stop):
             time.sleep(0.1)  # the server gave up on it: come back, as a stuck page would
 
 
-def one(scene, duration, realtime, served, tmp):
+def reader(run, stop):
+    """Polls as the page does: the state, and pane 0 when it has a newer frame."""
+    seen = 0
+    while not stop.is_set():
+        try:
+            s = run.state("reader")
+            if s["frame_seq"] and s["frame_seq"][0] > seen:
+                seen = s["frame_seq"][0]
+                run.get("/api/pane/0.jpg", "reader")
+        except OSError:
+            pass
+        time.sleep(0.05)
+
+
+def one(scene, duration, realtime, served, tmp, extra, with_reader):
     out = Path(tmp) / f"{'served' if served else 'plain'}-{time.monotonic_ns()}"
-    args = ["--duration-s", str(duration), "--threads", "1"] + (["--realtime"] if realtime else [])
+    args = ["--duration-s", str(duration), "--threads", "1", *extra] + (["--realtime"] if realtime else [])
     run = LiveRun(scene, out, *args, serve="127.0.0.1:0" if served else None)
     stop = threading.Event()
     if served:
         threading.Thread(target=stalled_client, args=(run.url, stop), daemon=True).start()
+        if with_reader:
+            threading.Thread(target=reader, args=(run, stop), daemon=True).start()
     code, _, err = run.wait(timeout=600)
     stop.set()
     if code != 0:
@@ -61,15 +79,17 @@ def main():
     ap.add_argument("--scene", default="vnr_dog.yaml")
     ap.add_argument("--duration-s", type=float, default=8)
     ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--reader", action="store_true", help="also a client that reads, as the page does")
+    ap.add_argument("extra", nargs="*", help="more arguments for neuroloop run (after --), e.g. --no-video")
     a = ap.parse_args()
     rows = {}
     with tempfile.TemporaryDirectory() as tmp:
         for realtime in (False, True):
             for k in range(a.repeats):
                 for served in ((False, True) if k % 2 == 0 else (True, False)):
-                    rows.setdefault((realtime, served), []).append(one(a.scene, a.duration_s, realtime, served, tmp))
+                    rows.setdefault((realtime, served), []).append(one(a.scene, a.duration_s, realtime, served, tmp, a.extra, a.reader))
     med = lambda realtime, served, i: statistics.median(r[i] for r in rows[(realtime, served)])  # noqa: E731
-    print(f"{a.scene}, {a.duration_s} s simulated, medians of {a.repeats}")
+    print(f"{a.scene} {' '.join(a.extra)}, {a.duration_s} s simulated, medians of {a.repeats}, served with a stalled client{' and a reader' if a.reader else ''}")
     print(f"{'':28}{'plain':>12}{'served':>12}")
     print(f"{'real-time factor':28}{med(False, False, 0):12.3f}{med(False, True, 0):12.3f}")
     print(f"{'--realtime deadline misses':28}{med(True, False, 1):12.0f}{med(True, True, 1):12.0f}")

@@ -13,6 +13,7 @@
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -24,6 +25,8 @@
 #include "neuroloop/loop/trial_state.hpp"
 
 namespace neuroloop::loop {
+
+struct sound_library;
 
 /// What summary.json says about a served run.
 struct live_stats {
@@ -75,6 +78,9 @@ public:
     std::string state_json(double spikes_after_ms, std::int64_t events_after, std::uint64_t& seq) const;
     /// Pane i's latest image as JPEG, or nothing for a pane that does not exist.
     std::optional<std::string> pane_jpeg(std::size_t i) const;
+    /// The scene's sound clip i (those video.mp4's track is mixed from) as a WAV file, or
+    /// nothing: the page plays it when an event that sounds arrives.
+    std::optional<std::string> sound_wav(std::size_t i) const;
     std::size_t panes() const { return panes_.size(); }
     live_stats stats() const;
 
@@ -88,6 +94,7 @@ private:
         std::int64_t id;
         double t_ms;
         std::string source, what, detail;
+        int sound;  ///< the clip it plays, or -1
     };
     void collect(trial_state::parts& p);
     void publish(trial_state::parts& p, double wall_s);
@@ -97,6 +104,8 @@ private:
     const std::atomic<bool>* interrupt_;
     std::vector<pane> panes_;
     std::string info_;
+    std::shared_ptr<const sound_library> sounds_;
+    std::vector<std::string> wavs_;  ///< each clip of sounds_, as a WAV file
 
     // loop thread only
     std::vector<cv::Mat> fresh_;     ///< per pane, the latest frame since the last publish

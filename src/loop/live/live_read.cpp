@@ -8,6 +8,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "../trial_parts.hpp"
+#include "../trial_sound.hpp"
 #include "neuroloop/loop/live_view.hpp"
 
 namespace neuroloop::loop {
@@ -22,6 +23,22 @@ std::vector<std::string> default_signals(const std::vector<std::string>& names) 
     for (const auto& n : names)
         if (picked.size() < 3 && std::find(picked.begin(), picked.end(), n) == picked.end()) picked.push_back(n);
     return picked;
+}
+
+// a RIFF WAVE file of mono 16-bit PCM, what every browser plays
+std::string wav_file(const io::pcm& pcm) {
+    const auto u32 = [](std::string& s, std::uint32_t v) { for (int i = 0; i < 4; ++i) s += static_cast<char>((v >> (8 * i)) & 0xff); };
+    const auto u16 = [](std::string& s, std::uint16_t v) { s += static_cast<char>(v & 0xff), s += static_cast<char>(v >> 8); };
+    const auto data_bytes = static_cast<std::uint32_t>(pcm.samples.size() * 2);
+    const auto rate = static_cast<std::uint32_t>(pcm.rate_hz);
+    std::string s = "RIFF";
+    u32(s, 36 + data_bytes);
+    s += "WAVEfmt ";
+    u32(s, 16), u16(s, 1), u16(s, 1), u32(s, rate), u32(s, rate * 2), u16(s, 2), u16(s, 16);
+    s += "data";
+    u32(s, data_bytes);
+    for (const auto x : pcm.samples) u16(s, static_cast<std::uint16_t>(x));
+    return s;
 }
 
 // a number JSON can carry: NaN and infinities (a diverging signal) become null
@@ -54,6 +71,13 @@ live_view::live_view(trial_state& s, bool realtime, const std::atomic<bool>* int
     last_counts_.assign(m.brain.populations.size(), 0);
     rates_hz_.assign(m.brain.populations.size(), 0);
     signals_.assign(p.bus.names().size(), 0);
+    sounds_ = m.sounds;
+    nlohmann::json sounds = nlohmann::json::array();
+    if (sounds_)
+        for (const auto& c : sounds_->clips) {
+            wavs_.push_back(wav_file(c.pcm));
+            sounds.push_back({{"key", c.key}, {"source", c.source}, {"seconds", c.pcm.seconds()}});
+        }
 
     nlohmann::json pops = nlohmann::json::array(), panes = nlohmann::json::array();
     for (const auto& pop : m.brain.populations) pops.push_back({{"name", pop.name}, {"first", pop.first}, {"size", pop.size}});
@@ -66,7 +90,8 @@ live_view::live_view(trial_state& s, bool realtime, const std::atomic<bool>* int
                            {"populations", pops},
                            {"panes", panes},
                            {"signals", p.bus.names()},
-                           {"default_signals", default_signals(p.bus.names())}}
+                           {"default_signals", default_signals(p.bus.names())},
+                           {"sounds", sounds}}
                 .dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
@@ -82,7 +107,7 @@ std::string live_view::state_json(double spikes_after_ms, std::int64_t events_af
         for (const auto& [t, n] : spikes_)
             if (t > spikes_after_ms) spikes.push_back({t, n});
         for (const auto& e : events_)
-            if (e.id > events_after) events.push_back({e.id, e.t_ms, e.source, e.what, e.detail});
+            if (e.id > events_after) events.push_back({e.id, e.t_ms, e.source, e.what, e.detail, e.sound});
         for (double v : signals_) signals.push_back(number(v));
         j["rates_hz"] = rates_hz_;
     }
@@ -96,6 +121,11 @@ std::string live_view::state_json(double spikes_after_ms, std::int64_t events_af
     j["published"] = published_.load();
     j["clients"] = clients_.load();
     return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
+std::optional<std::string> live_view::sound_wav(std::size_t i) const {
+    if (i >= wavs_.size()) return std::nullopt;
+    return wavs_[i];
 }
 
 std::optional<std::string> live_view::pane_jpeg(std::size_t i) const {

@@ -112,6 +112,15 @@ void live_server::impl::routes() {
         res.set_header("Cache-Control", "no-store");
         res.set_content(*jpeg, "image/jpeg");
     });
+    svr.Get(R"(/api/sound/(\d{1,3})\.wav)", [this, refuse](const httplib::Request& req, httplib::Response& res) {
+        if (!admit(req)) return refuse(res);
+        const auto wav = view.sound_wav(std::stoul(req.matches[1].str()));
+        if (!wav) {
+            res.status = 404;
+            return;
+        }
+        res.set_content(*wav, "audio/wav");
+    });
     const auto control = [this, refuse](const char* path, auto action) {
         svr.Post(path, [this, refuse, action](const httplib::Request& req, httplib::Response& res) {
             if (!admit(req)) return refuse(res);
@@ -141,6 +150,8 @@ live_server::live_server(live_view& view, const std::string& host, int port) : i
     impl_->port = port == 0 ? s.bind_to_any_port(host) : (s.bind_to_port(host, port) ? port : -1);
     if (impl_->port <= 0) throw core::input_error({"--serve"}, fmt::format("cannot listen on {}:{}", host, port), "a free port on an address of this machine");
     impl_->thread = std::thread([this] { impl_->svr.listen_after_bind(); });
+    // stop() does nothing to a server not yet listening, whose thread would then never end
+    for (int i = 0; i < 2000 && !s.is_running(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
 }
 
 live_server::~live_server() {

@@ -9,6 +9,7 @@
 #include <opencv2/core.hpp>
 
 #include "../trial_parts.hpp"
+#include "../trial_sound.hpp"
 
 namespace neuroloop::loop {
 
@@ -129,8 +130,11 @@ void live_view::hold(trial_state::parts& p) {
 }
 
 void live_view::event(double t_ms, std::string_view source, std::string_view what, std::string_view detail) {
+    int sound = -1;
+    if (sounds_ && (what == "sound" || what == "say"))
+        if (const auto* clip = sounds_->find(source, what, detail)) sound = static_cast<int>(clip - sounds_->clips.data());
     std::lock_guard lk(m_);
-    events_.push_back({next_event_id_++, t_ms, std::string(source), std::string(what), std::string(detail)});
+    events_.push_back({next_event_id_++, t_ms, std::string(source), std::string(what), std::string(detail), sound});
     if (events_.size() > max_events) events_.pop_front();
 }
 

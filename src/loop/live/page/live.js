@@ -13,7 +13,9 @@ let spikes = [];                 // [t_ms, neuron] in the raster window
 let spikesAfter = -1, eventsAfter = -1;
 const history = new Map();       // signal index → [[t_s, value], …]
 const panes = [];                // {img, seq, loading}
+const sounds = [];               // an Audio per clip of the scene's sounds
 let over = false;
+let primed = false;              // the events from before the page opened are in
 
 const $ = (id) => document.getElementById(id);
 const api = (path) => `/api/${path}${path.includes('?') ? '&' : '?'}client=${client}`;
@@ -61,6 +63,8 @@ function setUp() {
   $('step').onclick = () => control('step');
   $('stop').onclick = () => control('stop');
   $('realtime').onchange = (e) => control(`realtime?on=${e.target.checked ? 1 : 0}`);
+  info.sounds.forEach((s, i) => { sounds.push(new Audio(api(`sound/${i}.wav`))); });
+  $('sound').disabled = !info.sounds.length;
 }
 
 function picked() {
@@ -110,10 +114,14 @@ function update(s) {
 }
 
 function addEvents(events) {
+  const live = primed && $('sound').checked;
+  primed = true;
   if (!events.length) return;
   eventsAfter = events[events.length - 1][0];
   const body = $('events').tBodies[0];
-  for (const [, tMs, source, what, detail] of events) {
+  // the rows from before the page opened stay silent; a browser may refuse to play before a click
+  for (const [, tMs, source, what, detail, sound] of events) {
+    if (live && sound >= 0) sounds[sound].cloneNode().play().catch(() => {});
     const tr = body.insertRow(0);
     for (const x of [tMs.toFixed(1), source, what, detail]) tr.insertCell().textContent = x;
   }
