@@ -1,9 +1,12 @@
 #include "recorder.hpp"
 
+#include <fnmatch.h>
+
 #include <cmath>
 
 #include <fmt/format.h>
 
+#include "neuroloop/core/suggest.hpp"
 #include "neuroloop/io/csv.hpp"
 #include "neuroloop/loop/live_view.hpp"
 
@@ -18,7 +21,8 @@ std::vector<io::raster_group> groups_of(const brain::brain_model& m) {
 }
 }  // namespace
 
-recorder::recorder(const std::string& dir, const brain::brain_model& m, const core::signal_bus& bus, double duration_ms)
+recorder::recorder(const std::string& dir, const brain::brain_model& m, const core::signal_bus& bus, std::vector<std::size_t> traced,
+                   double duration_ms)
     : m_(m),
       spikes_(dir + "/spikes.csv"),
       traces_(dir + "/traces.csv"),
@@ -28,7 +32,8 @@ recorder::recorder(const std::string& dir, const brain::brain_model& m, const co
       last_spike_ms_(m.n_neurons, -1),
       isi_sum_(m.n_neurons, 0),
       isi_sq_(m.n_neurons, 0),
-      isi_n_(m.n_neurons, 0) {
+      isi_n_(m.n_neurons, 0),
+      traced_(std::move(traced)) {
     for (const auto& p : m.populations) population_fields_.push_back(io::csv_field(p.name));
     for (const auto& p : m.probes) probe_fields_.push_back(io::csv_field(p.name)), trace_names_.push_back(p.name);
     for (const auto& p : m.synapse_probes) synapse_probe_fields_.push_back(io::csv_field(p.name)), trace_names_.push_back(p.name);
@@ -39,10 +44,30 @@ recorder::recorder(const std::string& dir, const brain::brain_model& m, const co
             decoded_fields_.back().push_back(io::csv_field(trace_names_.back()));
         }
     }
-    for (const auto& n : bus.names()) signal_fields_.push_back(io::csv_field(n)), trace_names_.push_back(n);
+    for (const std::size_t i : traced_) signal_fields_.push_back(io::csv_field(bus.names()[i])), trace_names_.push_back(bus.names()[i]);
     spikes_.write("t_ms,population,neuron\n");
     traces_.write("t_ms,probe,value\n");
     events_.write("t_ms,source,event,detail\n");
+}
+
+std::vector<std::size_t> recorder::traced_signals(const scenario::scenario_spec& spec, const core::signal_bus& bus) {
+    const auto& names = bus.names();
+    std::vector<std::size_t> all(names.size());
+    for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+    if (!spec.trace_signals) return all;
+    std::vector<bool> chosen(names.size(), false);
+    for (const auto& [pattern, loc] : *spec.trace_signals) {
+        bool matched = false;
+        for (std::size_t i = 0; i < names.size(); ++i)
+            if (fnmatch(pattern.c_str(), names[i].c_str(), 0) == 0) chosen[i] = matched = true;
+        if (!matched)
+            throw core::input_error(loc, fmt::format("trace_signals: '{}' matches no signal{}", core::echo(pattern), core::did_you_mean(pattern, names)),
+                                    "a signal's name or a pattern with * and ? (`neuroloop check --wiring` lists the signals)");
+    }
+    std::vector<std::size_t> traced;
+    for (std::size_t i = 0; i < names.size(); ++i)
+        if (chosen[i]) traced.push_back(i);
+    return traced;
 }
 
 void recorder::spike(const brain::spike& sp) {
@@ -84,7 +109,7 @@ void recorder::traces(double t_ms, const brain::brain_state& s, const core::sign
     for (std::size_t i = 0; i < m_.synapse_probes.size(); ++i) row(synapse_probe_fields_[i], brain::read_probe(m_, s, m_.synapse_probes[i]));
     for (std::size_t r = 0; r < m_.decoded.size(); ++r)
         for (std::size_t k = 0; k < s.decoded[r].size(); ++k) row(decoded_fields_[r][k], s.decoded[r][k]);
-    for (std::size_t i = 0; i < signal_fields_.size(); ++i) row(signal_fields_[i], bus.read(i));
+    for (std::size_t i = 0; i < traced_.size(); ++i) row(signal_fields_[i], bus.read(traced_[i]));
 }
 
 void recorder::event(double t_ms, std::string_view source, std::string_view what, std::string_view detail) {

@@ -12,6 +12,7 @@
 #include "neuroloop/io/raster.hpp"
 #include "neuroloop/io/video_frame.hpp"
 #include "neuroloop/loop/run_log.hpp"
+#include "neuroloop/scenario/scenario.hpp"
 
 namespace neuroloop::loop {
 
@@ -19,7 +20,11 @@ class live_view;
 
 class recorder {
 public:
-    recorder(const std::string& dir, const brain::brain_model& m, const core::signal_bus& bus, double duration_ms);
+    /// Records the brain's probes and the signals `traced` (indexes into bus, in that order).
+    recorder(const std::string& dir, const brain::brain_model& m, const core::signal_bus& bus, std::vector<std::size_t> traced, double duration_ms);
+    /// The signals a scene's trace_signals patterns name, in the bus's order (every one without
+    /// patterns); throws input_error at a pattern that matches no signal.
+    static std::vector<std::size_t> traced_signals(const scenario::scenario_spec& spec, const core::signal_bus& bus);
 
     /// One spike of the last brain advance, in the order brain::for_each_spike gives them.
     void spike(const brain::spike& sp);
@@ -53,6 +58,7 @@ private:
     std::vector<std::string> population_fields_, probe_fields_, synapse_probe_fields_, signal_fields_;
     std::vector<std::vector<std::string>> decoded_fields_;  ///< per readout, per dimension
     std::vector<std::string> trace_names_;  ///< traces.csv's probe column, unquoted, in row order
+    std::vector<std::size_t> traced_;       ///< the signals recorded, as bus indexes
     io::raster_strip* strip_ = nullptr;
     run_log* log_ = nullptr;
     live_view* live_ = nullptr;

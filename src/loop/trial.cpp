@@ -51,7 +51,10 @@ struct trial::impl {
     live_view* live = nullptr;
 
     impl(const scenario::scenario_spec& s, const run_options& o)
-        : opt(o), state(build_trial(s, {o.duration_s, o.seed, o.video}), o.threads) {}
+        : opt(o),
+          state(build_trial(s, {o.duration_s, o.seed, o.video}), o.threads) {
+        recorder::traced_signals(state.model().spec, state.signals());  // a pattern that matches nothing is bad input now, not at the start
+    }
 
     void start(run_log* log);
     bool advance();
@@ -169,7 +172,8 @@ void trial::impl::start(run_log* log) {
     out_dir = opt.out_dir.empty() ? default_out_dir(m.spec.name) : opt.out_dir;
     prepare_run_directory(out_dir, opt.overwrite);
     prof.provenance = record_provenance(m.spec, opt.command_line, out_dir);
-    rec.emplace(out_dir, m.brain, p.bus, m.duration_ms());
+    // chosen now, so that signals added after the build (Python transfer functions) are recorded too
+    rec.emplace(out_dir, m.brain, p.bus, recorder::traced_signals(m.spec, p.bus), m.duration_ms());
     rec->keep(log);
     if (live) rec->tell(live);
     if (p.observer) {

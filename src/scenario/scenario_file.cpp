@@ -121,6 +121,10 @@ scenario_spec read_root(const yaml_value& root, const std::string& file) {
         s.trace_interval_loc = interval->loc();
         s.trace_interval = core::ticks_from_ms(interval->as_number(0.001, 1e6), s.trace_interval_loc, "trace_interval_ms");
     }
+    if (const auto traced = root.get("trace_signals")) {
+        s.trace_signals.emplace();
+        for (const auto& pattern : traced->items()) s.trace_signals->emplace_back(pattern.as_string(), pattern.loc());
+    }
     if (const auto figure = root.get("figure")) {
         // a kind by name, drawn by the project's own script: a scene never names a program to run
         s.figure = figure->as_string();

@@ -40,6 +40,9 @@ struct scenario_spec {
     core::source_loc video_loc;
     std::optional<core::tick> trace_interval;  ///< overrides the brain file's trace_interval_ms
     core::source_loc trace_interval_loc;
+    /// the signals traces.csv records, as glob patterns (`world.dog.*`) with where each was
+    /// written; nullopt: every signal
+    std::optional<std::vector<std::pair<std::string, core::source_loc>>> trace_signals;
 };
 
 /// Reads a scenario and the brain file it names; throws core::input_error with file:line:col.
