@@ -13,10 +13,14 @@ add_dependencies(neuroloop_tests neuroloop)
 include(GoogleTest)
 gtest_discover_tests(neuroloop_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 
-# the web page of `run --serve` and report.html, driven in headless Chromium; not in the
-# sanitizer builds, whose slower binary would only test the browser's patience
+# the web page of `run --serve` and report.html, driven in headless Chromium, and the figures; not
+# in the sanitizer builds, whose slower binary would only test the browser's patience
 if(NOT NEUROLOOP_SANITIZE AND NOT NEUROLOOP_TSAN)
   add_test(NAME web_view COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/web)
   set_tests_properties(web_view PROPERTIES
     ENVIRONMENT "NEUROLOOP_BINARY=$<TARGET_FILE:neuroloop>" WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TIMEOUT 900)
+  # the scenes' figures (tools/plot_run.py) drawn from short runs, each panel read back
+  add_test(NAME figures COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/figures)
+  set_tests_properties(figures PROPERTIES
+    ENVIRONMENT "NEUROLOOP_BINARY=$<TARGET_FILE:neuroloop>" WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TIMEOUT 600)
 endif()
