@@ -37,11 +37,37 @@ def draw(kind, run):
     return fig
 
 
+def scene_figure(run):
+    """The figure the run's own scene names, read from its copy of the scene."""
+    import json
+
+    import yaml
+
+    try:
+        scene = next(i for i in json.loads((run / "summary.json").read_text())["inputs"] if i["role"] == "scene")
+        return yaml.safe_load((run / scene["copy"]).read_text()).get("figure")
+    except (StopIteration, KeyError, OSError, AttributeError, ValueError, yaml.YAMLError):
+        return None
+
+
 def main():
+    if len(sys.argv) == 2 and sys.argv[1] in ("-h", "--help"):
+        print(__doc__)
+        return
     if len(sys.argv) != 3 or sys.argv[1] not in figures:
-        sys.exit(__doc__)
-    run = Path(sys.argv[2])
-    draw(sys.argv[1], run).savefig(run / "figure.png", dpi=DPI)
+        print(__doc__, file=sys.stderr)
+        sys.exit(2)
+    kind, run = sys.argv[1], Path(sys.argv[2])
+    if not (run / "summary.json").is_file():
+        sys.exit(f"plot_run: {run} is not a run directory (no summary.json)")
+    try:
+        fig = draw(kind, run)
+    except (StopIteration, KeyError, IndexError, ValueError, FileNotFoundError) as e:
+        # a figure of another experiment: its signals or files are not in this run
+        own = scene_figure(run)
+        hint = f"; its scene's figure is '{own}'" if own else ""
+        sys.exit(f"plot_run: a '{kind}' figure needs what this run did not record ({type(e).__name__}: {e}){hint}")
+    fig.savefig(run / "figure.png", dpi=DPI)
     print(f"figure → {run / 'figure.png'}")
 
 
