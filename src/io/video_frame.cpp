@@ -1,6 +1,7 @@
 #include "neuroloop/io/video_frame.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include <fmt/format.h>
 #include <opencv2/imgproc.hpp>
@@ -49,18 +50,37 @@ void raster_strip::draw(cv::Mat& area, double now_ms) const {
     }
 }
 
-void compose_frame(const cv::Mat& observer, const cv::Mat* inset, const frame_labels& labels, const raster_strip* strip, cv::Mat& out) {
+cv::Rect inset_rect(cv::Size observer, cv::Size inset, int corner) {
+    const int h = observer.height / 4, w = std::min(observer.width - 16, std::max(1, h * inset.width / std::max(1, inset.height)));
+    const int x = corner == 1 || corner == 2 ? observer.width - w - 8 : 8, y = corner < 2 ? observer.height - h - 8 : 8;
+    return {x, y, w, h};
+}
+
+int inset_corner(cv::Size observer, cv::Size inset, const std::optional<cv::Rect2d>& avoid, int previous) {
+    if (!avoid) return previous;
+    const auto overlap = [&](int c) { return (cv::Rect2d(inset_rect(observer, inset, c)) & *avoid).area(); };
+    if (overlap(previous) <= 0) return previous;
+    const cv::Point2d centre(avoid->x + avoid->width / 2, avoid->y + avoid->height / 2);
+    const auto distance = [&](int c) {
+        const auto r = inset_rect(observer, inset, c);
+        return std::hypot(r.x + r.width / 2.0 - centre.x, r.y + r.height / 2.0 - centre.y);
+    };
+    int best = previous;
+    for (int c = 0; c < 4; ++c)
+        if (overlap(c) < overlap(best) || (overlap(c) == overlap(best) && distance(c) > distance(best))) best = c;
+    return best;
+}
+
+void compose_frame(const cv::Mat& observer, const frame_inset& inset, const frame_labels& labels, const raster_strip* strip, cv::Mat& out) {
     const int strip_h = strip ? strip_height_px : 0;
     out.create(observer.rows + strip_h, observer.cols, CV_8UC3);
     observer.copyTo(out(cv::Rect(0, 0, observer.cols, observer.rows)));
-    if (inset && !inset->empty()) {
-        // the robot's view in the lower left, a quarter of the frame's height, framed
-        const int h = observer.rows / 3, w = std::max(1, h * inset->cols / std::max(1, inset->rows));
-        const cv::Rect r(8, observer.rows - h - 8, w, h);
+    if (inset.image && !inset.image->empty()) {
+        const cv::Rect r = inset_rect(observer.size(), inset.image->size(), inset.corner);
         cv::Mat roi = out(r);
-        cv::resize(*inset, roi, r.size(), 0, 0, cv::INTER_NEAREST);
+        cv::resize(*inset.image, roi, r.size(), 0, 0, cv::INTER_NEAREST);
         cv::rectangle(out, r, {255, 255, 255}, 2);
-        label(out, "robot eye", {r.x + 4, r.y + 16}, 0.45);
+        label(out, inset.label, {r.x + 4, r.y + 16}, 0.45);
     }
     label(out, fmt::format("t = {:.2f} s", labels.t_s), {10, 24}, 0.6);
     if (!labels.behaviour.empty()) label(out, "robot: " + labels.behaviour, {10, 48}, 0.6);

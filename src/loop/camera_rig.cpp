@@ -5,21 +5,12 @@
 #include <fmt/format.h>
 
 #include "neuroloop/core/assert.hpp"
+#include "robot_framing.hpp"
 
 namespace neuroloop::loop {
 
 namespace {
-world::transform looking(const std::array<double, 3>& from, const std::array<double, 3>& to) {
-    const Eigen::Vector3d eye(from[0], from[1], from[2]), target(to[0], to[1], to[2]);
-    const Eigen::Vector3d x = (target - eye).normalized();
-    Eigen::Vector3d y = Eigen::Vector3d::UnitZ().cross(x);
-    if (y.norm() < 1e-9) y = Eigen::Vector3d::UnitY();  // looking straight up or down
-    y.normalize();
-    world::transform t = world::transform::Identity();
-    t.linear().col(0) = x, t.linear().col(1) = y, t.linear().col(2) = x.cross(y);
-    t.translation() = eye;
-    return t;
-}
+Eigen::Vector3d vec(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
 }  // namespace
 
 camera_rig::camera_rig(std::vector<render::camera_spec> cameras, const world::world& w, core::tick step) {
@@ -36,7 +27,11 @@ camera_rig::camera_rig(std::vector<render::camera_spec> cameras, const world::wo
         camera cam;
         cam.spec = c, cam.step = step, cam.image = cv::Mat(c.height, c.width, CV_8UC3, cv::Scalar(0, 0, 0));
         cam.view.width = c.width, cam.view.height = c.height, cam.view.hfov_rad = c.hfov_deg * M_PI / 180, cam.view.floor = c.floor;
-        if (c.robot.empty()) cam.view.pose = looking(c.xyz_m, c.look_at_m);
+        if (c.robot.empty()) cam.view.pose = looking(vec(c.xyz_m), vec(c.look_at_m));
+        if (!c.follow.empty()) {
+            if (!w.robot_model_of(c.follow)) throw core::input_error(c.loc, fmt::format("camera '{}': no robot '{}' to follow", c.name, c.follow), "the name of a robot in world.robots");
+            cam.outline.emplace(w, c.follow);
+        }
         cam.mount.linear() = (Eigen::AngleAxisd(c.rpy_rad[2], Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(c.rpy_rad[1], Eigen::Vector3d::UnitY()) *
                               Eigen::AngleAxisd(c.rpy_rad[0], Eigen::Vector3d::UnitX()))
                                  .toRotationMatrix();
@@ -57,6 +52,29 @@ std::optional<std::size_t> camera_rig::find(const std::string& name) const {
 void camera_rig::deliver_to_sensors(std::size_t i) {
     NEUROLOOP_ASSERT(idle());
     cams_[i].lane = 0;
+}
+
+void camera_rig::track(std::size_t i, const std::string& robot, const world::world& w) {
+    NEUROLOOP_ASSERT(idle());
+    if (!cams_[i].outline) cams_[i].outline.emplace(w, robot);
+}
+
+void camera_rig::frame_robot(camera& c, core::tick t, const world::world& w) {
+    c.outline->corners(w, c.corners);
+    if (!c.spec.follow.empty()) {
+        Eigen::AlignedBox3d bounds;
+        for (const auto& p : c.corners) bounds.extend(p);
+        const Eigen::Vector3d centre = bounds.center();
+        if (!c.followed_t) c.followed = centre;
+        else c.followed += (1 - std::exp(-core::to_s(t - *c.followed_t) / c.spec.follow_lag_s)) * (centre - c.followed);
+        c.followed_t = t;
+        c.view.pose = looking(c.followed + vec(c.spec.xyz_m) - vec(c.spec.look_at_m), c.followed);
+    }
+    c.taken_box.reset();
+    if (const auto b = projected_box(c.view, c.corners)) {
+        const cv::Rect2d in_image = *b & cv::Rect2d(0, 0, c.view.width, c.view.height);
+        if (in_image.area() > 0) c.taken_box = in_image;
+    }
 }
 
 void camera_rig::ignore(std::size_t i) {
@@ -100,6 +118,7 @@ bool camera_rig::take(core::tick t, const world::world& w) {
             auto& c = cams_[i];
             if (c.lane != l || !c.fresh || c.live) continue;
             if (!c.spec.robot.empty()) c.view.pose = w.link_pose(c.spec.robot, c.spec.link) * c.mount;
+            if (c.outline) frame_robot(c, t, w);
             lane.views.push_back(c.view);
             lane.outs.push_back(&c.image);
             lane.members.push_back(i);
@@ -146,6 +165,7 @@ void camera_rig::deliver(std::size_t l, bool next_step) {
     auto& lane = lanes_[l];
     for (const auto i : lane.members) {
         auto& c = cams_[i];
+        c.box = c.taken_box;
         if (next_step) c.ready = true, c.taken_t = lane.taken_t;
         else c.delivered = true, c.delivered_t = lane.taken_t;
     }
@@ -170,22 +190,6 @@ void camera_rig::warm_up(const world::world& w) {
         if (!lane.renderer) lane.renderer = std::make_unique<render::renderer>(c.lane, lane_count);
         lane.renderer->render(visuals, c.view, scratch);
     }
-}
-
-render::camera_spec default_observer(const world::world& w) {
-    render::camera_spec c;
-    c.name = "observer";
-    const auto robots = w.robot_names();
-    Eigen::Vector3d at(0, 0, 0.2);
-    if (!robots.empty()) {
-        const auto* m = w.robot_model_of(robots.front());
-        at = w.link_pose(robots.front(), m->links[m->root].name).translation();
-    }
-    // from the robot's right side and a little ahead, so whoever stands before it is in view too
-    c.xyz_m = {at.x() + 0.5, at.y() - 3.4, at.z() + 0.9};
-    c.look_at_m = {at.x() + 0.5, at.y(), at.z() + 0.55};
-    c.width = 640, c.height = 480, c.hfov_deg = 60, c.rate_hz = 25;
-    return c;
 }
 
 }  // namespace neuroloop::loop

@@ -16,6 +16,7 @@
 #include "neuroloop/render/renderer.hpp"
 #include "neuroloop/sense/video_input.hpp"
 #include "neuroloop/world/world.hpp"
+#include "robot_framing.hpp"
 
 namespace neuroloop::loop {
 
@@ -37,6 +38,9 @@ public:
     /// when their next frame is taken, so a large observer frame renders over many steps.
     /// Before the first take().
     void deliver_to_sensors(std::size_t i);
+    /// Notes where robot `robot`'s bounds fall in camera i's frames (robot_box(i)); a camera that
+    /// follows a robot tracks it already. Before the first take().
+    void track(std::size_t i, const std::string& robot, const world::world& w);
     /// Camera i is never rendered: nothing reads it (no sensor, and not filmed). Before the first take().
     void ignore(std::size_t i);
     /// Notes which cameras are due at t (fresh(i)) and copies what they will draw: the world's
@@ -62,6 +66,9 @@ public:
     const cv::Mat& image(std::size_t i) const { return cams_[i].image; }
     /// Camera i's pose, size and field of view at its latest take().
     const render::camera_view& view(std::size_t i) const { return cams_[i].view; }
+    /// Where the tracked robot's bounds fell in camera i's delivered image (clipped to it), as
+    /// the world stood when the frame was taken; nothing when it is out of view or not tracked.
+    const std::optional<cv::Rect2d>& robot_box(std::size_t i) const { return cams_[i].box; }
     /// Whether camera i reads a video file or device instead of rendering.
     bool live(std::size_t i) const { return cams_[i].live != nullptr; }
     /// Due at the last take().
@@ -88,6 +95,11 @@ private:
         core::tick taken_t = 0, delivered_t = 0;
         std::unique_ptr<sense::video_input> live;  ///< reads frames instead of rendering
         world::transform mount = world::transform::Identity();  ///< the camera in its link's frame
+        std::optional<robot_outline> outline;  ///< the robot tracked
+        std::vector<Eigen::Vector3d> corners;  ///< its bounds at the last take
+        std::optional<cv::Rect2d> taken_box, box;  ///< in the image taken last, and in the one delivered
+        Eigen::Vector3d followed = Eigen::Vector3d::Zero();  ///< where a following camera looks
+        std::optional<core::tick> followed_t;
     };
     std::vector<camera> cams_;
     /// What take() copied for one lane, and where its frames are.
@@ -104,12 +116,10 @@ private:
     };
     batch lanes_[lane_count];
     void deliver(std::size_t lane, bool next_step = false);
+    /// Moves a following camera after its robot and notes where the robot falls in its frame.
+    static void frame_robot(camera& c, core::tick t, const world::world& w);
     bool idle() const { return lanes_[0].state == batch::idle && lanes_[1].state == batch::idle; }
     std::size_t rendered_ = 0;
 };
-
-/// The default observer for a scene with robots but no camera to film: it looks at the first
-/// robot from its side, with the space in front of it, as seed 000's Fig. 4 does.
-render::camera_spec default_observer(const world::world& w);
 
 }  // namespace neuroloop::loop

@@ -113,10 +113,17 @@ void take(trial_state::parts& p) {
     p.rig->take(p.world_until, p.world);
 }
 
+/// A delivered observer frame to the encoder, with the inset DVS's events since the last one.
+void film(trial_state::parts& p) {
+    if (!p.observer || !p.rig->delivered(*p.observer)) return;
+    if (p.out.video) p.out.video->frame(p.rig->delivered_at(*p.observer), *p.rig, p.inset_dvs ? &p.inset_events : nullptr);
+    p.inset_events.clear();
+}
+
 void video(trial_state::parts& p) {
     timed t(p.times.video);
     if (p.out.rec && p.world_until % p.model->trace_period == 0) p.out.rec->traces(core::to_ms(p.world_until), p.brain, p.bus);
-    if (p.out.video && p.rig->delivered(*p.observer)) p.out.video->frame(p.rig->delivered_at(*p.observer), *p.rig);
+    film(p);
 }
 }  // namespace
 
@@ -154,7 +161,7 @@ void finish_frames(trial_state& s) {
     p.rig->begin_render();
     p.rig->finish_all();
     sense(p);
-    if (p.out.video && p.rig->delivered(*p.observer)) p.out.video->frame(p.rig->delivered_at(*p.observer), *p.rig);
+    film(p);
 }
 
 }  // namespace neuroloop::loop

@@ -38,6 +38,9 @@ struct trial_state::parts {
     std::vector<std::pair<std::size_t, sensor*>> watched;  ///< cameras watched from outside, and their keepers among the sensors
     /// events kept for readers outside, by sensor index; each vector stays where it is, as its sensor appends to it
     std::vector<std::pair<std::size_t, std::unique_ptr<std::vector<sense::dvs_event>>>> kept_events;
+    /// the events of the DVS that reads the video's inset camera since the last observer frame
+    std::vector<sense::dvs_event> inset_events;
+    bool inset_dvs = false;
     struct scheduled_tf {
         std::string name;
         core::tick period;

@@ -56,6 +56,9 @@ trial_state::parts::parts(std::shared_ptr<const trial_model> m, std::size_t n_th
         sensors.emplace_back(*cam, make_sensor({x, rig->spec(*cam), bus, model->seed}));
         rig->deliver_to_sensors(*cam);
     }
+    if (observer && inset)
+        for (auto& [cam, sensor] : sensors)
+            if (cam == *inset && !inset_dvs) inset_dvs = sensor->keep_events(&inset_events);
     // a camera nothing reads (no sensor, not filmed) costs its frames for nothing
     for (std::size_t i = 0; i < rig->size(); ++i) {
         const bool sensed = std::any_of(sensors.begin(), sensors.end(), [i](const auto& x) { return x.first == i; });
@@ -96,6 +99,8 @@ void trial_state::parts::set_up_cameras() {
     rig = std::make_unique<camera_rig>(cameras, world, spec.step);
     if (model->video && found) observer = rig->find(filmed);
     if (observer) trial_video::check_size(rig->spec(*observer), model->brain);
+    // the video keeps its inset off the robot
+    if (observer && !world.robot_names().empty()) rig->track(*observer, world.robot_names().front(), world);
     if (!spec.video_inset.empty()) {
         inset = rig->find(spec.video_inset);
         if (!inset) throw core::input_error(spec.video_loc, fmt::format("video.inset: no camera '{}'", spec.video_inset), "the name of a camera in cameras");

@@ -54,11 +54,26 @@ void trial_video::close() {
     sound_s_ = mixing_s + writer_.sound_seconds();
 }
 
-void trial_video::frame(core::tick t, const camera_rig& rig) {
+void trial_video::frame(core::tick t, const camera_rig& rig, const std::vector<sense::dvs_event>* events) {
     labels_.t_s = core::to_s(t);
     if (!first_frame_) first_frame_ = t;
     last_frame_ = t;
-    const cv::Mat* inset = inset_ ? &rig.image(*inset_) : nullptr;
+    io::frame_inset inset;
+    if (inset_ && events) {
+        // what the DVS sensor reports, not what its camera renders: the frame period's events
+        const auto& image = rig.image(*inset_);
+        events_.create(image.size(), CV_8UC3);
+        events_.setTo(event_background);
+        for (const auto& e : *events) events_.at<cv::Vec3b>(e.y, e.x) = e.p > 0 ? event_on : event_off;
+        inset.image = &events_, inset.label = "robot eye: DVS events";
+    } else if (inset_) {
+        inset.image = &rig.image(*inset_);
+    }
+    if (inset.image) {
+        const auto size = rig.image(observer_).size();
+        inset.corner = corner_ = io::inset_corner(size, inset.image->size(), rig.robot_box(observer_), corner_);
+        inset_rect_ = io::inset_rect(size, inset.image->size(), corner_);
+    }
     io::compose_frame(rig.image(observer_), inset, labels_, brain_.n_neurons ? &strip_ : nullptr, frame_);
     writer_.push(frame_, realtime_ ? realtime_budget_ms : -1);
 }

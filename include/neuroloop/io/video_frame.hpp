@@ -1,8 +1,9 @@
 #pragma once
 // One frame of the trial video in the style of seed 000's Fig. 4: the observer's view, the
-// robot's eye inset in the lower left, the time, behaviour and actor action as labels, and a
+// robot's eye inset in a corner clear of the robot, the time, behaviour and actor action as labels, and a
 // scrolling spike-raster strip along the bottom.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,8 +34,22 @@ struct frame_labels {
     std::string behaviour, action;
 };
 
+/// The robot-eye inset over the observer's view: a quarter of its height, 8 px from a corner.
+struct frame_inset {
+    const cv::Mat* image = nullptr;
+    std::string label = "robot eye";
+    int corner = 0;  ///< 0 lower left, 1 lower right, 2 upper right, 3 upper left
+};
+
+/// Where an inset of `inset`'s size goes in the corner of an observer view of `observer`'s size.
+cv::Rect inset_rect(cv::Size observer, cv::Size inset, int corner);
+/// The corner for the inset that keeps it off `avoid` (where the robot is in the observer's
+/// view): `previous` while it stays clear, so the inset does not jump about, else the corner
+/// that overlaps it least and, of those, the farthest from it.
+int inset_corner(cv::Size observer, cv::Size inset, const std::optional<cv::Rect2d>& avoid, int previous);
+
 /// Composes the frame into `out` (the observer's size plus the strip's height, when a strip is given).
-void compose_frame(const cv::Mat& observer, const cv::Mat* inset, const frame_labels& labels, const raster_strip* strip, cv::Mat& out);
+void compose_frame(const cv::Mat& observer, const frame_inset& inset, const frame_labels& labels, const raster_strip* strip, cv::Mat& out);
 
 /// The height of the raster strip below the observer's view.
 inline constexpr int strip_height_px = 96;

@@ -33,8 +33,8 @@ public:
     virtual void flush() {}
     /// Flushes and closes it (called once, also after an interruption).
     virtual void finish() {}
-    /// Appends every event it emits to `log` from now on, for readers outside the run directory;
-    /// false for sensors that emit none (all but dvs).
+    /// Appends every event it emits to `log` from now on, as to every log given before, for
+    /// readers outside the run directory; false for sensors that emit none (all but dvs).
     virtual bool keep_events(std::vector<sense::dvs_event>* /*log*/) { return false; }
 };
 

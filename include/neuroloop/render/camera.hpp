@@ -14,6 +14,11 @@ struct camera_spec {
     std::string robot, link;             ///< attached to this link, or empty for a placed camera
     std::array<double, 3> rpy_rad{0, 0, 0};  ///< the camera's turn relative to its link (a mount's tilt)
     std::array<double, 3> xyz_m{2, -2, 1}, look_at_m{0, 0, 0.2};  ///< a placed camera
+    /// A placed camera that follows this robot: it keeps its offset from xyz_m to look_at_m and
+    /// looks at the robot's centre (of its bounds), moving as a first-order lag of follow_lag_s
+    /// behind it so the video does not shake with the robot's steps.
+    std::string follow;
+    double follow_lag_s = 0.7;
     int width = 160, height = 160;
     double hfov_deg = 60;
     double rate_hz = 10;

@@ -40,7 +40,7 @@ public:
         bus.write(centroid_, r.centroid_x);
         bus.write(spread_, r.spread_x);
         bus.write(window_events_, static_cast<double>(r.n_left + r.n_right));
-        if (log_) log_->insert(log_->end(), buffer_.begin(), buffer_.end());
+        for (auto* log : logs_) log->insert(log->end(), buffer_.begin(), buffer_.end());
         if (!out_) return;
         for (const auto& e : buffer_) {
             out_->put_uint(e.x), out_->put(','), out_->put_uint(e.y), out_->put(','), out_->put_uint(static_cast<std::uint64_t>(e.t_us));
@@ -55,7 +55,7 @@ public:
         if (out_) out_->close();
     }
     bool keep_events(std::vector<sense::dvs_event>* log) override {
-        log_ = log;
+        logs_.push_back(log);
         return true;
     }
 
@@ -82,7 +82,7 @@ private:
     }
     std::string name_;
     bool record_ = false;
-    std::vector<sense::dvs_event>* log_ = nullptr;
+    std::vector<std::vector<sense::dvs_event>*> logs_;  ///< the readers' (the video's, a test's, the live view's)
     sense::dvs_emulator emulator_;
     std::vector<sense::dvs_event> buffer_;
     std::unique_ptr<io::output_file> out_;
