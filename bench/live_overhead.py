@@ -94,6 +94,10 @@ def main():
     print(f"{'real-time factor':28}{med(False, False, 0):12.3f}{med(False, True, 0):12.3f}")
     print(f"{'--realtime deadline misses':28}{med(True, False, 1):12.0f}{med(True, True, 1):12.0f}")
     print(f"{'--realtime max lag [ms]':28}{med(True, False, 2):12.1f}{med(True, True, 2):12.1f}")
+    for realtime in (False, True):
+        for served in (False, True):
+            print(f"  {'--realtime ' if realtime else ''}{'served' if served else 'plain'}: real-time factors "
+                  f"{[round(r[0], 3) for r in rows[(realtime, served)]]}, deadline misses {[r[1] for r in rows[(realtime, served)]]}")
     live = [r[3] for r in rows[(False, True)]]
     print(f"served runs published {[x.get('published') for x in live]} snapshots, dropped {[x.get('dropped_snapshots') for x in live]}")
     ratio = med(False, True, 0) / med(False, False, 0)
