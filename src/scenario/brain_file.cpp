@@ -83,23 +83,20 @@ channel_spec read_channel(const yaml_value& v) {
 placement_spec read_placement(const yaml_value& v) {
     placement_spec p;
     p.loc = v.loc();
-    const auto kind = v.at("kind");
-    const std::string k = kind.as_string();
-    if (k == "grid") {
+    const std::size_t k = v.at("kind").as_choice({"grid", "box", "column"}, "placement");
+    if (k == 0) {
         p.k = placement_spec::kind::grid;
         const auto shape = v.at("shape").items();
         if (shape.size() != 3) v.at("shape").fail(fmt::format("{} numbers given", shape.size()), "[nx, ny, nz]");
         for (int i = 0; i < 3; ++i) p.shape[i] = shape[static_cast<std::size_t>(i)].as_count(1);
         if (auto s = v.get("spacing_um")) read_triple(*s, p.spacing_um, 0);
-    } else if (k == "box") {
+    } else if (k == 1) {
         p.k = placement_spec::kind::box;
         read_triple(v.at("size_um"), p.size_um, 0);
-    } else if (k == "column") {
+    } else {
         p.k = placement_spec::kind::column;
         p.radius_um = v.at("radius_um").as_number(0);
         p.height_um = v.at("height_um").as_number(0);
-    } else {
-        kind.fail(fmt::format("unknown placement '{}'", k), "'grid', 'box' or 'column'");
     }
     if (auto o = v.get("origin_um")) read_triple(*o, p.origin_um, -1e300);
     v.finish();
@@ -129,11 +126,9 @@ population_spec read_population(const yaml_value& v) {
             if (auto e = r.get("e_rev_mV")) rs.e_rev_mV = e->as_number();
             rs.compartment = r.string("compartment", "");
             if (auto kind = r.get("kind")) {
-                const std::string k = kind->as_string();
-                if (k == "exponential") rs.kind = receptor_spec::shape::exponential;
-                else if (k == "alpha") rs.kind = receptor_spec::shape::alpha;
-                else if (k == "dual_exponential") rs.kind = receptor_spec::shape::dual_exponential;
-                else kind->fail(fmt::format("unknown receptor kind '{}'", k), "'exponential', 'alpha' or 'dual_exponential'");
+                using shape = receptor_spec::shape;
+                constexpr shape shapes[] = {shape::exponential, shape::alpha, shape::dual_exponential};
+                rs.kind = shapes[kind->as_choice({"exponential", "alpha", "dual_exponential"}, "receptor kind")];
             }
             if (rs.kind == receptor_spec::shape::dual_exponential) rs.tau_rise_ms = r.at("tau_rise_ms").as_number(1e-6);
             r.finish();
@@ -214,10 +209,8 @@ projection_spec read_projection(const yaml_value& v, double dt_ms) {
     if (p.rule == connect_rule::distance_dependent) {
         p.probability = v.at("p").as_number(0, 1);
         p.sigma_um = v.at("sigma_um").as_number(1e-9);
-        const std::string profile = v.string("profile", "gaussian");
-        if (profile != "gaussian" && profile != "exponential")
-            v.at("profile").fail(fmt::format("unknown profile '{}'", profile), "'gaussian' or 'exponential'");
-        p.gaussian = profile == "gaussian";
+        const auto profile = v.get("profile");
+        p.gaussian = !profile || profile->as_choice({"gaussian", "exponential"}, "profile") == 0;
         p.max_distance_um = v.number("max_distance_um", 1e300, 0);
     }
     if (p.rule == connect_rule::explicit_list)
@@ -232,9 +225,8 @@ projection_spec read_projection(const yaml_value& v, double dt_ms) {
     if (auto sv = v.get("stdp")) {
         stdp_spec s;
         s.loc = sv->loc();
-        const std::string rule = sv->string("rule", "additive");
-        if (rule != "additive" && rule != "multiplicative") sv->at("rule").fail(fmt::format("unknown rule '{}'", rule), "'additive' or 'multiplicative'");
-        s.multiplicative = rule == "multiplicative";
+        const auto rule = sv->get("rule");
+        s.multiplicative = rule && rule->as_choice({"additive", "multiplicative"}, "STDP rule") == 1;
         s.a_plus = sv->number("a_plus", s.a_plus, 0, 1);
         s.a_minus = sv->number("a_minus", s.a_minus, 0, 1);
         s.tau_plus_ms = sv->number("tau_plus_ms", s.tau_plus_ms, 1e-6);
@@ -275,13 +267,9 @@ stimulus_spec read_stimulus(const yaml_value& v, std::size_t index) {
     s.target = target.as_string();
     s.target_loc = target.loc();
     s.name = v.string("name", fmt::format("stimulus_{}", index));  // unnamed ones stay unique
-    const auto kind = v.at("kind");
-    const std::string k = kind.as_string();
-    if (k == "step") s.k = stimulus_spec::kind::step;
-    else if (k == "pulse_train") s.k = stimulus_spec::kind::pulse_train;
-    else if (k == "probability_pulses") s.k = stimulus_spec::kind::probability_pulses;
-    else if (k == "value") s.k = stimulus_spec::kind::value;
-    else kind.fail(fmt::format("unknown stimulus kind '{}'", k), "'step', 'pulse_train', 'probability_pulses' or 'value'");
+    using kind = stimulus_spec::kind;
+    constexpr kind kinds[] = {kind::step, kind::pulse_train, kind::probability_pulses, kind::value};
+    s.k = kinds[v.at("kind").as_choice({"step", "pulse_train", "probability_pulses", "value"}, "stimulus kind")];
     if (auto first = v.get("first")) s.first = first->as_count();
     if (auto count = v.get("count")) s.count = count->as_count(1);
     if (s.k == stimulus_spec::kind::value) {

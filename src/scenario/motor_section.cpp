@@ -55,9 +55,11 @@ motor::program_spec read_motor_program(const yaml_value& v, const std::string& f
     motor::program_spec p;
     p.loc = v.loc();
     p.name = v.at("name").as_string();
+    // the kind first: it decides which keys may follow
     const auto kind = v.at("kind");
     p.kind = kind.as_string();
     p.kind_loc = kind.loc();
+    kind.as_choice({"motion", "cpg"}, "motor program kind");
     const auto robot = v.at("robot");
     p.robot = robot.as_string();
     p.robot_loc = robot.loc();
@@ -80,9 +82,7 @@ motor::program_spec read_motor_program(const yaml_value& v, const std::string& f
             p.gaits.push_back(read_gait_choice(v));
         }
         if (auto d = v.get("direction")) {
-            const std::string dir = d->as_string();
-            if (dir != "head_first" && dir != "tail_first") d->fail(fmt::format("unknown direction '{}'", dir), "'head_first' or 'tail_first'");
-            p.head_first = dir == "head_first";
+            p.head_first = d->as_choice({"head_first", "tail_first"}, "direction") == 0;
         }
         p.joint_prefix = v.string("joint_prefix", p.joint_prefix);
         p.a_per_s = v.number("convergence_per_s", p.a_per_s, 1e-3, 1e4);

@@ -185,6 +185,14 @@ std::string resolve_path(const std::string& path, const std::string& relative_to
     return (fs::path(relative_to_file).parent_path() / p).lexically_normal().string();
 }
 
+std::size_t yaml_value::as_choice(std::initializer_list<const char*> choices, const std::string& what) const {
+    const std::string s = as_string();
+    const std::vector<std::string> names(choices.begin(), choices.end());
+    for (std::size_t i = 0; i < names.size(); ++i)
+        if (s == names[i]) return i;
+    fail(fmt::format("unknown {} '{}'{}", what, core::echo(s), core::did_you_mean(s, names)), core::one_of(names));
+}
+
 std::array<double, 3> yaml_value::as_triple(double lo, double hi) const {
     if (node_.IsScalar()) {  // the spelling of free-form settings, "x y z", read the same
         std::istringstream in(as_string());

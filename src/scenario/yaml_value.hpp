@@ -2,6 +2,7 @@
 // A yaml-cpp node that knows its file and key path, reads typed values with range checks, and
 // reports unknown keys: every error is `file:line:col: path: what (expected ...)`.
 #include <array>
+#include <initializer_list>
 #include <optional>
 #include <string>
 #include <vector>
@@ -42,6 +43,9 @@ public:
     /// The path this scalar names, resolved against the folder of `relative_to_file`, after checking
     /// that it is a regular file of at most `max_bytes` (a `what`: "brain file", "motor file").
     std::string as_input_file(const std::string& relative_to_file, const std::string& what, std::uintmax_t max_bytes) const;
+    /// The index of this scalar among `choices`; else fails as "unknown <what> 'x'", with did you
+    /// mean and the choices.
+    std::size_t as_choice(std::initializer_list<const char*> choices, const std::string& what) const;
     /// A list of three numbers, such as a position [x, y, z].
     std::array<double, 3> as_triple(double lo = -1e300, double hi = 1e300) const;
 
