@@ -14,14 +14,23 @@
 namespace neuroloop::loop {
 
 namespace {
-// signals a page plots before anyone picks: what the brain and the transfer functions decide,
-// not the sensors' many raw channels
-std::vector<std::string> default_signals(const std::vector<std::string>& names) {
+// signals a page plots before anyone picks: what the transfer functions and motor programs
+// decide, then what the world's objects do, before the robots' joints; the joint commands and
+// the sensors' many raw channels last
+std::vector<std::string> default_signals(const core::signal_bus& bus) {
+    const auto rank = [&](std::size_t i) {
+        const auto& n = bus.names()[i];
+        if (n.starts_with("cmd.") || n.starts_with("sense.")) return 3;
+        const auto w = bus.writer(i);
+        const std::string who = w ? bus.component_of(*w).who : "";
+        if (who.starts_with("transfer function") || who.starts_with("motor program")) return 0;
+        return who.starts_with("object") ? 1 : 2;
+    };
+    std::vector<std::size_t> order(bus.names().size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return rank(a) < rank(b); });
     std::vector<std::string> picked;
-    for (const auto& n : names)
-        if (!n.starts_with("sense.") && picked.size() < 3) picked.push_back(n);
-    for (const auto& n : names)
-        if (picked.size() < 3 && std::find(picked.begin(), picked.end(), n) == picked.end()) picked.push_back(n);
+    for (std::size_t k = 0; k < std::min<std::size_t>(3, order.size()); ++k) picked.push_back(bus.names()[order[k]]);
     return picked;
 }
 
@@ -90,7 +99,7 @@ live_view::live_view(trial_state& s, bool realtime, const std::atomic<bool>* int
                            {"populations", pops},
                            {"panes", panes},
                            {"signals", p.bus.names()},
-                           {"default_signals", default_signals(p.bus.names())},
+                           {"default_signals", default_signals(p.bus)},
                            {"sounds", sounds}}
                 .dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
