@@ -30,7 +30,9 @@ world:
     # 1.963 m before the left eye, ±0.638 m is ±18°
     - {name: ball, kind: oscillator, axis: y, amplitude_m: 0.638, offset_m: 0.015, frequencies_hz: [0.1, 0.2, 0.3], cycles_each: 2, xyz_m: [2.0, 0, 0.031], radius_m: 0.06}
 cameras:
-  - {name: observer, xyz_m: [-0.6, -0.9, 0.5], look_at_m: [1.0, 0, 0.1], width: 640, height: 480, fov_deg: 60, rate_hz: 25}
+  # behind the snake's tail and above it, so the snake (a third of the frame's height) and the
+  # ball it pursues before the screen are both in view
+  - {name: observer, xyz_m: [-1.5, -0.5, 0.8], look_at_m: [0.5, 0, 0], width: 640, height: 480, fov_deg: 60, rate_hz: 25}
   - {name: eye_left, robot: snake, link: camera_left, width: 320, height: 240, fov_deg: 60, rate_hz: 60}
 sensors:
   - {name: target, kind: colour_blob, camera: eye_left}

@@ -1,9 +1,10 @@
-// The default observer frames the robot: followed through a run of the dog's and the snakes'
-// scenes, the robot's projected bounds span at least a quarter of the frame's height and the
-// robot-eye inset never lies over them. A DVS eye's inset shows its events, ON and OFF in their
+// The observer frames the robot: followed through a run of the dog's and the snakes' scenes (the
+// default observer's, and snake_pursuit's placed one), the robot's projected bounds span at least
+// a quarter of the frame's height and the robot-eye inset never lies over them. A DVS eye's inset shows its events, ON and OFF in their
 // colours, in the decoded video.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 
 #include <opencv2/videoio.hpp>
@@ -26,7 +27,6 @@ framing film(const std::string& scene, double duration_s, const temp_dir& d) {
     const auto spec = scenario::read_scenario(source("scenes/" + scene));
     loop::trial_state s(loop::build_trial(spec, {.duration_s = duration_s, .seed = {}, .video = true}), 2);
     auto& p = s.engine();
-    EXPECT_TRUE(spec.video_camera.empty()) << scene << " places its own observer";
     EXPECT_TRUE(p.observer && p.inset);
     if (!p.observer || !p.inset) return {};
     std::filesystem::create_directories(d / scene);
@@ -48,14 +48,15 @@ framing film(const std::string& scene, double duration_s, const temp_dir& d) {
 }
 }  // namespace
 
-TEST(Framing, the_default_observer_keeps_the_dog_and_the_snakes_large_and_clear_of_the_inset) {
+TEST(Framing, the_observer_keeps_the_dog_and_the_snakes_large_and_clear_of_the_inset) {
     temp_dir d;
     // the dog lies, stands and sits in the first seconds; the snake slithers off towards its LED
-    for (const auto& [scene, seconds] : {std::pair{"vnr_dog.yaml", 6.0}, {"snake_slither.yaml", 6.0}, {"snake_headturn.yaml", 3.0}}) {
+    for (const auto& [scene, seconds] : {std::pair{"vnr_dog.yaml", 6.0}, {"snake_slither.yaml", 6.0}, {"snake_headturn.yaml", 3.0}, {"snake_pursuit.yaml", 3.0}}) {
         const auto f = film(scene, seconds, d);
         EXPECT_GE(f.frames, static_cast<int>(seconds * 25) - 1) << scene;
         EXPECT_GE(f.min_height_fraction, 0.25) << scene;
         EXPECT_EQ(f.overlaps, 0) << scene;
+        std::printf("%s: the robot spans at least %.2f of the frame height over %d frames\n", scene, f.min_height_fraction, f.frames);
     }
 }
 
