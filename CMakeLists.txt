@@ -47,6 +47,10 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 # the live page's server (run --serve); Debian builds it as a library, whose flags the .pc gives
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+# run.nwb and spikes.h5 (run --export): the HDF5 C library, NWB's and SONATA's container
+# (FindHDF5 compiles a C test program to learn its flags, so C is enabled for it)
+enable_language(C)
+find_package(HDF5 REQUIRED COMPONENTS C)
 
 # the revision summary.json records, taken when the build is configured
 execute_process(COMMAND git describe --always --dirty WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
@@ -102,7 +106,7 @@ target_include_directories(neuroloop_engine PUBLIC include PRIVATE src)
 target_compile_definitions(neuroloop_engine PUBLIC NEUROLOOP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(neuroloop_engine
   PUBLIC fmt::fmt Threads::Threads Eigen3::Eigen PkgConfig::ODE ${OpenCV_LIBS}
-  PRIVATE neuroloop_warnings yaml-cpp nlohmann_json::nlohmann_json muparser::muparser PkgConfig::URDFDOM PkgConfig::OSMESA PkgConfig::LIBAV assimp::assimp OpenSSL::Crypto PkgConfig::HTTPLIB)
+  PRIVATE neuroloop_warnings yaml-cpp nlohmann_json::nlohmann_json muparser::muparser PkgConfig::URDFDOM PkgConfig::OSMESA PkgConfig::LIBAV assimp::assimp OpenSSL::Crypto PkgConfig::HTTPLIB HDF5::HDF5)
 target_include_directories(neuroloop_engine SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 
 file(GLOB app_sources CONFIGURE_DEPENDS src/app/*.cpp)
