@@ -23,4 +23,8 @@ if(NOT NEUROLOOP_SANITIZE AND NOT NEUROLOOP_TSAN)
   add_test(NAME figures COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/figures)
   set_tests_properties(figures PROPERTIES
     ENVIRONMENT "NEUROLOOP_BINARY=$<TARGET_FILE:neuroloop>" WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TIMEOUT 600)
+  # run --export's run.nwb and spikes.h5 read back with h5py and compared with the CSVs
+  add_test(NAME interop COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/interop)
+  set_tests_properties(interop PROPERTIES
+    ENVIRONMENT "NEUROLOOP_BINARY=$<TARGET_FILE:neuroloop>" WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TIMEOUT 300)
 endif()

@@ -80,6 +80,9 @@ int main(int argc, char** argv) {
                     "watch and drive the trial in a web page served at [HOST:]PORT while it runs (host 127.0.0.1 unless named; port 0: any free one, printed)");
     run->add_option("--camera", r.camera,
                     "feed a video file or camera device (a number) to the robot's camera instead of rendering it; NAME=SOURCE picks the camera");
+    run->add_option("--export", r.exports, "also write the run in the field's formats: nwb (run.nwb), sonata (spikes.h5); comma-separated or repeated")
+        ->delimiter(',')
+        ->check(CLI::IsMember({"nwb", "sonata"}));
 
     std::vector<std::string> scenes;
     auto* check = cli.add_subcommand("check", "validate scenarios without running them");

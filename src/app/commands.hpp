@@ -17,6 +17,7 @@ struct run_args {
     std::vector<std::string> argv;  ///< the whole command line, for summary.json
     std::string camera;  ///< "SOURCE" or "CAMERA=SOURCE": live input in place of a rendered camera
     std::string serve;   ///< "[HOST:]PORT": serve the live page there while the trial runs
+    std::vector<std::string> exports;  ///< "nwb", "sonata": the run also written in those formats
 };
 
 struct bench_args {

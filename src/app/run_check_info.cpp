@@ -13,6 +13,7 @@
 #include "neuroloop/core/interrupt.hpp"
 #include "neuroloop/core/suggest.hpp"
 #include "neuroloop/core/wiring.hpp"
+#include "neuroloop/io/nwb_file.hpp"
 #include "neuroloop/io/report_html.hpp"
 #include "neuroloop/loop/live_server.hpp"
 #include "neuroloop/loop/trial.hpp"
@@ -69,6 +70,20 @@ void warn_unread_outputs(const loop::trial& t) {
     for (const auto& w : core::unread_outputs(t.signals())) fmt::print(stderr, "{}\n", w);
 }
 
+// the formats --export names, made from the finished run directory; each is timed, since a
+// long run's export is not free
+void export_run(const std::vector<std::string>& formats, const loop::trial& t, const std::string& out_dir) {
+    io::export_inputs in{out_dir, {}};
+    for (const auto& p : t.state().model().brain.populations) in.populations.push_back({p.name, p.size});
+    for (const auto& f : formats) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const bool nwb = f == "nwb";
+        nwb ? io::write_nwb(in) : io::write_sonata_spikes(in);
+        const std::chrono::duration<double> took = std::chrono::steady_clock::now() - t0;
+        fmt::print("{} → {}/{} ({:.3f} s)\n", f, out_dir, nwb ? "run.nwb" : "spikes.h5", took.count());
+    }
+}
+
 }  // namespace
 
 int run_command(const run_args& a, const std::atomic<bool>& interrupt) {
@@ -111,6 +126,7 @@ int run_command(const run_args& a, const std::atomic<bool>& interrupt) {
             fmt::print(stderr, "neuroloop: interrupted at {:.3f} s; outputs in {}\n", r.simulated_s, r.out_dir);
         else
             fmt::print("{}: {:.3f} s simulated in {:.3f} s wall → {}\n", spec.name, r.simulated_s, r.wall_s, r.out_dir);
+        if (r.exit_code == 0) export_run(a.exports, t, r.out_dir);
         if (!spec.figure.empty() && r.exit_code != core::exit_numerical) draw_figure(spec.figure, r.out_dir);
         return r.exit_code;
     } catch (const core::input_error& e) {

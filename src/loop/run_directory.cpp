@@ -16,8 +16,9 @@ namespace neuroloop::loop {
 namespace fs = std::filesystem;
 
 namespace {
-constexpr std::array<std::string_view, 10> run_files = {"summary.json", "spikes.csv", "traces.csv", "events.csv",     "raster.png",
-                                                        "figure.png",   "video.mp4",  "video.avi",  "dvs_events.csv", "report.html"};
+constexpr std::array<std::string_view, 12> run_files = {"summary.json", "spikes.csv", "traces.csv", "events.csv",     "raster.png",
+                                                        "figure.png",   "video.mp4",  "video.avi",  "dvs_events.csv", "report.html",
+                                                        "run.nwb",      "spikes.h5"};  // the last two: run --export
 constexpr std::string_view inputs_dir = "inputs";  // the provenance copies of the scene and brain files
 
 std::string listed(const std::vector<std::string>& names) {
