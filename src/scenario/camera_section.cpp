@@ -20,6 +20,8 @@ render::camera_spec read_camera(const yaml_value& v) {
     } else {
         if (auto xyz = v.get("xyz_m")) c.xyz_m = xyz->as_triple();
         if (auto look = v.get("look_at_m")) c.look_at_m = look->as_triple();
+        if (auto follow = v.get("follow")) c.follow = follow->as_string();
+        c.follow_lag_s = v.number("follow_lag_s", c.follow_lag_s, 0, 60);
     }
     c.width = static_cast<int>(v.number("width", c.width, 8, 8192));
     c.height = static_cast<int>(v.number("height", c.height, 8, 8192));

@@ -20,11 +20,13 @@ struct framing {
     int frames = 0;
     double min_height_fraction = 1;
     int overlaps = 0;
+    double max_off_centre = 0;  ///< of the robot's bounds [px]
+    Eigen::Vector3d first_eye, last_eye;
 };
 
 // Steps the scene as a run does, its video attached, and measures each filmed frame.
-framing film(const std::string& scene, double duration_s, const temp_dir& d) {
-    const auto spec = scenario::read_scenario(source("scenes/" + scene));
+framing film(const std::string& scene, double duration_s, const temp_dir& d, const std::string& file = "") {
+    const auto spec = scenario::read_scenario(file.empty() ? source("scenes/" + scene) : file);
     loop::trial_state s(loop::build_trial(spec, {.duration_s = duration_s, .seed = {}, .video = true}), 2);
     auto& p = s.engine();
     EXPECT_TRUE(p.observer && p.inset);
@@ -39,6 +41,9 @@ framing film(const std::string& scene, double duration_s, const temp_dir& d) {
         if (!p.rig->delivered(*p.observer)) continue;
         ++f.frames;
         const auto& box = p.rig->robot_box(*p.observer);
+        if (f.frames == 1) f.first_eye = p.rig->view(*p.observer).pose.translation();
+        f.last_eye = p.rig->view(*p.observer).pose.translation();
+        if (box) f.max_off_centre = std::max(f.max_off_centre, std::hypot(box->x + box->width / 2 - 320, box->y + box->height / 2 - 240));
         f.min_height_fraction = std::min(f.min_height_fraction, box ? box->height / height : 0.0);
         if (box && (cv::Rect2d(video.inset_rect()) & *box).area() > 0) ++f.overlaps;
     }
@@ -92,6 +97,29 @@ TEST(Framing, a_dvs_inset_shows_on_and_off_events_in_their_colours) {
     EXPECT_GT(grey, 0) << "no inset on a grey ground";
     EXPECT_GT(on, 50) << "no ON events drawn";
     EXPECT_GT(off, 50) << "no OFF events drawn";
+}
+
+}  // namespace neuroloop::test
+
+namespace neuroloop::test {
+
+TEST(Framing, a_placed_observer_that_follows_a_robot_moves_with_it) {
+    temp_dir d;
+    const std::string observer = "  - {name: observer, xyz_m: [-1.0, -1.0, 1.3], look_at_m: [0, 0, 0], width: 640, height: 480, follow: snake, follow_lag_s: 0.5}\n";
+    const auto scene = scene_variant(d, "snake_slither.yaml", {{"cameras:\n", "cameras:\n" + observer}, {"video: {inset: dvs}", "video: {camera: observer, inset: dvs}"}});
+    const auto f = film("slither_followed", 6, d, scene);
+    std::printf("followed: the camera moved %.3f m, the robot's centre at most %.0f px off the frame's\n", (f.last_eye - f.first_eye).norm(), f.max_off_centre);
+    EXPECT_GT((f.last_eye - f.first_eye).norm(), 0.1);
+    EXPECT_LT(f.max_off_centre, 80);
+    EXPECT_EQ(f.overlaps, 0);
+}
+
+TEST(Framing, following_a_robot_the_scene_lacks_is_a_located_error) {
+    temp_dir d;
+    const auto scene = scene_variant(d, "snake_slither.yaml", {{"cameras:\n", "cameras:\n  - {name: observer, follow: cat}\n"}});
+    const auto r = run_neuroloop("run " + scene + " --duration-s 0.01 --out " + d / "r");
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find(scene + ":25:5: camera 'observer': no robot 'cat' to follow"), std::string::npos) << r.output;
 }
 
 }  // namespace neuroloop::test
