@@ -1,4 +1,4 @@
-// run.nwb: the layout of NWB 2.7's core namespace written directly with HDF5 (docs/nwb.md).
+// run.nwb: the layout of NWB 2.7's core namespace written directly with HDF5 (README.md, "NWB and SONATA files").
 // Every typed group and dataset carries neurodata_type, namespace and object_id, as an NWB
 // reader (pynwb, MatNWB) looks them up; times are in seconds from the run's start.
 #include <chrono>

@@ -2,7 +2,7 @@
 events table, and spikes.h5's populations, each compared with the run directory's CSVs.
 
 pynwb is not packaged for Debian, so `nwb_layout_problems` below stands in for its validator: it
-checks the parts of the NWB 2.7 core schema that run.nwb uses (docs/nwb.md)."""
+checks the parts of the NWB 2.7 core schema that run.nwb uses (README.md, "NWB and SONATA files")."""
 import csv
 import json
 import os

@@ -5,7 +5,7 @@
 //   TimeSeries in acquisition/ with its unit, events.csv as the TimeIntervals table
 //   intervals/events, and the scene's text, command line, revision and input hashes in general/;
 // - spikes.h5, a SONATA spike file: /spikes/<population>/{timestamps [ms], node_ids}, by time.
-// docs/nwb.md gives the layout. Both are published by rename, complete or not at all.
+// README.md's "NWB and SONATA files" gives the layout. Both are published by rename, complete or not at all.
 #include <cstddef>
 #include <string>
 #include <string_view>
