@@ -8,7 +8,9 @@ fixed joints (a camera mount would disappear); this one keeps every link and joi
 copied as the URDF spells them, so the two files describe the same masses to the last digit.
 Frames follow URDF: each joint's pose is relative to its parent link, and the child link sits at
 its joint (pose relative_to the joint), so a joint's axis is expressed in its child link's frame.
-Materials named at the top of the URDF are resolved to their colours.
+Materials named at the top of the URDF are resolved to their colours. SDF names links and joints
+in one namespace: a joint named like a link (URDF allows it; the dog's fixed nose_camera joint
+carries the nose_camera link) becomes NAME_joint.
 """
 import argparse
 import sys
@@ -78,7 +80,12 @@ def convert(urdf_file):
     if robot.tag != "robot":
         fail(urdf_file, "not a URDF (expected a <robot> root element)")
     named = {m.get("name"): colour_of(m, {}) for m in robot.findall("material")}
-    joint_of_child = {j.find("child").get("link"): j.get("name") for j in robot.findall("joint")}
+    links = {l.get("name") for l in robot.findall("link")}
+
+    def joint_name(j):
+        return j.get("name") + "_joint" if j.get("name") in links else j.get("name")
+
+    joint_of_child = {j.find("child").get("link"): joint_name(j) for j in robot.findall("joint")}
 
     sdf = ET.Element("sdf", version="1.8")
     model = sub(sdf, "model", name=robot.get("name"))
@@ -106,7 +113,7 @@ def convert(urdf_file):
                     sub(m, "ambient", rgba)
                     sub(m, "diffuse", rgba)
     for joint in robot.findall("joint"):
-        name, kind = joint.get("name"), joint.get("type")
+        name, kind = joint_name(joint), joint.get("type")
         if kind not in ("revolute", "continuous", "prismatic", "fixed"):
             fail(urdf_file, f"joint '{name}': type '{kind}' (expected revolute, continuous, prismatic or fixed)")
         parent = joint.find("parent").get("link")

@@ -9,31 +9,23 @@
 
 #include <fmt/format.h>
 #include <openssl/evp.h>
-#include <urdf_parser/urdf_parser.h>
 
 #include "neuroloop/core/error.hpp"
 #include "neuroloop/io/output_file.hpp"
+#include "neuroloop/world/robot_model.hpp"
 
 namespace neuroloop::loop {
 
 namespace fs = std::filesystem;
 
 namespace {
-// the meshes a URDF names, resolved as the URDF loader resolves them (relative to the URDF)
-void add_meshes(const std::string& urdf, std::vector<std::pair<std::string, std::string>>& out) {
-    const auto model = urdf::parseURDFFile(urdf);
-    if (!model) return;  // the world has read it already; a URDF it could not read never gets here
-    for (const auto& [name, link] : model->links_) {
-        std::vector<urdf::GeometrySharedPtr> shapes;
-        for (const auto& v : link->visual_array) shapes.push_back(v->geometry);
-        for (const auto& c : link->collision_array) shapes.push_back(c->geometry);
-        for (const auto& g : shapes) {
-            if (!g || g->type != urdf::Geometry::MESH) continue;
-            std::string p = std::static_pointer_cast<urdf::Mesh>(g)->filename;
-            if (p.rfind("file://", 0) == 0) p = p.substr(7);
-            out.emplace_back("mesh", fs::path(p).is_absolute() ? p : (fs::path(urdf).parent_path() / p).lexically_normal().string());
-        }
-    }
+// the meshes a robot model names, as the world resolved them (package:// paths included)
+void add_meshes(const world::robot_spec& r, const std::vector<std::string>& package_path, std::vector<std::pair<std::string, std::string>>& out) {
+    const auto model = world::load_robot_model(r.urdf, r.urdf_loc, package_path);
+    for (const auto& link : model.links)
+        for (const auto* shapes : {&link.visuals, &link.collisions})
+            for (const auto& s : *shapes)
+                if (s.mesh) out.emplace_back("mesh", s.mesh->file);
 }
 
 bool is_device_number(const std::string& s) { return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; }); }
@@ -44,8 +36,8 @@ std::vector<std::pair<std::string, std::string>> input_files(const scenario::sce
     if (!spec.brain.file.empty()) out.emplace_back("brain", spec.brain.file);
     for (const auto& f : spec.brain.channel_files) out.emplace_back("channel_file", f);
     for (const auto& r : spec.world.robots) {
-        out.emplace_back("urdf", r.urdf);
-        add_meshes(r.urdf, out);
+        out.emplace_back(fs::path(r.urdf).extension() == ".sdf" ? "sdf" : "urdf", r.urdf);
+        add_meshes(r, spec.world.package_path, out);
     }
     for (const auto& m : spec.motor)
         if (!m.motions_file.empty()) out.emplace_back("motor_file", m.motions_file);

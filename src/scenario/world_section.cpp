@@ -42,9 +42,12 @@ world::robot_spec read_robot(const yaml_value& v, const std::string& file) {
     world::robot_spec r;
     r.loc = v.loc();
     r.name = v.at("name").as_string();
-    const auto urdf = v.at("urdf");
-    r.urdf = resolve_path(urdf.as_string(), file);
-    r.urdf_loc = urdf.loc();
+    // model: takes a URDF or an SDF file by its extension; urdf: is the older spelling
+    const auto urdf = v.get("urdf");
+    if (urdf && v.has("model")) v.at("model").fail("both model and urdf", "one of them: model takes a .urdf or a .sdf file");
+    const auto model = urdf ? *urdf : v.at("model");
+    r.urdf = resolve_path(model.as_string(), file);
+    r.urdf_loc = model.loc();
     if (auto xyz = v.get("xyz_m")) r.xyz_m = xyz->as_triple();
     if (auto rpy = v.get("rpy_deg")) {
         r.rpy_rad = rpy->as_triple();
@@ -129,6 +132,8 @@ world::world_spec read_world(const yaml_value& v, const std::string& file, core:
     world::world_spec w;
     const auto physics = v.get("physics");
     if (physics) w.physics = read_physics(*physics);
+    if (auto packages = v.get("package_path"))
+        for (const auto& dir : packages->items()) w.package_path.push_back(resolve_path(dir.as_string(), file));
     if (auto robots = v.get("robots"))
         for (const auto& r : robots->items()) w.robots.push_back(read_robot(r, file));
     if (auto objects = v.get("objects"))

@@ -40,6 +40,7 @@ std::shared_ptr<const triangle_mesh> load_mesh(const std::string& file, const Ei
     if (!scene || !scene->mRootNode)
         throw core::input_error(loc, fmt::format("mesh '{}' could not be read: {}", file, importer.GetErrorString()), "an OBJ, STL or DAE file");
     auto out = std::make_shared<triangle_mesh>();
+    out->file = file;
     append(*scene, *scene->mRootNode, aiMatrix4x4(), scale, *out);
     if (out->triangles.empty()) throw core::input_error(loc, fmt::format("mesh '{}' has no triangles", file), "a mesh with faces");
     return out;

@@ -6,7 +6,6 @@
 #include <cmath>
 #include <deque>
 #include <filesystem>
-#include <map>
 #include <regex>
 #include <sstream>
 
@@ -17,7 +16,7 @@
 
 #include "neuroloop/core/input_file.hpp"
 
-#include "neuroloop/world/robot_model.hpp"
+#include "model_files.hpp"
 
 namespace neuroloop::world {
 
@@ -50,7 +49,8 @@ struct urdfdom_messages final : console_bridge::OutputHandler {
 struct loader {
     std::string file;
     core::source_loc at;
-    std::map<std::string, std::shared_ptr<const triangle_mesh>> meshes;
+    std::vector<std::string> package_path;
+    mesh_cache meshes;
     std::string_view text;  ///< the URDF's text, to give places in it
 
     // file:line:col of the first occurrence of `needle` in the URDF, or the file alone
@@ -76,15 +76,6 @@ struct loader {
         throw core::input_error(at, fmt::format("{}: {}", file, what), expected);
     }
 
-    std::string mesh_path(const std::string& name) const {
-        std::string p = name;
-        if (p.rfind("file://", 0) == 0) p = p.substr(7);
-        if (p.rfind("package://", 0) == 0)
-            fail(fmt::format("mesh '{}' uses a ROS package path", name), "a path relative to the URDF file");
-        const std::filesystem::path path(p);
-        return path.is_absolute() ? p : (std::filesystem::path(file).parent_path() / path).lexically_normal().string();
-    }
-
     bool read_geometry(const urdf::GeometrySharedPtr& g, shape& s, const std::string& where) {
         if (!g) return false;
         switch (g->type) {
@@ -106,17 +97,8 @@ struct loader {
                 break;
             case urdf::Geometry::MESH: {
                 const auto& m = static_cast<const urdf::Mesh&>(*g);
-                const Eigen::Vector3d scale(m.scale.x, m.scale.y, m.scale.z);
-                const std::string path = mesh_path(m.filename);
-                const std::string key = fmt::format("{}|{}|{}|{}", path, scale.x(), scale.y(), scale.z());
-                auto& cached = meshes[key];
-                if (!cached) cached = load_mesh(path, scale, place_of(m.filename));
-                s.kind = shape_kind::mesh;
-                s.mesh = cached;
-                const Eigen::Vector3f lo = cached->positions.empty() ? Eigen::Vector3f::Zero() : cached->positions.front();
-                Eigen::Vector3f mn = lo, mx = lo;
-                for (const auto& v : cached->positions) mn = mn.cwiseMin(v), mx = mx.cwiseMax(v);
-                s.size = (mx - mn).cast<double>();
+                const core::source_loc at = place_of(m.filename);
+                s = meshes.mesh_shape(resolve_model_path(m.filename, file, package_path, at), {m.scale.x, m.scale.y, m.scale.z}, at);
                 break;
             }
             default:
@@ -149,33 +131,6 @@ struct loader {
                 fail(fmt::format("line {}: {}<{} {}=\"{}\"> is not finite", std::count(text.begin(), before, '\n') + 1, owner, element[1].str(), (*it)[1].str(), token),
                      "finite numbers (no nan or inf)");
             }
-        }
-    }
-
-    // a mass, inertia, origin, size or scaled mesh that is not finite (a finite number that
-    // overflows once scaled or combined) would reach ODE, which aborts on it or diverges
-    void require_finite(const robot_model& r) const {
-        const std::string expected = "finite numbers of a sensible size";
-        const auto finite_shapes = [](const std::vector<shape>& shapes) {
-            for (const auto& s : shapes) {
-                if (!s.size.allFinite() || !s.origin.matrix().allFinite()) return false;
-                if (s.mesh)
-                    for (const auto& p : s.mesh->positions)
-                        if (!p.allFinite()) return false;
-            }
-            return true;
-        };
-        for (const auto& l : r.links) {
-            if (!std::isfinite(l.mass)) fail(fmt::format("link '{}': mass {} is not finite", l.name, l.mass), expected);
-            if (!l.inertia.allFinite() || !l.inertial.matrix().allFinite())
-                fail(fmt::format("link '{}': <inertia> or the <inertial> origin is not finite", l.name), expected);
-            if (!finite_shapes(l.visuals) || !finite_shapes(l.collisions))
-                fail(fmt::format("link '{}': a <visual> or <collision> origin, size or mesh scale is not finite", l.name), expected);
-        }
-        for (const auto& j : r.joints) {
-            if (!j.origin.matrix().allFinite() || !j.axis.allFinite()) fail(fmt::format("joint '{}': <origin> or <axis> is not finite", j.name), expected);
-            for (const double x : {j.lower, j.upper, j.effort, j.velocity})
-                if (!std::isfinite(x)) fail(fmt::format("joint '{}': <limit> {} is not finite", j.name, x), expected);
         }
     }
 
@@ -219,18 +174,13 @@ struct loader {
         out.child = r.link_index(j.child_link_name);
         out.origin = to_transform(j.parent_to_joint_origin_transform);
         out.axis = Eigen::Vector3d(j.axis.x, j.axis.y, j.axis.z);
-        if (out.actuated() && out.axis.norm() < 1e-9) fail(fmt::format("joint '{}': zero axis", j.name), "a non-zero <axis xyz>");
-        if (out.actuated()) out.axis.normalize();
         if (j.limits) {
             out.lower = j.limits->lower;
             out.upper = j.limits->upper;
             out.effort = j.limits->effort;
             out.velocity = j.limits->velocity;
         }
-        if (out.actuated() && (out.effort <= 0 || out.velocity <= 0))
-            fail(fmt::format("joint '{}': effort and velocity limits must be positive", j.name), "<limit effort=\"…\" velocity=\"…\"> with positive values");
-        if ((out.kind == joint_kind::revolute || out.kind == joint_kind::prismatic) && !(out.lower < out.upper))
-            fail(fmt::format("joint '{}': lower limit {} is not below upper {}", j.name, out.lower, out.upper), "lower < upper");
+        check_joint(out, at, file);
         return out;
     }
 };
@@ -249,8 +199,8 @@ int robot_model::joint_index(const std::string& n) const {
     return -1;
 }
 
-robot_model load_urdf(const std::string& file, const core::source_loc& referenced_at) {
-    loader ld{file, referenced_at, {}};
+robot_model load_urdf(const std::string& file, const core::source_loc& referenced_at, const std::vector<std::string>& package_path) {
+    loader ld{file, referenced_at, package_path, {}, {}};
     const std::string text = core::read_input_file(file, referenced_at, "URDF file");
     ld.text = text;
     // urdfdom reports broken XML without its line: parse it first where the line is known
@@ -279,7 +229,7 @@ robot_model load_urdf(const std::string& file, const core::source_loc& reference
         for (const auto& j : l->child_joints) r.joints.push_back(ld.read_joint(*j, r));
         for (const auto& c : l->child_links) todo.push_back(c);
     }
-    ld.require_finite(r);
+    require_finite(r, referenced_at);
     return r;
 }
 

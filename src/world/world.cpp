@@ -46,7 +46,7 @@ world::world(const world_spec& spec, core::tick loop_step, std::uint64_t seed, c
     }
     for (const auto& r : spec.robots) {
         if (impl_->find(r.name)) throw core::input_error(r.loc, fmt::format("a second robot named '{}'", r.name), "unique robot names");
-        impl_->robots.push_back(std::make_unique<robot>(r, load_urdf(r.urdf, r.urdf_loc), static_cast<int>(impl_->robots.size()), impl_->ph, bus, loop_step));
+        impl_->robots.push_back(std::make_unique<robot>(r, load_robot_model(r.urdf, r.urdf_loc, spec.package_path), static_cast<int>(impl_->robots.size()), impl_->ph, bus, loop_step));
         impl_->robots.back()->sense(0, impl_->ph, bus);
     }
 }

@@ -1,5 +1,5 @@
 #pragma once
-// A robot as its URDF describes it: links with inertia and geometry, joints with limits, in
+// A robot as its URDF or SDF describes it: links with inertia and geometry, joints with limits, in
 // parent-before-child order. Immutable description; the ODE bodies are built from it.
 #include <array>
 #include <memory>
@@ -16,6 +16,7 @@ using transform = Eigen::Isometry3d;
 
 /// A triangle mesh in metres (after the URDF scale), shared by every shape that uses it.
 struct triangle_mesh {
+    std::string file;  ///< where it was read from
     std::vector<Eigen::Vector3f> positions, normals;
     std::vector<std::array<std::uint32_t, 3>> triangles;
 };
@@ -61,7 +62,19 @@ struct robot_model {
 };
 
 /// Reads a URDF with urdfdom and its meshes with assimp; errors name `referenced_at` and the file.
-robot_model load_urdf(const std::string& file, const core::source_loc& referenced_at);
+/// `package://name/…` mesh paths are looked up in `package_path`, then in ROS_PACKAGE_PATH.
+robot_model load_urdf(const std::string& file, const core::source_loc& referenced_at, const std::vector<std::string>& package_path = {});
+
+/// Reads the one <model> of an SDF file with libsdformat, as load_urdf reads a URDF.
+robot_model load_sdf(const std::string& file, const core::source_loc& referenced_at, const std::vector<std::string>& package_path = {});
+
+/// load_sdf for a .sdf file, load_urdf for .urdf (or .xml).
+robot_model load_robot_model(const std::string& file, const core::source_loc& referenced_at, const std::vector<std::string>& package_path = {});
+
+/// The file a model's mesh `uri` names: relative to `model_file`, file://, or package://name/…
+/// searched in `package_path` then ROS_PACKAGE_PATH; a package not found is an error at `at`
+/// listing what was searched.
+std::string resolve_model_path(const std::string& uri, const std::string& model_file, const std::vector<std::string>& package_path, const core::source_loc& at);
 
 /// Reads a mesh file (OBJ, STL, DAE, …) with assimp, scaled; throws input_error at `loc`.
 std::shared_ptr<const triangle_mesh> load_mesh(const std::string& file, const Eigen::Vector3d& scale, const core::source_loc& loc);

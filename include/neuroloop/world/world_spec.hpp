@@ -39,7 +39,7 @@ struct virtual_joint {
 };
 
 struct robot_spec {
-    std::string name, urdf;
+    std::string name, urdf;  ///< urdf: the model file, URDF or SDF by its extension
     core::source_loc loc, urdf_loc;
     std::array<double, 3> xyz_m{0, 0, 0}, rpy_rad{0, 0, 0};
     std::vector<std::pair<std::string, double>> initial_rad;  ///< joint → initial angle (and target)
@@ -83,6 +83,7 @@ struct world_spec {
     physics_spec physics;
     std::vector<robot_spec> robots;
     std::vector<object_spec> objects;
+    std::vector<std::string> package_path;  ///< folders of packages that package:// mesh paths name
 };
 
 }  // namespace neuroloop::world
