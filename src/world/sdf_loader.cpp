@@ -57,10 +57,11 @@ struct sdf_reader {
         const sdf::Error& e = errors.front();
         const std::string message = e.Message();
         core::source_loc where = place(e.FilePath().value_or(file), e.LineNumber().value_or(0));
-        // some errors (a name used twice) carry no line but name the element in brackets
-        static const std::regex bracketed(R"(\[([^\]]+)\])");
-        for (auto it = std::sregex_iterator(message.begin(), message.end(), bracketed); it != std::sregex_iterator() && where.line == 0; ++it)
-            if (const auto pos = text.find(fmt::format("name=\"{}\"", (*it)[1].str())); pos != std::string::npos)
+        // some errors (a name used twice, an invalid inertia) carry no line but name the element,
+        // in brackets or after "named"
+        static const std::regex named(R"(\[([^\]]+)\]|named ([^\s.]+))");
+        for (auto it = std::sregex_iterator(message.begin(), message.end(), named); it != std::sregex_iterator() && where.line == 0; ++it)
+            if (const auto pos = text.find(fmt::format("name=\"{}\"", (*it)[1].matched ? (*it)[1].str() : (*it)[2].str())); pos != std::string::npos)
                 where = place(file, static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(pos), '\n')) + 1);
         throw core::input_error(where, fmt::format("not a valid SDF model: {}", core::echo(message, 240)), "an SDF file libsdformat accepts, with one <model>");
     }

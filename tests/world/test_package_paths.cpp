@@ -122,6 +122,18 @@ TEST(PackagePaths, a_bad_sdf_is_an_error_at_its_line) {
     EXPECT_NE(r.output.find(unknown + ":6:7: not a valid SDF model: "), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("massive"), std::string::npos) << r.output;
 
+    // libsdformat's own check of the inertia names the link but not its line
+    const std::string massless = d.file("massless.sdf", R"(<?xml version="1.0"?>
+<sdf version="1.8">
+  <model name="m">
+    <link name="a"><inertial><mass>-1</mass></inertial></link>
+  </model>
+</sdf>
+)");
+    r = run_neuroloop("run " + scene(d, "", massless) + " --out " + d / "run4");
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find(massless + ":4:5: not a valid SDF model: A link named a has invalid inertia"), std::string::npos) << r.output;
+
     // a joint away from its child link's origin moves the hinge, which URDF's description cannot say
     const std::string offset = d.file("offset.sdf", R"(<?xml version="1.0"?>
 <sdf version="1.8">
