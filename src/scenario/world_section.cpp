@@ -26,10 +26,8 @@ world::physics_spec read_physics(const yaml_value& v) {
 
 world::joint_control read_control(const yaml_value& v, world::joint_control c) {
     if (auto type = v.get("type")) {
-        const std::string t = type->as_string();
-        if (t == "position") c.kind = world::control_kind::position;
-        else if (t == "velocity") c.kind = world::control_kind::velocity;
-        else type->fail(fmt::format("unknown control type '{}'", t), "'position' or 'velocity'");
+        constexpr world::control_kind kinds[] = {world::control_kind::position, world::control_kind::velocity};
+        c.kind = kinds[type->as_choice({"position", "velocity"}, "control type")];
     }
     c.kp = v.number("kp", c.kp, 0, 1e6);
     c.ki = v.number("ki", c.ki, 0, 1e6);
