@@ -16,10 +16,10 @@ namespace neuroloop::world {
 namespace fs = std::filesystem;
 
 robot_model load_robot_model(const std::string& file, const core::source_loc& referenced_at, const std::vector<std::string>& package_path) {
-    const std::string ext = fs::path(file).extension().string();
-    if (ext == ".sdf") return load_sdf(file, referenced_at, package_path);
-    if (ext == ".urdf" || ext == ".xml") return load_urdf(file, referenced_at, package_path);
-    throw core::input_error(referenced_at, fmt::format("robot model '{}' is neither URDF nor SDF", file), "a .urdf or .sdf file");
+    // any other name is read as URDF, as every robot file was before SDF: its errors (a directory,
+    // a missing file, not XML) say what a URDF file should be
+    if (fs::path(file).extension() == ".sdf") return load_sdf(file, referenced_at, package_path);
+    return load_urdf(file, referenced_at, package_path);
 }
 
 std::string resolve_model_path(const std::string& uri, const std::string& model_file, const std::vector<std::string>& package_path, const core::source_loc& at) {

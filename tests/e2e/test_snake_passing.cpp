@@ -28,7 +28,7 @@ outcome run_passing(const std::string& scene, const std::string& dir, const std:
 // the scene with its poles and LEDs at y = ±(gap/2 + the poles' radius 0.03) instead of ±0.175
 std::string gap_of(const temp_dir& d, const std::string& y) {
     return scene_variant(d, "snake_passing.yaml", {{"y_m: 0.175,", "y_m: " + y + ","}, {"y_m: -0.175,", "y_m: -" + y + ","},
-                                                   {"\"0.255 0.175 0.1\"", "\"0.255 " + y + " 0.1\""}, {"\"0.255 -0.175 0.1\"", "\"0.255 -" + y + " 0.1\""}});
+                                                   {"[0.255, 0.175, 0.1]", "[0.255, " + y + ", 0.1]"}, {"[0.255, -0.175, 0.1]", "[0.255, -" + y + ", 0.1]"}});
 }
 
 }  // namespace

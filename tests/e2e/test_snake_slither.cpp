@@ -35,7 +35,7 @@ TEST(SnakeSlither, the_learnt_turning_rule_reaches_leds_it_was_not_trained_on) {
     EXPECT_GE(left["reach.reached_s"].get<double>(), 0) << "closest " << left["reach.min"];
     // the rule steers every 10 ms: that is a trace, not thousands of events
     EXPECT_EQ(read_file(d / "left" + "/events.csv").find(",motor.gait,gait,"), std::string::npos);
-    const auto right = metrics_of_run(scene_variant(d, "snake_turning.yaml", {{"xyz_m: \"1.034 0.376 0.05\"", "xyz_m: \"0.918 -0.246 0.05\""}}), d / "right");
+    const auto right = metrics_of_run(scene_variant(d, "snake_turning.yaml", {{"xyz_m: [1.034, 0.376, 0.05]", "xyz_m: [0.918, -0.246, 0.05]"}}), d / "right");
     EXPECT_GE(right["reach.reached_s"].get<double>(), 0) << "closest " << right["reach.min"];
     const auto reversed = metrics_of_run(scene_variant(d, "snake_turning.yaml", {{"gain: 20", "gain: -20"}}), d / "reversed");
     EXPECT_EQ(reversed["reach.reached_s"].get<double>(), -1) << "closest " << reversed["reach.min"];
