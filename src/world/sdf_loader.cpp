@@ -106,26 +106,24 @@ struct sdf_reader {
         const auto moi = inertial.MassMatrix().Moi();  // about the centre of mass, in the inertial frame
         for (int r = 0; r < 3; ++r)
             for (int c = 0; c < 3; ++c) out.inertia(r, c) = moi(r, c);
+        // a visual's or collision's geometry, placed in the link's frame
+        const auto placed = [&](const auto& element, const char* what) {
+            shape s = read_geometry(*element.Geom(), fmt::format("link '{}' {}", l.Name(), what));
+            ignition::math::Pose3d pose;
+            if (const auto e = element.SemanticPose().Resolve(pose, l.Name()); !e.empty()) rejected(e);
+            s.origin = to_transform(pose);
+            return s;
+        };
         for (uint64_t k = 0; k < l.VisualCount(); ++k) {
             const sdf::Visual& v = *l.VisualByIndex(k);
-            shape s = read_geometry(*v.Geom(), fmt::format("link '{}' visual", l.Name()));
-            ignition::math::Pose3d pose;
-            if (const auto e = v.SemanticPose().Resolve(pose, l.Name()); !e.empty()) rejected(e);
-            s.origin = to_transform(pose);
+            shape s = placed(v, "visual");
             if (const sdf::Material* m = v.Material()) {
                 const auto c = m->Diffuse();
                 s.rgba = {c.R(), c.G(), c.B(), c.A()};
             }
             out.visuals.push_back(s);
         }
-        for (uint64_t k = 0; k < l.CollisionCount(); ++k) {
-            const sdf::Collision& c = *l.CollisionByIndex(k);
-            shape s = read_geometry(*c.Geom(), fmt::format("link '{}' collision", l.Name()));
-            ignition::math::Pose3d pose;
-            if (const auto e = c.SemanticPose().Resolve(pose, l.Name()); !e.empty()) rejected(e);
-            s.origin = to_transform(pose);
-            out.collisions.push_back(s);
-        }
+        for (uint64_t k = 0; k < l.CollisionCount(); ++k) out.collisions.push_back(placed(*l.CollisionByIndex(k), "collision"));
         return out;
     }
 

@@ -102,25 +102,21 @@ void live_server::impl::routes() {
             it->second.seq = std::max(it->second.seq, seq);
         }
     });
-    svr.Get(R"(/api/pane/(\d{1,3})\.jpg)", [this, refuse](const httplib::Request& req, httplib::Response& res) {
-        if (!admit(req)) return refuse(res);
-        const auto jpeg = view.pane_jpeg(std::stoul(req.matches[1].str()));
-        if (!jpeg) {
-            res.status = 404;
-            return;
-        }
-        res.set_header("Cache-Control", "no-store");
-        res.set_content(*jpeg, "image/jpeg");
-    });
-    svr.Get(R"(/api/sound/(\d{1,3})\.wav)", [this, refuse](const httplib::Request& req, httplib::Response& res) {
-        if (!admit(req)) return refuse(res);
-        const auto wav = view.sound_wav(std::stoul(req.matches[1].str()));
-        if (!wav) {
-            res.status = 404;
-            return;
-        }
-        res.set_content(*wav, "audio/wav");
-    });
+    // a numbered pane's JPEG or sound's WAV: 404 for a number the view has none for
+    const auto numbered = [this, refuse](const char* pattern, const char* type, auto fetch) {
+        svr.Get(pattern, [this, refuse, type, fetch](const httplib::Request& req, httplib::Response& res) {
+            if (!admit(req)) return refuse(res);
+            const auto body = fetch(std::stoul(req.matches[1].str()));
+            if (!body) {
+                res.status = 404;
+                return;
+            }
+            res.set_header("Cache-Control", "no-store");
+            res.set_content(*body, type);
+        });
+    };
+    numbered(R"(/api/pane/(\d{1,3})\.jpg)", "image/jpeg", [this](std::size_t i) { return view.pane_jpeg(i); });
+    numbered(R"(/api/sound/(\d{1,3})\.wav)", "audio/wav", [this](std::size_t i) { return view.sound_wav(i); });
     const auto control = [this, refuse](const char* path, auto action) {
         svr.Post(path, [this, refuse, action](const httplib::Request& req, httplib::Response& res) {
             if (!admit(req)) return refuse(res);
