@@ -62,7 +62,7 @@ std::string judge(json& r, const json& b, const json* machine, double tolerance)
 std::string or_dash(double x, const char* format) { return x > 0 ? fmt::format(fmt::runtime(format), x) : "-"; }
 
 bool selected(const bench_args& a, const json& b) {
-    if (a.quick && b.value("scale", 1) > 1) return false;
+    if (a.quick && (b.value("scale", 1) > 1 || b.value("slow", false))) return false;
     return a.filter.empty() || b.at("name").get<std::string>().find(a.filter) != std::string::npos;
 }
 

@@ -32,6 +32,12 @@ void scale_brain(brain::brain_spec& brain, std::size_t k, const std::string& sce
     }
 }
 
+std::string shell_quoted(const std::string& s) {
+    std::string q = "'";
+    for (const char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+}
+
 json read_summary(const std::string& out_dir) {
     std::ifstream in(out_dir + "/summary.json");
     json s = json::parse(in);
@@ -41,11 +47,11 @@ json read_summary(const std::string& out_dir) {
 
 // an entry on several ranks: this very binary under mpirun, on this machine (loopback), the
 // ranks' threads left unbound so that each rank's workers may spread over the cores
-json run_on_ranks(const std::string& scene, std::size_t ranks, double duration_s, std::size_t threads) {
+json run_on_ranks(const std::string& scene, const std::string& set, std::size_t ranks, double duration_s, std::size_t threads) {
     const std::string out = (fs::temp_directory_path() / fmt::format("neuroloop-bench-{}", ::getpid())).string();
-    const std::string line = fmt::format("mpirun {} -np {} --bind-to none --mca btl self,vader {} run '{}' --out '{}' --overwrite --duration-s {} --threads {} --no-video > /dev/null",
-                                         ::geteuid() == 0 ? "--allow-run-as-root" : "", ranks, fs::read_symlink("/proc/self/exe").string(), scene, out,
-                                         duration_s, threads);
+    const std::string line = fmt::format("mpirun {} -np {} --bind-to none --mca btl self,vader {} run {} --out {} {} --overwrite --duration-s {} --threads {} --no-video > /dev/null",
+                                         ::geteuid() == 0 ? "--allow-run-as-root" : "", ranks, fs::read_symlink("/proc/self/exe").string(), shell_quoted(scene),
+                                         shell_quoted(out), set.empty() ? "" : "--set " + shell_quoted(set), duration_s, threads);
     if (std::system(line.c_str()) != 0) throw std::runtime_error("the run on ranks failed: " + line);
     return read_summary(out);
 }
@@ -66,7 +72,9 @@ json run_once(const scenario::scenario_spec& spec, double duration_s, std::size_
 
 json run_entry(const json& b, const fs::path& base_dir, std::size_t repeats, const std::atomic<bool>& interrupt) {
     const std::string scene = (base_dir / b.at("scene").get<std::string>()).lexically_normal().string();
-    auto spec = scenario::read_scenario(scene);
+    // "set": scene keys overridden, as `run --set` does (the full-scale microcircuit: {brain_scale: 1})
+    const std::string set = b.value("set", std::string());
+    auto spec = set.empty() ? scenario::read_scenario(scene) : scenario::read_scenario(scene, set);
     const auto scale = b.value("scale", std::size_t{1});
     scale_brain(spec.brain, scale, scene);
     const double duration_s = b.value("duration_s", 1.0);
@@ -78,8 +86,10 @@ json run_entry(const json& b, const fs::path& base_dir, std::size_t repeats, con
     double events = 0, ref_events = 0, bytes_per_synapse = 0;
     std::string reference = "none";
     std::unique_ptr<brain_reference> bare;  // built after the first run shows the scene has no physics
+    // an entry may run fewer times than asked: a full-scale brain's build takes a minute
+    repeats = std::min(repeats, b.value("repeats", repeats));
     for (std::size_t k = 0; k < repeats && !interrupt.load(); ++k) {
-        const json s = ranks > 1 ? run_on_ranks(scene, ranks, duration_s, threads) : run_once(spec, duration_s, threads, interrupt);
+        const json s = ranks > 1 ? run_on_ranks(scene, set, ranks, duration_s, threads) : run_once(spec, duration_s, threads, interrupt);
         const double w = s.at("run_wall_s").get<double>();
         build.push_back(s.at("brain").at("build_s").get<double>());
         bytes_per_synapse = s.at("brain").at("bytes_per_synapse").get<double>();
@@ -97,6 +107,7 @@ json run_entry(const json& b, const fs::path& base_dir, std::size_t repeats, con
             ratio.push_back(c.at("world").get<double>() / c.at("world_ode").get<double>());
             continue;
         }
+        if (!b.value("bare_reference", true)) continue;  // a brain too large to build twice
         if (!bare) {
             bare = std::make_unique<brain_reference>(spec.brain, brain::build_brain(spec.brain, spec.seed));
             if (bare->unsupported().empty()) reference = "bare brain loop";

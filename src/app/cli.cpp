@@ -84,6 +84,7 @@ int main(int argc, char** argv) {
     run->add_option("--out", r.out, "run directory (default runs/<scene>-<UTC time>)");
     run->add_option("--duration-s", r.duration_s, "simulated seconds (overrides the scenario)")->check(duration_check);
     run->add_option("--seed", r.seed, "random seed (overrides the scenario)")->check(seed_check);
+    run->add_option("--set", r.set, "override scene keys, a YAML map: '{brain_scale: 1, world.physics.erp: 0.3}'");
     run->add_option("--threads", r.threads, "threads (default: the hardware threads)")->check(CLI::Range(1, 256));
     run->add_flag("--realtime", r.realtime, "pace steps to the wall clock and count deadline misses");
     run->add_flag("--no-video", r.no_video, "do not render video.mp4");
@@ -111,7 +112,7 @@ int main(int argc, char** argv) {
     bench->add_option("--machines", b.machines, "folder of the per-machine records (default: machines/ beside the baseline)");
     bench->add_option("--history", b.history, "append this run's JSON, with commit and date, as one line to this file");
     bench->add_option("--filter", b.filter, "run only the entries whose name contains this text");
-    bench->add_flag("--quick", b.quick, "the scene entries at their own size only: no scaled brains, sensing or pipeline");
+    bench->add_flag("--quick", b.quick, "the scene entries at their own size only: no scaled or full-scale brains, sensing or pipeline");
     bench->add_flag("!--no-sensing", b.sensing, "skip the camera, Gabor and DVS measurements");
     bench->add_flag("!--no-scenes", b.scenes, "skip the scenario benchmarks");
     bench->add_flag("!--no-pipeline", b.pipeline, "skip the seed scenes filmed at 1 and 2 threads");

@@ -8,11 +8,15 @@
 namespace neuroloop::loop {
 class first_rank_session;
 }
+namespace neuroloop::scenario {
+struct scenario_spec;
+}
 
 namespace neuroloop::app {
 
 struct run_args {
     std::string scene, out;
+    std::string set;  ///< scene keys overridden, as a YAML map ("{brain_scale: 1}"); empty: none
     std::optional<double> duration_s;
     std::optional<unsigned long long> seed;
     std::size_t threads = 0;  ///< 0: the hardware threads
@@ -23,6 +27,9 @@ struct run_args {
     std::string serve;   ///< "[HOST:]PORT": serve the live page there while the trial runs
     std::vector<std::string> exports;  ///< "nwb", "sonata": the run also written in those formats
 };
+
+/// The run's scene with its --set overrides applied.
+scenario::scenario_spec read_run_scene(const run_args& a);
 
 struct bench_args {
     std::string baseline = "bench/baseline.json";

@@ -87,9 +87,13 @@ void export_run(const std::vector<std::string>& formats, const loop::trial& t, c
 
 }  // namespace
 
+scenario::scenario_spec read_run_scene(const run_args& a) {
+    return a.set.empty() ? scenario::read_scenario(a.scene) : scenario::read_scenario(a.scene, a.set);
+}
+
 int run_command(const run_args& a, const std::atomic<bool>& interrupt, loop::first_rank_session* ranks) {
     try {
-        auto spec = scenario::read_scenario(a.scene);
+        auto spec = read_run_scene(a);
         if (!a.camera.empty()) use_live_camera(a.camera, spec);
         loop::run_options o;
         o.out_dir = a.out;

@@ -21,7 +21,7 @@ int run_on_ranks(const run_args& a, const std::atomic<bool>& interrupt) {
     std::shared_ptr<const loop::trial_model> model;
     int code = 0;
     try {
-        const auto spec = scenario::read_scenario(a.scene);
+        const auto spec = read_run_scene(a);
         std::optional<std::uint64_t> seed;
         if (a.seed) seed = *a.seed;
         model = loop::build_trial(spec, {a.duration_s, seed, false});

@@ -93,3 +93,20 @@ TEST(bench, a_change_counts_only_beyond_tolerance_and_spread) {
     EXPECT_FALSE(regressed(0.5, 0.3, 0.6));  // within the noise the runs showed
     EXPECT_FALSE(regressed(0.2, 0.3, 0.0));  // within the tolerance
 }
+
+TEST(bench, an_entry_sets_scene_keys_caps_its_repeats_and_may_skip_the_bare_loop) {
+    temp_dir d;
+    write_baseline(d, "");
+    ASSERT_EQ(bench(d).status, 0);
+    const json seed_1 = json::parse(read_file(d / "out.json"))["results"][0];
+    write_baseline(d, R"({"set": "{seed: 9}", "repeats": 1, "bare_reference": false, "slow": true})");
+    const auto r = run_neuroloop("bench --baseline " + d / "baseline.json" + " --no-sensing --no-pipeline --repeats 3 --json " + d / "out.json");
+    ASSERT_EQ(r.status, 0) << r.output;
+    const json seed_9 = json::parse(read_file(d / "out.json"))["results"][0];
+    EXPECT_EQ(seed_9["repeats"], 1);
+    EXPECT_EQ(seed_9["reference"], "none");
+    // another seed draws another network: the override reached the run
+    EXPECT_NE(seed_9["synaptic_events"], seed_1["synaptic_events"]);
+    ASSERT_EQ(run_neuroloop("bench --baseline " + d / "baseline.json" + " --quick --no-sensing --no-pipeline --json " + d / "out.json").status, 0);
+    EXPECT_TRUE(json::parse(read_file(d / "out.json"))["results"].empty()) << "--quick ran a slow entry";
+}

@@ -166,3 +166,22 @@ TEST(cli, realtime_paces_to_the_wall_clock) {
     EXPECT_TRUE(s["deadline_misses"].get<std::size_t>() == 0 || lag > 1.0) << lag;
     EXPECT_LT(lag, 500.0);
 }
+
+TEST(cli, set_overrides_scene_keys_as_if_written_in_the_scene) {
+    temp_dir d;
+    const std::string scene = source("scenes/coba.yaml");
+    ASSERT_EQ(run_neuroloop("run " + scene + " --no-video --duration-s 0.1 --seed 7 --out " + d / "flags").status, 0);
+    const auto r = run_neuroloop("run " + scene + " --no-video --set '{seed: 7, duration_s: 0.1}' --out " + d / "set");
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_EQ(summary_of(d / "set")["seed"], 7);
+    EXPECT_EQ(summary_of(d / "set")["simulated_s"], 0.1);
+    EXPECT_EQ(read_file(d / "set" + "/spikes.csv"), read_file(d / "flags" + "/spikes.csv"));
+    EXPECT_NE(read_file(d / "set" + "/spikes.csv"), "t_ms,population,neuron\n");
+
+    const auto typo = run_neuroloop("run " + scene + " --set '{seeed: 3}' --out " + d / "typo");
+    EXPECT_EQ(typo.status, 2);
+    EXPECT_NE(typo.output.find("unknown key 'seeed', did you mean 'seed'?"), std::string::npos) << typo.output;
+    const auto broken = run_neuroloop("run " + scene + " --set '{seed: [3' --out " + d / "broken");
+    EXPECT_EQ(broken.status, 2);
+    EXPECT_NE(broken.output.find("overrides:1:1: invalid YAML"), std::string::npos) << broken.output;
+}

@@ -80,6 +80,28 @@ def test_bad_input_ends_every_rank_with_status_2(tmp_path):
     assert not (tmp_path / "out").exists()
 
 
+def test_a_blow_up_on_another_rank_exits_3_naming_the_neuron_and_time(tmp_path):
+    # 7 neurons over 2 ranks: the runaway population (a negative conductance larger than the leak)
+    # is rank 1's, so rank 0 can only name it from what rank 1 reported
+    brain = tmp_path / "brain.yaml"
+    brain.write_text("dt_ms: 0.1\npopulations:\n"
+                     "  - {name: calm, size: 4, model: lif_cond}\n"
+                     "  - name: runaway\n    size: 3\n    model: lif_cond\n    integrator: euler\n"
+                     "    receptors: [{name: e, tau_ms: 1000, e_rev_mV: 0}]\n    init: {g_e: -1000}\n")
+    scene = tmp_path / "scene.yaml"
+    scene.write_text(f"name: blow_up\nbrain: {brain}\nduration_s: 2\nvideo: false\n")
+    one, two = tmp_path / "one", tmp_path / "two"
+    r1 = run(one, str(scene), duration_s=2)
+    r2 = run(two, str(scene), 2, duration_s=2)
+    assert r1.returncode == 3 and r2.returncode == 3, r2.stderr
+    failure = json.loads((one / "summary.json").read_text())["failure"]
+    assert "runaway[0]" in failure and " at t = " in failure
+    assert json.loads((two / "summary.json").read_text())["failure"] == failure
+    assert failure in r2.stderr and r2.stderr.count(failure) == 1  # said once, by rank 0
+    assert f"numerical_failure,{failure}" in (two / "events.csv").read_text()
+    expect_same(one, two)
+
+
 def test_plasticity_is_refused_on_ranks(tmp_path):
     r = run(tmp_path / "out", "scenes/vnr_dog_learning.yaml", 2)
     assert r.returncode == 2
