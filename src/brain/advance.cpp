@@ -109,8 +109,8 @@ void advance_neurons(const brain_model& m, brain_state& s, partition& part, std:
 void deliver(const brain_model& m, brain_state& s, partition& part, std::uint64_t step) {
     const int parity = static_cast<int>(step & 1);
     const auto& syn = m.synapses;
-    const std::size_t n_split = s.partitions.size() + 1, own = static_cast<std::size_t>(&part - s.partitions.data());
-    const std::uint64_t* split = s.split.data();
+    const std::size_t cuts = s.n_local - 1, own = static_cast<std::size_t>(&part - s.partitions.data()) - s.first_local;
+    const std::uint32_t* split = s.split.data();
     const std::size_t slots = s.ring_slots;
     double* ring = s.ring.data();
     const std::size_t n_inputs = m.n_inputs;
@@ -120,8 +120,9 @@ void deliver(const brain_model& m, brain_state& s, partition& part, std::uint64_
         for (std::size_t k = 0; k < src.n_fired[parity]; ++k) {
             const std::uint32_t pre = src.fired[parity][k];
             for (std::uint64_t seg = syn.row[pre]; seg < syn.row[pre + 1]; ++seg) {
-                const std::uint32_t* a = syn.target.data() + split[seg * n_split + own];
-                const std::uint32_t* b = syn.target.data() + split[seg * n_split + own + 1];
+                const std::uint32_t* seg_first = syn.target.data() + syn.segment[seg];
+                const std::uint32_t* a = own == 0 ? seg_first : seg_first + split[seg * cuts + own - 1];
+                const std::uint32_t* b = own == cuts ? syn.target.data() + syn.segment[seg + 1] : seg_first + split[seg * cuts + own];
                 // delays are below `slots`, so one conditional subtraction replaces a division
                 std::size_t sl = now + syn.segment_delay[seg];
                 sl -= sl >= slots ? slots : 0;

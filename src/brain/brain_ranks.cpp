@@ -27,8 +27,9 @@ double synapse_bytes(const brain_model& m) {
     const auto& s = m.synapses;
     if (s.size() == 0) return 0;
     const auto n_segments = static_cast<double>(s.segment_delay.size());
-    // per segment: its start, delay, short-term slot and STDP rule in the model, 3 split points
-    const double segments = n_segments * (8 + 2 + 8 + 4 + 3 * 8) + 8.0 * static_cast<double>(s.row.size());
+    // per segment: its start, delay, short-term slot and STDP rule in the model, and a split
+    // point between two workers' shares in the state (none for one worker)
+    const double segments = n_segments * (8 + 2 + 8 + 4 + 4) + 8.0 * static_cast<double>(s.row.size());
     const double weights_in_state = m.stdp.empty() ? 0 : 4;
     return segments / static_cast<double>(s.size()) + sizeof(std::uint32_t) + sizeof(float) + weights_in_state;
 }

@@ -4,6 +4,7 @@
 
 #include "draw.hpp"
 #include "neuroloop/brain/rank_exchange.hpp"
+#include "neuroloop/core/assert.hpp"
 
 namespace neuroloop::brain {
 
@@ -84,7 +85,6 @@ brain_state::brain_state(const brain_model& m, std::size_t n_partitions, std::si
             partitions.back().end = lo + (hi - lo) * (k + 1) / n_local;
         }
     }
-    const std::size_t n = partitions.size();
     for (auto& part : partitions) {
         const std::size_t size = part.end - part.begin;
         part.fired[0].assign(size, 0);
@@ -94,15 +94,17 @@ brain_state::brain_state(const brain_model& m, std::size_t n_partitions, std::si
     }
 
     const auto& syn = m.synapses;
-    const std::size_t n_segments = syn.segment_delay.size();
-    split.resize(n_segments * (n + 1));
+    const std::size_t n_segments = syn.segment_delay.size(), cuts = n_local - 1;
+    const auto local_input = [&](std::size_t k) {
+        return static_cast<std::uint32_t>(m.input_of(k < n_local ? partitions[first_local + k].begin : partitions[first_local + n_local - 1].end));
+    };
+    split.resize(n_segments * cuts);
     for (std::size_t seg = 0; seg < n_segments; ++seg) {
         const std::uint32_t* t0 = syn.target.data() + syn.segment[seg];
         const std::uint32_t* t1 = syn.target.data() + syn.segment[seg + 1];
-        for (std::size_t k = 0; k <= n; ++k) {
-            const auto in = static_cast<std::uint32_t>(m.input_of(k < n ? partitions[k].begin : m.n_neurons));
-            split[seg * (n + 1) + k] = static_cast<std::uint64_t>(std::lower_bound(t0, t1, in) - syn.target.data());
-        }
+        NEUROLOOP_ASSERT(t0 == t1 || (*t0 >= local_input(0) && *(t1 - 1) < local_input(n_local)));
+        for (std::size_t k = 1; k < n_local; ++k)
+            split[seg * cuts + k - 1] = static_cast<std::uint32_t>(std::lower_bound(t0, t1, local_input(k)) - t0);
     }
     if (m.n_ranks() > 1) exchange = make_rank_exchange(m, *this);
 }

@@ -1,7 +1,9 @@
 // The Potjans–Diesmann microcircuit at scale 0.1 through the CLI: each population's rate after the
 // initial transient against the published full-scale rate, the layer ordering that a broken wiring
-// (a transposed table, swapped E and I) would upset, and identical spikes on 1 and 2 threads.
+// (a transposed table, swapped E and I) would upset, and identical spikes on 1 and 2 threads in
+// at most 12 bytes a synapse.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <fstream>
 #include <map>
@@ -63,11 +65,16 @@ TEST(microcircuit, scaled_rates_near_the_published_and_ordered_by_layer) {
     }
 }
 
-TEST(microcircuit, same_spikes_on_one_and_two_threads) {
+TEST(microcircuit, same_spikes_on_one_and_two_threads_in_12_bytes_a_synapse) {
     temp_dir d;
     for (const char* threads : {"1", "2"}) {
         const auto r = run_neuroloop("run " + source("scenes/potjans_diesmann.yaml") + " --duration-s 0.2 --threads " + threads + " --out " + d / threads);
         ASSERT_EQ(r.status, 0) << r.output;
+        // 3·10^6 synapses of 8 B, and the segments that group each neuron's by delay (about 12
+        // synapses a segment at this scale): the target of 12 B
+        const double bytes = nlohmann::json::parse(read_file(d / threads + "/summary.json"))["brain"]["bytes_per_synapse"];
+        EXPECT_GT(bytes, 8.0);
+        EXPECT_LE(bytes, 12.0) << threads << " threads";
     }
     const std::string one = read_file(d / "1/spikes.csv");
     EXPECT_GT(one.size(), 10000u);

@@ -54,9 +54,11 @@ struct brain_state {
     std::size_t first_local = 0, n_local = 1;  ///< this rank's partitions, advanced by workers 0 … n_local − 1
     /// on several ranks, what they exchange (else null); shared by copies, which do not advance apart
     std::shared_ptr<rank_exchange> exchange;
-    /// [segment · (partitions + 1) + k]: first synapse of the segment whose target lies in
-    /// partition k or later, so a worker finds its share of a spike's synapses without searching
-    std::vector<std::uint64_t> split;
+    /// [segment · (n_local − 1) + k − 1], k = 1 … n_local − 1: the offset within the segment of its
+    /// first synapse onto local partition k or later, so a worker finds its share of a spike's
+    /// synapses without searching. A rank keeps only synapses onto its own neurons, so local
+    /// partition 0 starts each segment and the last ends it: one worker needs no split at all.
+    std::vector<std::uint32_t> split;
     /// short-term plasticity per slot; efficacy u·R·A of the slot's spike in a step of each
     /// parity, double-buffered like the spike buffers: delivery of step n reads [n mod 2] while
     /// the owner may already write step n+1's
