@@ -12,6 +12,7 @@
 #include "neuroloop/core/error.hpp"
 #include "neuroloop/core/interrupt.hpp"
 #include "neuroloop/core/ranks.hpp"
+#include "neuroloop/core/thread_team.hpp"
 
 namespace neuroloop::app {
 
@@ -49,9 +50,9 @@ const CLI::Validator seed_check(
 // more workers than cores only take turns on them (1000x slower at 256 on 2 cores); results do
 // not depend on the count, so it is clamped, with a word
 std::size_t usable_threads(std::size_t asked) {
-    const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
+    const std::size_t cores = core::usable_cores();
     if (asked <= cores) return asked;
-    fmt::print(stderr, "neuroloop: warning: --threads {} is more than the {} hardware threads; using {}\n", asked, cores, cores);
+    fmt::print(stderr, "neuroloop: warning: --threads {} is more than the {} cores this process may use; using {}\n", asked, cores, cores);
     return cores;
 }
 
@@ -131,7 +132,7 @@ int main(int argc, char** argv) {
     std::signal(SIGTERM, on_signal);
     auto& ranks = core::ranks::world();
     if (launched_without_mpi(ranks)) return 2;
-    r.threads = r.threads ? usable_threads(r.threads) : std::max(1u, std::thread::hardware_concurrency());
+    r.threads = r.threads ? usable_threads(r.threads) : core::usable_cores();
     if (ranks.several()) {
         // only a run is spread over ranks; any other command is rank 0's alone
         const int code = *run ? run_on_ranks(r, interrupted) : ranks.rank() > 0 ? 0 : -1;

@@ -13,6 +13,7 @@
 
 #include "draw.hpp"
 #include "neuroloop/core/interrupt.hpp"
+#include "neuroloop/core/thread_team.hpp"
 
 namespace neuroloop::brain {
 
@@ -119,11 +120,11 @@ void check_rule(const projection_spec& p, const population& pre, const populatio
                                     "indices below the population sizes");
 }
 
-// runs job(k) for every k in [0, n) on the machine's cores; each job writes only what k owns, so
+// runs job(k) for every k in [0, n) on the cores this process may use; each job writes only what k owns, so
 // the result does not depend on the number of cores. The first exception is rethrown.
 template <class Job>
 void parallel_for(std::size_t n, Job job) {
-    const std::size_t workers = std::min<std::size_t>(n, std::max(1u, std::thread::hardware_concurrency()));
+    const std::size_t workers = std::min(n, core::usable_cores());
     std::atomic<std::size_t> next{0};
     std::exception_ptr error;
     std::mutex error_mutex;

@@ -1,8 +1,17 @@
 #include "neuroloop/core/thread_team.hpp"
 
+#include <sched.h>
+
 #include "neuroloop/core/wait.hpp"
 
 namespace neuroloop::core {
+
+std::size_t usable_cores() {
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    if (sched_getaffinity(0, sizeof set, &set) == 0 && CPU_COUNT(&set) > 0) return static_cast<std::size_t>(CPU_COUNT(&set));
+    return std::max(1u, std::thread::hardware_concurrency());
+}
 
 void spin_barrier::arrive_and_wait() {
     const unsigned phase = phase_.load(std::memory_order_acquire);

@@ -106,9 +106,13 @@ TEST(cli_limits, command_line_values_out_of_range) {
     expect_error(run("--seed -1"), "-1: expected a whole number in [0, 2^53]");
     const auto many = run("--duration-s 0.01 --threads 256");
     EXPECT_EQ(many.status, 0) << many.output;
-    EXPECT_NE(many.output.find("warning: --threads 256 is more than the " + std::to_string(std::thread::hardware_concurrency()) + " hardware threads"),
+    EXPECT_NE(many.output.find("warning: --threads 256 is more than the " + std::to_string(std::thread::hardware_concurrency()) + " cores this process may use"),
               std::string::npos)
         << many.output;
+    // bound to one core (as taskset, Slurm or mpirun --bind-to core do), it counts that one
+    const auto bound = run_command("taskset -c 0 " + std::string(NEUROLOOP_BINARY) + " run " + scene + " --no-video --duration-s 0.01 --threads 2 --overwrite --out " + d / "run");
+    EXPECT_EQ(bound.status, 0) << bound.output;
+    EXPECT_NE(bound.output.find("warning: --threads 2 is more than the 1 cores this process may use; using 1"), std::string::npos) << bound.output;
 }
 
 TEST(cli_limits, sizes_that_cannot_be_built_are_refused_with_an_estimate) {

@@ -9,6 +9,11 @@
 
 namespace neuroloop::core {
 
+/// The cores this process may run on: its CPU affinity (what `taskset`, Slurm or `mpirun
+/// --bind-to core` gave it), not every core of the machine, so that ranks bound to their share
+/// of a node do not start a thread for each of its cores.
+std::size_t usable_cores();
+
 /// Sense-reversing barrier: spins briefly, then blocks (core/wait.hpp), so workers that share a
 /// core with other threads give it up instead of spinning on it.
 class spin_barrier {
