@@ -54,23 +54,32 @@ struct video_writer::impl {
     std::condition_variable cv;
     std::thread encoder;
 
+    /// Encodes the frame at the queue's head, with m unlocked: the slot stays the encoder's until popped.
+    double encode(const cv::Mat& frame) {
+        if (options.encode_delay_ms > 0) std::this_thread::sleep_for(std::chrono::duration<double, std::milli>(options.encode_delay_ms));
+        const auto t0 = std::chrono::steady_clock::now();
+        file->write(frame);
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+
+    void pop(double spent) {
+        encode_s += spent;
+        frames = file->frames();
+        head = (head + 1) % slots.size();
+        --count;
+        cv.notify_all();
+    }
+
     void run() {
         std::unique_lock lock(m);
         for (;;) {
             cv.wait(lock, [this] { return count > 0 || closing; });
             if (count == 0) return;
             const cv::Mat& frame = slots[head];
-            lock.unlock();  // the slot stays owned by the encoder until popped below
-            if (options.encode_delay_ms > 0) std::this_thread::sleep_for(std::chrono::duration<double, std::milli>(options.encode_delay_ms));
-            const auto t0 = std::chrono::steady_clock::now();
-            file->write(frame);
-            const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            lock.unlock();
+            const double spent = encode(frame);
             lock.lock();
-            encode_s += spent;
-            frames = file->frames();
-            head = (head + 1) % slots.size();
-            --count;
-            cv.notify_all();
+            pop(spent);
         }
     }
 };
@@ -113,7 +122,7 @@ video_writer::video_writer(const std::string& stem, int width, int height, doubl
     if (!w.file) throw std::runtime_error(fmt::format("no video encoder could be opened for {} ({})", stem, why));
     w.slots.resize(std::max<std::size_t>(1, options.queue_frames));
     for (auto& slot : w.slots) slot.create(w.size, CV_8UC3);
-    w.encoder = std::thread([&w] { w.run(); });
+    if (options.encoder_thread) w.encoder = std::thread([&w] { w.run(); });
 }
 
 video_writer::~video_writer() { close(); }
@@ -139,6 +148,14 @@ bool video_writer::push(const cv::Mat& frame, double budget_ms) {
     lock.lock();
     ++w.count;
     ++w.queued;
+    if (!w.options.encoder_thread) {
+        const cv::Mat& head = w.slots[w.head];
+        lock.unlock();
+        const double spent = w.encode(head);
+        lock.lock();
+        w.pop(spent);
+        return true;
+    }
     w.cv.notify_all();
     return true;
 }
@@ -151,7 +168,7 @@ void video_writer::close(const pcm* sound) {
         w.closing = w.closed = true;
     }
     w.cv.notify_all();
-    w.encoder.join();
+    if (w.encoder.joinable()) w.encoder.join();
     bool ok = w.file->finish();
     w.error = w.file->error();
     w.frames = ok ? w.file->frames() : decodable_frames(w.part);

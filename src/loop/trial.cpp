@@ -177,7 +177,7 @@ void trial::impl::start(run_log* log) {
     rec->keep(log);
     if (live) rec->tell(live);
     if (p.observer) {
-        video.emplace(out_dir, *p.rig, *p.observer, p.inset, m.brain, m.sounds, opt.realtime);
+        video.emplace(out_dir, *p.rig, *p.observer, p.inset, m.brain, m.sounds, opt.realtime, p.threads > 1);
         rec->feed(&video->strip());
     }
     p.out = {&*rec, video ? &*video : nullptr};

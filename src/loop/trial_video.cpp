@@ -26,13 +26,14 @@ void trial_video::check_size(const render::camera_spec& observer, const brain::b
 }
 
 trial_video::trial_video(const std::string& dir, const camera_rig& rig, std::size_t observer, std::optional<std::size_t> inset,
-                         const brain::brain_model& brain, std::shared_ptr<const sound_library> sounds, bool realtime)
+                         const brain::brain_model& brain, std::shared_ptr<const sound_library> sounds, bool realtime, bool encoder_thread)
     : brain_(brain),
       observer_(observer),
       inset_(inset),
       realtime_(realtime),
       rate_hz_(rig.spec(observer).rate_hz),
-      writer_(dir + "/video", rig.spec(observer).width, frame_height(rig.spec(observer), brain), rig.spec(observer).rate_hz),
+      writer_(dir + "/video", rig.spec(observer).width, frame_height(rig.spec(observer), brain), rig.spec(observer).rate_hz,
+              {.encoder_thread = encoder_thread}),
       strip_(groups_of(brain), 2000) {
     if (sounds) sound_.emplace(std::move(sounds));
 }

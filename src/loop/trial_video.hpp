@@ -2,7 +2,7 @@
 // video.mp4 of a trial: the observer camera's frames with the robot-eye inset (in the corner
 // clear of the robot; a DVS eye as its events, ON and OFF in two colours), labels for the
 // robot's behaviour and the actor's action, and the spike-raster strip, handed to the encoder
-// thread. Without --realtime the loop waits for a free slot so every frame is kept; with it, a
+// thread (or, on one thread, encoded at once). Without --realtime the loop waits for a free slot so every frame is kept; with it, a
 // frame that finds the queue full for longer than the budget is dropped and counted. With the
 // scene's sounds (trial_sound.hpp), close() gives the file a sound track whose time 0 is the
 // first frame's: the file's frames are evenly spaced at the camera's rate, so the track keeps
@@ -31,8 +31,9 @@ public:
     /// rather than filmed into a file that holds no frames.
     static void check_size(const render::camera_spec& observer, const brain::brain_model& brain);
 
+    /// Without `encoder_thread` (a run on one thread) frames are encoded on the loop's thread.
     trial_video(const std::string& dir, const camera_rig& rig, std::size_t observer, std::optional<std::size_t> inset,
-                const brain::brain_model& brain, std::shared_ptr<const sound_library> sounds, bool realtime);
+                const brain::brain_model& brain, std::shared_ptr<const sound_library> sounds, bool realtime, bool encoder_thread);
     io::raster_strip& strip() { return strip_; }
     /// Keeps the latest behaviour (a motor program's sequence) and actor action for the labels,
     /// and the sound an event plays; returns a warning for events.csv if it should play one but

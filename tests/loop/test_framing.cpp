@@ -32,7 +32,7 @@ framing film(const std::string& scene, double duration_s, const temp_dir& d, con
     EXPECT_TRUE(p.observer && p.inset);
     if (!p.observer || !p.inset) return {};
     std::filesystem::create_directories(d / scene);
-    loop::trial_video video(d / scene, *p.rig, *p.observer, p.inset, p.model->brain, nullptr, false);
+    loop::trial_video video(d / scene, *p.rig, *p.observer, p.inset, p.model->brain, nullptr, false, true);
     p.out.video = &video;
     framing f;
     const double height = p.rig->spec(*p.observer).height;

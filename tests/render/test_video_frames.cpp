@@ -89,6 +89,28 @@ TEST(VideoFrames, every_frame_is_kept_when_the_loop_waits_for_the_encoder) {
     EXPECT_EQ(decoded_numbers(file), expected);
 }
 
+TEST(VideoFrames, without_an_encoder_thread_each_push_encodes_its_frame_before_it_returns) {
+    temp_dir d;
+    std::vector<int> expected;
+    std::string file;
+    {
+        const auto threads = [] { return std::distance(std::filesystem::directory_iterator("/proc/self/task"), {}); };
+        const auto before = threads();
+        io::video_writer w(d / "video", 256, 192, 25, {.queue_frames = 2, .encoder_thread = false});
+        EXPECT_EQ(threads(), before) << "an encoder thread was started";
+        for (int k = 0; k < 30; ++k) {
+            const double spent = w.encode_seconds();
+            ASSERT_TRUE(w.push(numbered_frame(k), 0));  // no wait: a push never finds the queue full
+            expected.push_back(k);
+            EXPECT_GT(w.encode_seconds(), spent) << "frame " << k << " was left for later";
+        }
+        w.close();
+        EXPECT_EQ(w.dropped(), 0u);
+        file = w.path();
+    }
+    EXPECT_EQ(decoded_numbers(file), expected);
+}
+
 TEST(VideoFrames, a_size_no_encoder_takes_is_refused_before_a_file_is_made) {
     temp_dir d;
     EXPECT_FALSE(io::video_writer::size_problem(640, 576));

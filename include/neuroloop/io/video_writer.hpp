@@ -19,6 +19,8 @@ namespace neuroloop::io {
 struct video_options {
     std::size_t queue_frames = 16;
     double encode_delay_ms = 0;  ///< extra time the encoder spends on each frame: tests slow it down with this
+    /// false: push() encodes on the caller's thread, so that a run on one thread uses one core
+    bool encoder_thread = true;
 };
 
 class video_writer {
@@ -38,7 +40,8 @@ public:
 
     /// Queues a copy of `frame` (resized to the video's size). Waits up to `budget_ms` for a free
     /// slot (negative: as long as it takes); returns false, and counts the frame as dropped, if
-    /// none freed up in time. Allocates nothing.
+    /// none freed up in time. Allocates nothing. Without an encoder thread it encodes the frame
+    /// before it returns.
     bool push(const cv::Mat& frame, double budget_ms);
     /// Encodes what is queued, finishes the file and gives it its name; after a failure (see
     /// error()) the file keeps its part name. With `sound` (time 0 at the first frame), the
@@ -51,7 +54,7 @@ public:
     std::size_t dropped() const;       ///< pushed but not queued for lack of a free slot
     std::size_t lost() const;          ///< queued but refused by the encoder or the file
     const std::string& error() const;  ///< the first encoding or writing failure, empty if none (valid after close)
-    double encode_seconds() const;     ///< wall time the encoder thread spent encoding and writing
+    double encode_seconds() const;     ///< wall time spent encoding and writing
     double sound_seconds() const;      ///< wall time close() spent adding the sound track (valid after close)
 
 private:
