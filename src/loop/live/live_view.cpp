@@ -56,7 +56,7 @@ void live_view::publish(trial_state::parts& p, double wall_s) {
     std::vector<double> rates(m.brain.populations.size(), 0.0);
     const double dt_sim = t_s - last_publish_sim_;
     for (std::size_t i = 0; i < rates.size(); ++i) {
-        if (dt_sim > 0) rates[i] = static_cast<double>(p.spike_counts[i] - last_counts_[i]) / m.brain.populations[i].size / dt_sim;
+        if (dt_sim > 0) rates[i] = static_cast<double>(p.spike_counts[i] - last_counts_[i]) / static_cast<double>(m.brain.populations[i].size) / dt_sim;
         last_counts_[i] = p.spike_counts[i];
     }
     std::vector<double> signals(p.bus.names().size());
