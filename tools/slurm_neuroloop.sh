@@ -19,7 +19,9 @@ scene=${1:?usage: sbatch tools/slurm_neuroloop.sh SCENE.yaml [run options]}
 shift
 
 # OpenMPI's mpirun reads the allocation from Slurm: one rank per socket, each bound to the
-# cores it is given, which its threads then use (--threads); --report-bindings shows the result
+# cores it is given, which its threads then use (--threads, which is also the default: a rank
+# counts the cores it is bound to, and builds its synapses on as many); --report-bindings shows
+# the result
 mpirun --map-by "ppr:${SLURM_NTASKS_PER_NODE}:node:PE=${SLURM_CPUS_PER_TASK}" --bind-to core --report-bindings \
     build/neuroloop run "$scene" --threads "$SLURM_CPUS_PER_TASK" \
     --out "runs/$(basename "$scene" .yaml)-$SLURM_JOB_ID" "$@"
