@@ -102,6 +102,15 @@ def test_a_blow_up_on_another_rank_exits_3_naming_the_neuron_and_time(tmp_path):
     expect_same(one, two)
 
 
+def test_a_rank_bound_to_one_core_runs_one_thread(tmp_path):
+    # without --threads a rank takes the cores it may run on: under --bind-to core, one
+    cmd = [MPIRUN, "-np", "2", "--oversubscribe", "--bind-to", "core", BINARY, "run", "scenes/coba.yaml",
+           "--out", str(tmp_path / "bound"), "--duration-s", "0.05", "--no-video"]
+    r = subprocess.run(cmd, env=ENV, capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    assert json.loads((tmp_path / "bound" / "summary.json").read_text())["threads"] == 1
+
+
 def test_plasticity_is_refused_on_ranks(tmp_path):
     r = run(tmp_path / "out", "scenes/vnr_dog_learning.yaml", 2)
     assert r.returncode == 2
