@@ -154,31 +154,40 @@ struct plan {
     std::int64_t stp_base;   ///< first short-term slot, or −1
     std::int32_t stdp_rule;  ///< or −1
     std::vector<std::uint64_t> cursor;  ///< per presynaptic neuron: its synapses counted, then where the next one goes
-    std::uint16_t max_delay = 1;  ///< over all its synapses drawn on this rank, kept or not
+    std::uint16_t max_delay = 1;  ///< over its synapses kept on this rank
     std::int64_t stp_slot(std::size_t g) const { return stp_base < 0 ? -1 : stp_base + static_cast<std::int64_t>(g - pre->first); }
 };
 
 // draws the projection's synapses, handing each kept one to keep(i, j, weight, delay); both
-// passes of connect() replay the same stream
-template <class Keep>
+// passes of connect() replay the same stream of pairs. A synapse's weight and delay are values
+// of counter-based streams keyed by its place in that stream, so the first pass, which only
+// counts, and a rank, for the synapses onto other ranks' neurons, need not draw them.
+template <bool Values, class Keep>
 void draw_synapses(plan& pl, const brain_model& m, Keep keep) {
     const auto& p = *pl.spec;
     core::rng_stream rng(m.seed, "projection." + p.name);
+    const std::uint64_t weight_key = core::stream_key(m.seed, "projection." + p.name + ".weight");
+    const std::uint64_t delay_key = core::stream_key(m.seed, "projection." + p.name + ".delay");
     const std::size_t own_first = m.rank_first[static_cast<std::size_t>(m.rank)], own_end = m.rank_first[static_cast<std::size_t>(m.rank) + 1];
     // a projection onto no neuron of this rank is not drawn here at all (its stream is its own,
     // so the others' draws stay the same; the delay ring need only cover this rank's delays)
     if (pl.post->first + pl.post->size <= own_first || pl.post->first >= own_end) return;
-    std::size_t drawn = 0;
+    std::uint64_t drawn = 0;
     for_each_pair(p, *pl.pre, *pl.post, p.pre == p.post, rng, [&](std::size_t i, std::size_t j) {
-        if ((++drawn & 0xFFFF) == 0) core::throw_if_interrupted();  // Ctrl-C during a long build
-        const double raw = p.weight_matrix.empty() ? draw(p.weight, rng) : p.weight_matrix[i * pl.post->size + j];
-        const double w = p.weight_in_pA ? raw : std::max(0.0, raw);  // a conductance cannot be negative
-        const auto d = static_cast<std::uint16_t>(std::clamp(std::round(draw(p.delay_ms, rng) / m.dt_ms), 1.0, 65535.0));
-        pl.max_delay = std::max(pl.max_delay, d);
-        // on several ranks every rank draws every synapse, from the same streams, and keeps those onto
+        const std::uint64_t k = drawn++;
+        if ((drawn & 0xFFFF) == 0) core::throw_if_interrupted();  // Ctrl-C during a long build
+        // on several ranks every rank draws every pair, from the same streams, and keeps those onto
         // its own neurons: the network is the same for any rank count
         if (pl.post->first + j < own_first || pl.post->first + j >= own_end) return;
-        keep(i, j, static_cast<float>(w), d);
+        if constexpr (!Values) {
+            keep(i, j, 0.0f, std::uint16_t{0});
+        } else {
+            const double raw = p.weight_matrix.empty() ? draw_at(p.weight, weight_key, k) : p.weight_matrix[i * pl.post->size + j];
+            const double w = p.weight_in_pA ? raw : std::max(0.0, raw);  // a conductance cannot be negative
+            const auto d = static_cast<std::uint16_t>(std::clamp(std::round(draw_at(p.delay_ms, delay_key, k) / m.dt_ms), 1.0, 65535.0));
+            pl.max_delay = std::max(pl.max_delay, d);
+            keep(i, j, static_cast<float>(w), d);
+        }
     });
 }
 
@@ -299,7 +308,7 @@ synapse_origin connect(const brain_spec& spec, brain_model& m) {
     parallel_for(plans.size(), [&](std::size_t k) {
         auto& pl = plans[k];
         pl.cursor.assign(pl.pre->size, 0);
-        draw_synapses(pl, m, [&](std::size_t i, std::size_t, float, std::uint16_t) { ++pl.cursor[i]; });
+        draw_synapses<false>(pl, m, [&](std::size_t i, std::size_t, float, std::uint16_t) { ++pl.cursor[i]; });
     });
     auto& s = m.synapses;
     s.row.assign(m.n_neurons + 1, 0);
@@ -323,7 +332,7 @@ synapse_origin connect(const brain_spec& spec, brain_model& m) {
     parallel_for(plans.size(), [&](std::size_t k) {
         auto& pl = plans[k];
         const std::size_t nr = pl.post->receptors.size();
-        draw_synapses(pl, m, [&](std::size_t i, std::size_t j, float w, std::uint16_t d) {
+        draw_synapses<true>(pl, m, [&](std::size_t i, std::size_t j, float w, std::uint16_t d) {
             const std::uint64_t at = pl.cursor[i]++;
             s.target[at] = static_cast<std::uint32_t>(pl.post->input_base + j * nr + pl.receptor);
             s.weight[at] = w;

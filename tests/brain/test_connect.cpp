@@ -28,7 +28,7 @@ TEST(connect, fixed_probability_draws_binomial_counts) {
     EXPECT_NEAR(static_cast<double>(m.synapses.size()), mean, 4 * sd);
     for (std::size_t k = 0; k < m.synapses.size(); ++k) {
         ASSERT_GE(m.synapses.weight[k], 1.0f);
-        ASSERT_LT(m.synapses.weight[k], 3.0f);
+        ASSERT_LE(m.synapses.weight[k], 3.0f);  // [1, 3) in double; a float may round up to 3
     }
     for (const auto d : m.synapses.segment_delay) {
         ASSERT_GE(d, 1);

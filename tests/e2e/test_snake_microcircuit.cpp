@@ -25,17 +25,19 @@ TEST(snake_microcircuit, the_l5_readout_turns_the_head_toward_the_lit_side) {
         if (side < 0) continue;
         ++windows[side];
         // from 300 ms after the switch: the readout's 50 ms windows have seen the new input
-        double diff = 0, command = 0;
+        // the head's angle too as a mean: the slithering body swings it by ±0.1 rad about its aim
+        double diff = 0, command = 0, angle = 0;
         int n = 0;
         for (long ms = w + 300; ms < w + 1000; ms += 10, ++n) {
             diff += l5_left.at(ms) - l5_right.at(ms);
             command += cmd.at(ms);
+            angle += head.at(ms);
         }
-        diff /= n, command /= n;
+        diff /= n, command /= n, angle /= n;
         const double toward = side == 0 ? 1 : -1;  // left: more L5E on the left, a negative joint_1
         EXPECT_GT(toward * diff, 1.5) << "window at " << w << " ms: L5E left − right " << diff << " Hz";
         EXPECT_LT(toward * command, -0.05) << "window at " << w << " ms: command " << command;
-        EXPECT_LT(toward * head.at(w + 950), -0.03) << "window at " << w << " ms: head " << head.at(w + 950);
+        EXPECT_LT(toward * angle, -0.03) << "window at " << w << " ms: head " << angle;
     }
     EXPECT_EQ(windows[0], 1);
     EXPECT_EQ(windows[1], 2);

@@ -30,6 +30,12 @@ inline double counter_uniform(std::uint64_t key, std::uint64_t a, std::uint64_t 
     return static_cast<double>(x >> 11) * 0x1.0p-53;
 }
 
+/// Standard normal as a pure function of (key, a), by Box–Muller from two counter-based uniforms.
+inline double counter_normal(std::uint64_t key, std::uint64_t a) {
+    const double u1 = 1.0 - counter_uniform(key, a, 0);  // (0, 1]
+    return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * counter_uniform(key, a, 1));
+}
+
 /// xoshiro256** sequential stream, for build-time work such as connectivity and initial values.
 class rng_stream {
 public:
