@@ -48,3 +48,23 @@ TEST(rng, counter_uniform_is_a_pure_function_with_uniform_output) {
     for (int i = 0; i < n; ++i) below += counter_uniform(key, static_cast<std::uint64_t>(i % 100), static_cast<std::uint64_t>(i / 100)) < 0.1;
     EXPECT_NEAR(below / static_cast<double>(n), 0.1, 5 * std::sqrt(0.09 / n));
 }
+
+TEST(rng, counter_normal_is_a_pure_function_with_normal_moments) {
+    const auto key = stream_key(3, "projection.p.weight");
+    EXPECT_EQ(counter_normal(key, 17), counter_normal(key, 17));
+    EXPECT_NE(counter_normal(key, 17), counter_normal(key, 18));
+    const int n = 200000;
+    double s = 0, s2 = 0, s4 = 0;
+    int beyond_2 = 0;
+    for (int i = 0; i < n; ++i) {
+        const double z = counter_normal(key, static_cast<std::uint64_t>(i));
+        s += z, s2 += z * z, s4 += z * z * z * z;
+        beyond_2 += std::abs(z) > 2;
+    }
+    // the standard errors of the mean, the variance and the fourth moment (3 for a normal): 2.2e-3,
+    // 3.2e-3 and sqrt(96 / n) ≈ 0.022; P(|z| > 2) = 0.0455; allow 5 of each
+    EXPECT_NEAR(s / n, 0.0, 5 * 2.2e-3);
+    EXPECT_NEAR(s2 / n, 1.0, 5 * 3.2e-3);
+    EXPECT_NEAR(s4 / n, 3.0, 5 * 0.022);
+    EXPECT_NEAR(beyond_2 / static_cast<double>(n), 0.0455, 5 * std::sqrt(0.0455 * 0.9545 / n));
+}
