@@ -187,17 +187,25 @@ void gl_scene::bind(int width, int height) {
     glClearColor(0.78f, 0.85f, 0.95f, 1);  // a pale sky
 }
 
-void gl_scene::set_camera(const camera_view& view) {
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    const double right = near_m * std::tan(view.hfov_rad / 2), top = right * view.height / view.width;
-    glFrustum(-right, right, -top, top, near_m, far_m);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
+namespace {
+// the frustum's half extents at the near plane
+double half_width(const camera_view& view) { return near_m * std::tan(view.hfov_rad / 2); }
+double half_height(const camera_view& view) { return half_width(view) * view.height / view.width; }
+world::transform eye_from_world(const camera_view& view) {
     // OpenGL's eye looks down −z with +y up; the camera link looks along +x with +z up
     world::transform eye_from_link = world::transform::Identity();
     eye_from_link.linear() << 0, -1, 0, 0, 0, 1, -1, 0, 0;
-    multiply(eye_from_link * view.pose.inverse());
+    return eye_from_link * view.pose.inverse();
+}
+}  // namespace
+
+void gl_scene::set_camera(const camera_view& view) {
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glFrustum(-half_width(view), half_width(view), -half_height(view), half_height(view), near_m, far_m);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    multiply(eye_from_world(view));
     const GLfloat sun[] = {0.3f, 0.5f, 1.0f, 0};  // directional, from above and to the side, fixed in the world
     glLightfv(GL_LIGHT0, GL_POSITION, sun);
 }
@@ -234,8 +242,15 @@ unsigned gl_scene::texture(const std::string& file) {
     return tex;
 }
 
-void gl_scene::draw_visual(const world::visual& v) {
+void gl_scene::draw_visual(const world::visual& v, const view_frustum& frustum) {
     const auto& s = *v.geometry;
+    if (culling_) {
+        const bounding_sphere b = bounds_.of(s);
+        if (frustum.misses(v.pose * b.centre, b.radius)) {
+            ++culled_;
+            return;
+        }
+    }
     glPushMatrix();
     multiply(v.pose);
     glColor4fv(v.rgba.data());
@@ -287,7 +302,8 @@ void gl_scene::draw_gl(const std::vector<world::visual>& scene, const camera_vie
         glCallList(floor_);
         glDisable(GL_TEXTURE_2D);
     }
-    for (const auto& v : scene) draw_visual(v);
+    const view_frustum frustum(eye_from_world(view), half_width(view), half_height(view), near_m, far_m);
+    for (const auto& v : scene) draw_visual(v, frustum);
     glFinish();
 }
 

@@ -8,6 +8,7 @@
 #include <GL/osmesa.h>
 
 #include "neuroloop/render/renderer.hpp"
+#include "view_frustum.hpp"
 
 namespace neuroloop::render {
 
@@ -22,6 +23,10 @@ public:
     void draw(const std::vector<world::visual>& scene, const camera_view& view, cv::Mat& out);
     /// The OpenGL part of draw(), finished but not read back.
     void draw_gl(const std::vector<world::visual>& scene, const camera_view& view);
+    /// Whether visuals wholly outside a view are skipped (on unless turned off: tests compare)
+    void set_culling(bool on) { culling_ = on; }
+    /// Visuals skipped so far for lying outside their view.
+    std::size_t culled() const { return culled_; }
 
 private:
     /// One image size: its own context (sharing lists and textures with the first) and colour
@@ -33,7 +38,7 @@ private:
     };
     void bind(int width, int height);
     void set_camera(const camera_view& view);
-    void draw_visual(const world::visual& v);
+    void draw_visual(const world::visual& v, const view_frustum& frustum);
     unsigned mesh_list(const world::triangle_mesh& m);
     unsigned texture(const std::string& file);
 
@@ -44,6 +49,9 @@ private:
     unsigned box_ = 0, cylinder_ = 0, sphere_ = 0, floor_ = 0, floor_texture_ = 0;
     std::map<const world::triangle_mesh*, unsigned> meshes_;
     std::map<std::string, unsigned> textures_;
+    visual_bounds bounds_;
+    bool culling_ = true;
+    std::size_t culled_ = 0;
 };
 
 }  // namespace neuroloop::render
