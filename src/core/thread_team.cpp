@@ -1,6 +1,8 @@
 #include "neuroloop/core/thread_team.hpp"
 
 #include <sched.h>
+#include <sys/resource.h>
+#include <unistd.h>
 
 #include "neuroloop/core/wait.hpp"
 
@@ -11,6 +13,11 @@ std::size_t usable_cores() {
     CPU_ZERO(&set);
     if (sched_getaffinity(0, sizeof set, &set) == 0 && CPU_COUNT(&set) > 0) return static_cast<std::size_t>(CPU_COUNT(&set));
     return std::max(1u, std::thread::hardware_concurrency());
+}
+
+void run_this_thread_in_background() {
+    // Linux gives each thread its own nice value; where that fails the thread keeps its priority
+    (void)setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), 10);
 }
 
 void spin_barrier::arrive_and_wait() {

@@ -129,7 +129,7 @@ bool camera_rig::take(core::tick t, const world::world& w) {
             lane.outs.push_back(&c.image);
         }
         // each lane draws on a renderer of its own, so the filmed frames never hold up the sensors'
-        if (!lane.views.empty() && !lane.renderer) lane.renderer = std::make_unique<render::renderer>(l, lane_count);
+        if (!lane.views.empty() && !lane.renderer) lane.renderer = std::make_unique<render::renderer>(l, lane_count, l == 1);
         if (!lane.views.empty()) w.visuals(lane.visuals);
         lane.taken_t = t;
         lane.due_t = t + latency;

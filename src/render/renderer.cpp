@@ -12,6 +12,7 @@
 
 #include "gl_scene.hpp"
 #include "neuroloop/core/assert.hpp"
+#include "neuroloop/core/thread_team.hpp"
 #include "neuroloop/core/wait.hpp"
 
 namespace neuroloop::render {
@@ -57,7 +58,11 @@ struct renderer::gl_thread {
     double drawing_s = 0;                           ///< the caller's: frames jobs' time, summed
     std::thread worker;
 
-    explicit gl_thread(std::size_t share, std::size_t shares) : worker([this, share, shares] { serve(share, shares); }) {}
+    gl_thread(std::size_t share, std::size_t shares, bool background)
+        : worker([this, share, shares, background] {
+              if (background) core::run_this_thread_in_background();
+              serve(share, shares);
+          }) {}
     ~gl_thread() {
         if (pending) {
             try {
@@ -107,7 +112,7 @@ struct renderer::gl_thread {
     }
 };
 
-renderer::renderer(std::size_t share, std::size_t shares) : thread_(std::make_unique<gl_thread>(share, shares)) {}
+renderer::renderer(std::size_t share, std::size_t shares, bool background) : thread_(std::make_unique<gl_thread>(share, shares, background)) {}
 renderer::~renderer() = default;
 
 void renderer::begin(const std::vector<world::visual>& scene, std::span<const camera_view> views, std::span<cv::Mat* const> outs) {

@@ -7,6 +7,8 @@
 
 #include <csignal>
 #include <filesystem>
+#include <sstream>
+#include <thread>
 #include <vector>
 
 #include <opencv2/imgproc.hpp>
@@ -109,6 +111,32 @@ TEST(VideoFrames, without_an_encoder_thread_each_push_encodes_its_frame_before_i
         file = w.path();
     }
     EXPECT_EQ(decoded_numbers(file), expected);
+}
+
+namespace {
+// threads of this process at a nice value of 10: field 19 of /proc/self/task/*/stat
+int background_threads() {
+    int n = 0;
+    for (const auto& task : std::filesystem::directory_iterator("/proc/self/task")) {
+        std::istringstream stat(read_file(task.path() / "stat"));
+        std::string field;
+        std::getline(stat, field, ')');  // the name may hold spaces: skip past it
+        for (int k = 3; k <= 19 && stat >> field; ++k) {}
+        n += field == "10";
+    }
+    return n;
+}
+}  // namespace
+
+TEST(VideoFrames, the_encoder_thread_gives_way_to_the_step) {
+    temp_dir d;
+    const int before = background_threads();
+    io::video_writer w(d / "video", 256, 192, 25);
+    // the thread lowers its own priority as it starts: wait for it to have run
+    ASSERT_TRUE(w.push(numbered_frame(0), -1));
+    for (int k = 0; k < 100 && background_threads() == before; ++k) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    EXPECT_EQ(background_threads(), before + 1);
+    w.close();
 }
 
 TEST(VideoFrames, a_size_no_encoder_takes_is_refused_before_a_file_is_made) {

@@ -31,7 +31,9 @@ public:
     /// OSMesa keeps one framebuffer per pixel format for the whole process, so renderers that
     /// draw at the same time each take a share of the formats: share `share` of `shares` equal
     /// ones (a renderer keeps as many image sizes as it has formats without reallocating).
-    explicit renderer(std::size_t share = 0, std::size_t shares = 1);
+    /// `background`: its frames are only filmed, never waited for by a step, so its thread runs
+    /// at a lower priority (core::run_this_thread_in_background).
+    explicit renderer(std::size_t share = 0, std::size_t shares = 1, bool background = false);
     ~renderer();
     renderer(const renderer&) = delete;
     renderer& operator=(const renderer&) = delete;
