@@ -3,7 +3,6 @@
 #include <cmath>
 #include <csignal>
 #include <cstdlib>
-#include <thread>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>

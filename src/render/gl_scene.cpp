@@ -187,27 +187,21 @@ void gl_scene::bind(int width, int height) {
     glClearColor(0.78f, 0.85f, 0.95f, 1);  // a pale sky
 }
 
-namespace {
-// the frustum's half extents at the near plane
-double half_width(const camera_view& view) { return near_m * std::tan(view.hfov_rad / 2); }
-double half_height(const camera_view& view) { return half_width(view) * view.height / view.width; }
-world::transform eye_from_world(const camera_view& view) {
+view_frustum gl_scene::set_camera(const camera_view& view) {
+    const double right = near_m * std::tan(view.hfov_rad / 2), top = right * view.height / view.width;
     // OpenGL's eye looks down −z with +y up; the camera link looks along +x with +z up
-    world::transform eye_from_link = world::transform::Identity();
-    eye_from_link.linear() << 0, -1, 0, 0, 0, 1, -1, 0, 0;
-    return eye_from_link * view.pose.inverse();
-}
-}  // namespace
-
-void gl_scene::set_camera(const camera_view& view) {
+    world::transform eye_from_world = world::transform::Identity();
+    eye_from_world.linear() << 0, -1, 0, 0, 0, 1, -1, 0, 0;
+    eye_from_world = eye_from_world * view.pose.inverse();
     glMatrixMode(GL_PROJECTION);
     glLoadIdentity();
-    glFrustum(-half_width(view), half_width(view), -half_height(view), half_height(view), near_m, far_m);
+    glFrustum(-right, right, -top, top, near_m, far_m);
     glMatrixMode(GL_MODELVIEW);
     glLoadIdentity();
-    multiply(eye_from_world(view));
+    multiply(eye_from_world);
     const GLfloat sun[] = {0.3f, 0.5f, 1.0f, 0};  // directional, from above and to the side, fixed in the world
     glLightfv(GL_LIGHT0, GL_POSITION, sun);
+    return {eye_from_world, right, top, near_m, far_m};
 }
 
 unsigned gl_scene::mesh_list(const world::triangle_mesh& m) {
@@ -295,14 +289,13 @@ void gl_scene::draw_visual(const world::visual& v, const view_frustum& frustum) 
 void gl_scene::draw_gl(const std::vector<world::visual>& scene, const camera_view& view) {
     bind(view.width, view.height);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    set_camera(view);
+    const view_frustum frustum = set_camera(view);
     if (view.floor) {
         glEnable(GL_TEXTURE_2D);
         glBindTexture(GL_TEXTURE_2D, floor_texture_);
         glCallList(floor_);
         glDisable(GL_TEXTURE_2D);
     }
-    const view_frustum frustum(eye_from_world(view), half_width(view), half_height(view), near_m, far_m);
     for (const auto& v : scene) draw_visual(v, frustum);
     glFinish();
 }

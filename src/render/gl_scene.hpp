@@ -37,7 +37,8 @@ private:
         std::vector<unsigned char> bgra;
     };
     void bind(int width, int height);
-    void set_camera(const camera_view& view);
+    /// Sets the projection, the view and the light; returns the frustum it set.
+    view_frustum set_camera(const camera_view& view);
     void draw_visual(const world::visual& v, const view_frustum& frustum);
     unsigned mesh_list(const world::triangle_mesh& m);
     unsigned texture(const std::string& file);
