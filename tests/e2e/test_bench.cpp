@@ -13,11 +13,12 @@ using nlohmann::json;
 
 namespace {
 
-// one entry of 50 ms of COBA; a wide tolerance, as a 50 ms run on a shared machine is noisy
+// one entry of 50 ms of COBA. The tolerance is wide (+400 %): beside other tests, one 50 ms run
+// and its bare loop were seen to differ 2x between two calls; the verdict's test is 100x off.
 std::string write_baseline(const temp_dir& d, const std::string& extra, int scale = 1) {
     json entry = {{"name", "coba_tiny"}, {"scene", source("scenes/coba.yaml")}, {"duration_s", 0.05}, {"threads", 1}, {"scale", scale}};
     if (!extra.empty()) entry.update(json::parse(extra));
-    return d.file("baseline.json", json{{"tolerance", 0.9}, {"benchmarks", json::array({entry})}}.dump(2));
+    return d.file("baseline.json", json{{"tolerance", 4.0}, {"benchmarks", json::array({entry})}}.dump(2));
 }
 
 command_result bench(const temp_dir& d, const std::string& more = "") {
