@@ -2,10 +2,16 @@
 //   rtf_video_1, rtf_video_2   real-time factor, filmed, at 1 and 2 threads; their ratio is what
 //                              the second thread buys
 //   floor_s                    the busiest thread's time at 2 threads, filmed: the loop thread
-//                              (brain and every serial stage), the world's, the renderer's or the
-//                              encoder's — a pipeline cannot beat it; wall / floor is its overhead
+//                              (the world and every serial stage after it), the brain's, either
+//                              renderer's or the encoder's — a pipeline cannot beat it; wall /
+//                              floor is its overhead
 //   wall_over_physics          unfilmed at 2 threads, wall time over the world stage's own time:
 //                              physics is then the floor
+//   cpu_1, cpu_2               the CPU seconds all threads used, filmed, at 1 and 2 threads: what
+//                              the second thread adds in work (handing over, sharing caches)
+//   work_floor_s               cpu_2 over the cores: no schedule of that work is faster, so where it
+//                              exceeds 1.25 floor_s the wall/floor target cannot be met by
+//                              scheduling, only by doing less work
 #include "bench_pipeline.hpp"
 #include "median.hpp"
 
@@ -16,6 +22,7 @@
 
 #include <fmt/format.h>
 
+#include "neuroloop/core/thread_team.hpp"
 #include "neuroloop/loop/trial.hpp"
 
 namespace neuroloop::app {
@@ -43,8 +50,10 @@ json run_once(const scenario::scenario_spec& spec, double duration_s, std::size_
 double floor_s(const json& summary) {
     const auto& c = summary.at("component_s");
     const auto x = [&](const char* k) { return c.at(k).get<double>(); };
-    const double loop_thread = x("brain") + x("take") + x("sense") + x("record") + x("transfer") + x("motor") + x("video");
-    return std::max({loop_thread, x("world"), x("render"), x("encode")});
+    // the brain may advance on the loop thread or beside it (brain_placement.hpp): leaving it out
+    // of the loop thread keeps this a floor either way
+    const double loop_thread = x("world") + x("take") + x("sense") + x("record") + x("transfer") + x("motor") + x("video");
+    return std::max({loop_thread, x("brain"), x("render_sensors"), x("render_filmed"), x("encode")});
 }
 
 }  // namespace
@@ -54,17 +63,21 @@ json pipeline_benchmarks(const json& baseline, const fs::path& base_dir, std::si
     if (!baseline.contains("pipeline")) return results;
     const auto& p = baseline.at("pipeline");
     const double duration_s = p.value("duration_s", 5.0);
-    fmt::print("\n{:<16} {:>9} {:>9} {:>8} {:>9} {:>10} {:>9}  {}\n", fmt::format("pipeline, {} s", duration_s), "RTF 1 th", "RTF 2 th", "2 vs 1",
-               "floor s", "wall/floor", "wall/phys", "verdict (filmed at 2 threads)");
+    const double cores = static_cast<double>(std::min<std::size_t>(2, core::usable_cores()));
+    fmt::print("\n{:<16} {:>9} {:>9} {:>8} {:>9} {:>10} {:>9} {:>8} {:>8} {:>8}  {}\n", fmt::format("pipeline, {} s", duration_s), "RTF 1 th", "RTF 2 th",
+               "2 vs 1", "floor s", "wall/floor", "wall/phys", "cpu 1 s", "cpu 2 s", "work/2 s", "verdict (filmed at 2 threads)");
     for (const auto& entry : p.at("scenes")) {
         if (interrupt.load()) break;
         const std::string scene = (base_dir / entry.at("scene").get<std::string>()).lexically_normal().string();
         const auto spec = scenario::read_scenario(scene);
-        std::vector<double> rtf1, rtf2, floor, wall_over_floor, wall_over_physics;
+        std::vector<double> rtf1, rtf2, floor, wall_over_floor, wall_over_physics, cpu1, cpu2;
         for (std::size_t k = 0; k < repeats && !interrupt.load(); ++k) {
-            rtf1.push_back(run_once(spec, duration_s, 1, true).at("real_time_factor").get<double>());
+            const json one = run_once(spec, duration_s, 1, true);
+            rtf1.push_back(one.at("real_time_factor").get<double>());
+            cpu1.push_back(one.at("run_cpu_s").get<double>());
             const json two = run_once(spec, duration_s, 2, true);
             rtf2.push_back(two.at("real_time_factor").get<double>());
+            cpu2.push_back(two.at("run_cpu_s").get<double>());
             floor.push_back(floor_s(two));
             wall_over_floor.push_back(two.at("run_wall_s").get<double>() / floor.back());
             const json bare = run_once(spec, duration_s, 2, false);
@@ -74,11 +87,15 @@ json pipeline_benchmarks(const json& baseline, const fs::path& base_dir, std::si
         const json r = {{"scene", spec.name}, {"duration_s", duration_s}, {"repeats", rtf1.size()},
                         {"rtf_video_1", median(rtf1)}, {"rtf_video_2", median(rtf2)}, {"speedup_2_over_1", median(rtf2) / median(rtf1)},
                         {"floor_s", median(floor)}, {"wall_over_floor", median(wall_over_floor)},
-                        {"wall_over_physics", median(wall_over_physics)}, {"rtf_target", target}};
+                        {"wall_over_physics", median(wall_over_physics)}, {"cpu_1", median(cpu1)}, {"cpu_2", median(cpu2)},
+                        {"work_floor_s", median(cpu2) / cores}, {"rtf_target", target}};
         std::vector<std::string> missed;
         if (r["rtf_video_2"].get<double>() < target) missed.push_back(fmt::format("RTF < {}", target));
         if (r["speedup_2_over_1"].get<double>() < p.value("speedup", 1.4)) missed.push_back(fmt::format("2 vs 1 < {}", p.value("speedup", 1.4)));
-        if (r["wall_over_floor"].get<double>() > p.value("wall_over_floor", 1.25)) missed.push_back(fmt::format("wall/floor > {}", p.value("wall_over_floor", 1.25)));
+        const double over_floor = p.value("wall_over_floor", 1.25);
+        if (r["wall_over_floor"].get<double>() > over_floor)
+            missed.push_back(fmt::format("wall/floor > {}{}", over_floor,
+                                         r["work_floor_s"].get<double>() > over_floor * r["floor_s"].get<double>() ? " (its work alone needs more on 2 cores)" : ""));
         if (r["wall_over_physics"].get<double>() > p.value("wall_over_physics", 1.15)) missed.push_back(fmt::format("wall/phys > {}", p.value("wall_over_physics", 1.15)));
         std::string verdict = "ok";
         if (!missed.empty()) {
@@ -86,8 +103,9 @@ json pipeline_benchmarks(const json& baseline, const fs::path& base_dir, std::si
             for (const auto& m : missed) verdict += " " + m + ";";
             verdict.pop_back();
         }
-        fmt::print("{:<16} {:>9.2f} {:>9.2f} {:>7.2f}x {:>9.2f} {:>9.2f}x {:>8.2f}x  {}\n", spec.name, r["rtf_video_1"].get<double>(), r["rtf_video_2"].get<double>(),
-                   r["speedup_2_over_1"].get<double>(), r["floor_s"].get<double>(), r["wall_over_floor"].get<double>(), r["wall_over_physics"].get<double>(), verdict);
+        fmt::print("{:<16} {:>9.2f} {:>9.2f} {:>7.2f}x {:>9.2f} {:>9.2f}x {:>8.2f}x {:>8.2f} {:>8.2f} {:>8.2f}  {}\n", spec.name, r["rtf_video_1"].get<double>(),
+                   r["rtf_video_2"].get<double>(), r["speedup_2_over_1"].get<double>(), r["floor_s"].get<double>(), r["wall_over_floor"].get<double>(),
+                   r["wall_over_physics"].get<double>(), r["cpu_1"].get<double>(), r["cpu_2"].get<double>(), r["work_floor_s"].get<double>(), verdict);
         json out = r;
         out["target_met"] = missed.empty();
         results.push_back(out);

@@ -67,6 +67,7 @@ void write_summary(const std::string& path, const trial_state& state, const reco
         {"simulated_s", sim_s},
         {"setup_wall_s", p.setup_s},
         {"run_wall_s", p.run_s},
+        {"run_cpu_s", p.run_cpu_s},
         {"wall_s", p.setup_s + p.run_s},
         {"real_time_factor", per_s(sim_s)},
         {"steps", p.steps},
@@ -81,6 +82,7 @@ void write_summary(const std::string& path, const trial_state& state, const reco
         {"synaptic_events", events},
         // wall seconds per stage; advance is brain ‖ world ‖ render together (see step.cpp)
         {"component_s", {{"advance", t.advance}, {"brain", t.brain}, {"world", t.world}, {"world_ode", p.world_ode_s}, {"render", t.render},
+                         {"render_sensors", t.render_sensors}, {"render_filmed", t.render_filmed},
                          {"take", t.take}, {"sense", t.sense}, {"record", t.record}, {"transfer", t.transfer}, {"motor", t.motor},
                          {"video", t.video}, {"encode", p.encode_s}}},
         {"frames_rendered", p.render_frames},

@@ -22,6 +22,7 @@ struct run_profile {
     std::uint64_t seed = 0, steps = 0, brain_steps_per_step = 1, deadline_misses = 0;
     std::size_t threads = 1;
     double setup_s = 0, run_s = 0;                                  ///< wall time
+    double run_cpu_s = 0;  ///< CPU time of all the process's threads over run_s (a live view's pauses included)
     stage_times stages;
     double world_ode_s = 0, encode_s = 0;  ///< inside ODE itself; on the video encoder's thread
     double max_lag_ms = 0;  ///< --realtime: how far the loop fell behind the wall clock at worst

@@ -5,6 +5,7 @@
 #include "neuroloop/loop/trial.hpp"
 
 #include <chrono>
+#include <ctime>
 #include <thread>
 
 #include <fmt/chrono.h>
@@ -25,6 +26,13 @@ using clock_type = std::chrono::steady_clock;
 namespace {
 double seconds_since(clock_type::time_point t0) { return std::chrono::duration<double>(clock_type::now() - t0).count(); }
 
+// the CPU time all of the process's threads have used (the encoder's and renderers' with the loop's)
+double process_cpu_s() {
+    timespec t{};
+    ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 std::string default_out_dir(const std::string& scene) {
     const auto now = std::chrono::system_clock::now();
     return fmt::format("runs/{}-{:%Y%m%dT%H%M%S}Z", scene, fmt::gmtime(std::chrono::system_clock::to_time_t(now)));
@@ -42,6 +50,7 @@ struct trial::impl {
     run_profile prof;
     std::optional<progress_line> progress;
     clock_type::time_point t_run;
+    double cpu_at_run = 0;
     // real-time pacing keeps step k's end at t_pace + k·Δ; it starts afresh after a pause or
     // when the live view switches it on
     clock_type::time_point t_pace;
@@ -147,6 +156,7 @@ void trial::impl::fill_profile() {
     prof.steps = p.steps_done;
     prof.stages = p.times;
     prof.stages.render = p.rig->render_seconds();
+    prof.stages.render_sensors = p.rig->render_seconds(0), prof.stages.render_filmed = p.rig->render_seconds(1);
     prof.world_ode_s = p.world.ode_seconds();
     prof.render_frames = p.rig->frames_rendered();
     if (video) prof.encode_s = video->writer().encode_seconds();
@@ -192,6 +202,7 @@ void trial::impl::start(run_log* log) {
     if (opt.realtime) p.rig->warm_up(p.world);
     prof.setup_s = seconds_since(t_setup);
     t_run = t_pace = clock_type::now();
+    cpu_at_run = process_cpu_s();
     paced = true;
 }
 
@@ -228,6 +239,7 @@ run_result trial::impl::finish() {
     const auto& m = *p.model;
     if (failure.empty()) finish_frames(state);
     prof.run_s = seconds_since(t_run);
+    prof.run_cpu_s = process_cpu_s() - cpu_at_run;
     if (live) {
         live->finish();
         prof.live = live->stats();

@@ -7,6 +7,7 @@
 
 #include "../test_util.hpp"
 #include "app/bench_stats.hpp"
+#include "neuroloop/core/thread_team.hpp"
 
 using namespace neuroloop::test;
 using nlohmann::json;
@@ -110,4 +111,26 @@ TEST(bench, an_entry_sets_scene_keys_caps_its_repeats_and_may_skip_the_bare_loop
     EXPECT_NE(seed_9["synaptic_events"], seed_1["synaptic_events"]);
     ASSERT_EQ(run_neuroloop("bench --baseline " + d / "baseline.json" + " --quick --no-sensing --no-pipeline --json " + d / "out.json").status, 0);
     EXPECT_TRUE(json::parse(read_file(d / "out.json"))["results"].empty()) << "--quick ran a slow entry";
+}
+
+TEST(bench, the_pipeline_table_reports_the_cpu_each_thread_count_used) {
+    temp_dir d;
+    const json pipeline = {{"duration_s", 0.4}, {"scenes", json::array({json{{"scene", source("scenes/dog_motions.yaml")}}})}};
+    d.file("baseline.json", json{{"benchmarks", json::array()}, {"pipeline", pipeline}}.dump(2));
+    const auto r = run_neuroloop("bench --baseline " + d / "baseline.json" + " --no-sensing --repeats 1 --json " + d / "out.json");
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("work/2 s"), std::string::npos) << r.output;
+    const json p = json::parse(read_file(d / "out.json"))["pipeline"].at(0);
+    const double wall_1 = 0.4 / p["rtf_video_1"].get<double>(), wall_2 = 0.4 / p["rtf_video_2"].get<double>();
+    const double cpu_1 = p["cpu_1"].get<double>(), cpu_2 = p["cpu_2"].get<double>();
+    // on one thread the renderer and encoder work while the loop waits: about one core's time
+    EXPECT_GT(cpu_1, 0.5 * wall_1);
+    EXPECT_LT(cpu_1, 1.3 * wall_1);
+    // two threads can use at most two cores
+    EXPECT_GT(cpu_2, 0.5 * wall_2);
+    EXPECT_LT(cpu_2, 2.05 * wall_2);
+    // the busiest thread's time is a floor: never above the wall time it is part of
+    EXPECT_GT(p["floor_s"].get<double>(), 0.0);
+    EXPECT_LE(p["floor_s"].get<double>(), 1.02 * wall_2);
+    EXPECT_NEAR(p["work_floor_s"].get<double>(), cpu_2 / static_cast<double>(std::min<std::size_t>(2, neuroloop::core::usable_cores())), 1e-9);
 }

@@ -157,6 +157,9 @@ TEST(cli, realtime_paces_to_the_wall_clock) {
     // wall clock (how far it falls behind depends on the machine's load: the misses say)
     EXPECT_GE(s["run_wall_s"].get<double>(), 0.5 - 0.002);
     EXPECT_LE(s["real_time_factor"].get<double>(), 1.02);
+    // paced, the loop sleeps most of the wall time away: its CPU time says so
+    EXPECT_GT(s["run_cpu_s"].get<double>(), 0.0);
+    EXPECT_LT(s["run_cpu_s"].get<double>(), 0.8 * s["run_wall_s"].get<double>());
     const std::string events = read_file(d / "r" + "/events.csv");
     std::size_t listed = 0;
     for (std::size_t p = 0; (p = events.find(",deadline_miss,", p)) != std::string::npos; ++p) ++listed;

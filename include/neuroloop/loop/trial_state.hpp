@@ -25,13 +25,14 @@ class transfer_function;
 /// `take` the loop thread's copying of what cameras will draw.
 struct stage_times {
     double advance = 0, brain = 0, world = 0, render = 0, sense = 0, record = 0, transfer = 0, motor = 0, video = 0, take = 0;
+    double render_sensors = 0, render_filmed = 0;  ///< render, per renderer thread: frames sensors read, frames only filmed
 };
 
 class trial_state {
 public:
     /// Builds the world and every component of the scene; throws core::input_error with the
-    /// scene location. With threads ≥ 2 and a world, the world's physics runs on a thread of
-    /// its own beside threads − 1 brain partitions; the results do not depend on it.
+    /// scene location. With threads ≥ 2 and a world, the loop's thread steps the world while
+    /// threads − 1 brain partitions advance beside it; the results do not depend on it.
     trial_state(std::shared_ptr<const trial_model> model, std::size_t threads);
     ~trial_state();
     trial_state(const trial_state&) = delete;
