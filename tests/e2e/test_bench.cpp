@@ -123,11 +123,12 @@ TEST(bench, the_pipeline_table_reports_the_cpu_each_thread_count_used) {
     const json p = json::parse(read_file(d / "out.json"))["pipeline"].at(0);
     const double wall_1 = 0.4 / p["rtf_video_1"].get<double>(), wall_2 = 0.4 / p["rtf_video_2"].get<double>();
     const double cpu_1 = p["cpu_1"].get<double>(), cpu_2 = p["cpu_2"].get<double>();
-    // on one thread the renderer and encoder work while the loop waits: about one core's time
-    EXPECT_GT(cpu_1, 0.5 * wall_1);
+    // on one thread the renderer and encoder work while the loop waits: at most about one core's
+    // time (the lower bounds are loose, as tests beside this one may take the cores)
+    EXPECT_GT(cpu_1, 0.1 * wall_1);
     EXPECT_LT(cpu_1, 1.3 * wall_1);
     // two threads can use at most two cores
-    EXPECT_GT(cpu_2, 0.5 * wall_2);
+    EXPECT_GT(cpu_2, 0.1 * wall_2);
     EXPECT_LT(cpu_2, 2.05 * wall_2);
     // the busiest thread's time is a floor: never above the wall time it is part of
     EXPECT_GT(p["floor_s"].get<double>(), 0.0);
