@@ -2,11 +2,11 @@
 // video.mp4 of a trial: the observer camera's frames with the robot-eye inset (in the corner
 // clear of the robot; a DVS eye as its events, ON and OFF in two colours), labels for the
 // robot's behaviour and the actor's action, and the spike-raster strip, handed to the encoder
-// thread (or, on one thread, encoded at once). Without --realtime the loop waits for a free slot so every frame is kept; with it, a
-// frame that finds the queue full for longer than the budget is dropped and counted. With the
-// scene's sounds (trial_sound.hpp), close() gives the file a sound track whose time 0 is the
-// first frame's: the file's frames are evenly spaced at the camera's rate, so the track keeps
-// time with the trial unless frames were dropped.
+// thread (or, on one thread, encoded at once). Without --realtime the loop waits for a free slot
+// so every frame is kept; with it, a frame that finds the queue full for longer than the budget
+// is dropped and counted. With the scene's sounds (trial_sound.hpp), close() gives the file a
+// sound track whose time 0 is the first frame's: the file's frames are evenly spaced at the
+// camera's rate, so the track keeps time with the trial unless frames were dropped.
 #include <optional>
 #include <string>
 #include <string_view>
