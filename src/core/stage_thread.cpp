@@ -1,11 +1,17 @@
 #include "neuroloop/core/stage_thread.hpp"
 
 #include "neuroloop/core/assert.hpp"
+#include "neuroloop/core/thread_roles.hpp"
 #include "neuroloop/core/wait.hpp"
 
 namespace neuroloop::core {
 
-stage_thread::stage_thread() : thread_([this] { main(); }) {}
+stage_thread::stage_thread()
+    : thread_([this] {
+          name_this_thread("nl-stage");
+          run_this_thread_promptly();
+          main();
+      }) {}
 
 stage_thread::~stage_thread() {
     if (state_.load(std::memory_order_acquire) == posted) wait_while_equal(state_, static_cast<unsigned>(posted));

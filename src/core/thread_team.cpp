@@ -1,9 +1,8 @@
 #include "neuroloop/core/thread_team.hpp"
 
 #include <sched.h>
-#include <sys/resource.h>
-#include <unistd.h>
 
+#include "neuroloop/core/thread_roles.hpp"
 #include "neuroloop/core/wait.hpp"
 
 namespace neuroloop::core {
@@ -13,11 +12,6 @@ std::size_t usable_cores() {
     CPU_ZERO(&set);
     if (sched_getaffinity(0, sizeof set, &set) == 0 && CPU_COUNT(&set) > 0) return static_cast<std::size_t>(CPU_COUNT(&set));
     return std::max(1u, std::thread::hardware_concurrency());
-}
-
-void run_this_thread_in_background() {
-    // Linux gives each thread its own nice value; where that fails the thread keeps its priority
-    (void)setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), 10);
 }
 
 void spin_barrier::arrive_and_wait() {
@@ -33,7 +27,10 @@ void spin_barrier::arrive_and_wait() {
 
 thread_team::thread_team(std::size_t n) : n_(n == 0 ? 1 : n), barrier_(n_) {
     threads_.reserve(n_ - 1);
-    for (std::size_t i = 1; i < n_; ++i) threads_.emplace_back([this, i] { worker_main(i); });
+    for (std::size_t i = 1; i < n_; ++i) threads_.emplace_back([this, i] {
+        name_this_thread("nl-team");
+        worker_main(i);
+    });
 }
 
 thread_team::~thread_team() {

@@ -12,7 +12,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
-#include "neuroloop/core/thread_team.hpp"
+#include "neuroloop/core/thread_roles.hpp"
 #include "sound_track.hpp"
 #include "video_file.hpp"
 
@@ -72,6 +72,7 @@ struct video_writer::impl {
     }
 
     void run() {
+        core::name_this_thread("nl-encode");
         core::run_this_thread_in_background();  // the queue absorbs its delays; the step's threads cannot
         std::unique_lock lock(m);
         for (;;) {

@@ -128,9 +128,7 @@ bool camera_rig::take(core::tick t, const world::world& w) {
             lane.views.push_back(c.view);
             lane.outs.push_back(&c.image);
         }
-        // each lane draws on a renderer of its own, so the filmed frames never hold up the sensors'
-        if (!lane.views.empty() && !lane.renderer) lane.renderer = std::make_unique<render::renderer>(l, lane_count, l == 1);
-        if (!lane.views.empty()) w.visuals(lane.visuals);
+        if (!lane.views.empty()) renderer_of(l), w.visuals(lane.visuals);
         lane.taken_t = t;
         lane.due_t = t + latency;
         lane.state = batch::taken;
@@ -173,6 +171,14 @@ void camera_rig::finish_all() {
         if (lanes_[l].state == batch::drawn) deliver(l);
 }
 
+render::renderer& camera_rig::renderer_of(std::size_t l) {
+    // each lane draws on a renderer of its own, so the filmed frames never hold up the sensors';
+    // the filmed ones' is in the background, as their frames wait for the video
+    auto& r = lanes_[l].renderer;
+    if (!r) r = std::make_unique<render::renderer>(l, lane_count, l == 1);
+    return *r;
+}
+
 void camera_rig::deliver(std::size_t l, bool next_step) {
     auto& lane = lanes_[l];
     for (const auto i : lane.members) {
@@ -198,9 +204,7 @@ void camera_rig::warm_up(const world::world& w) {
     cv::Mat scratch;
     for (auto& c : cams_) {
         if (c.live || c.clock || c.lane == lane_count) continue;
-        auto& lane = lanes_[c.lane];
-        if (!lane.renderer) lane.renderer = std::make_unique<render::renderer>(c.lane, lane_count);
-        lane.renderer->render(visuals, c.view, scratch);
+        renderer_of(c.lane).render(visuals, c.view, scratch);
     }
 }
 

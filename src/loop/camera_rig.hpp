@@ -120,6 +120,7 @@ private:
     };
     batch lanes_[lane_count];
     void deliver(std::size_t lane, bool next_step = false);
+    render::renderer& renderer_of(std::size_t lane);
     /// Moves a following camera after its robot and notes where the robot falls in its frame.
     static void frame_robot(camera& c, core::tick t, const world::world& w);
     bool idle() const { return lanes_[0].state == batch::idle && lanes_[1].state == batch::idle; }

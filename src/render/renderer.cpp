@@ -12,7 +12,7 @@
 
 #include "gl_scene.hpp"
 #include "neuroloop/core/assert.hpp"
-#include "neuroloop/core/thread_team.hpp"
+#include "neuroloop/core/thread_roles.hpp"
 #include "neuroloop/core/wait.hpp"
 
 namespace neuroloop::render {
@@ -60,7 +60,9 @@ struct renderer::gl_thread {
 
     gl_thread(std::size_t share, std::size_t shares, bool background)
         : worker([this, share, shares, background] {
+              core::name_this_thread(background ? "nl-render-film" : "nl-render");
               if (background) core::run_this_thread_in_background();
+              else core::run_this_thread_promptly();
               serve(share, shares);
           }) {}
     ~gl_thread() {

@@ -14,11 +14,6 @@ namespace neuroloop::core {
 /// of a node do not start a thread for each of its cores.
 std::size_t usable_cores();
 
-/// Lowers the calling thread's scheduling priority (nice +10): for threads whose work waits in a
-/// queue (the video encoder, the renderer of frames only filmed), so that on shared cores the
-/// threads a step waits for (the world, the sensors' renderer) get the core first.
-void run_this_thread_in_background();
-
 /// Sense-reversing barrier: spins briefly, then blocks (core/wait.hpp), so workers that share a
 /// core with other threads give it up instead of spinning on it.
 class spin_barrier {

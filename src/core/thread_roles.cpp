@@ -1,0 +1,42 @@
+#include "neuroloop/core/thread_roles.hpp"
+
+#include <pthread.h>
+#include <sched.h>
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
+#include <cstdint>
+
+namespace neuroloop::core {
+
+namespace {
+// the kernel's struct sched_attr (include/uapi/linux/sched/types.h), which glibc does not declare
+// beside <sched.h> without clashing with it
+struct sched_attributes {
+    std::uint32_t size = sizeof(sched_attributes), policy = SCHED_OTHER;
+    std::uint64_t flags = 0;
+    std::int32_t nice = 0;
+    std::uint32_t priority = 0;
+    std::uint64_t runtime_ns = 0, deadline_ns = 0, period_ns = 0;
+    std::uint32_t util_min = 0, util_max = 0;
+};
+constexpr std::uint64_t prompt_slice_ns = 100'000;  // the shortest slice the kernel grants
+}  // namespace
+
+void name_this_thread(const char* name) { (void)pthread_setname_np(pthread_self(), name); }
+
+void run_this_thread_in_background() {
+    // Linux gives each thread its own nice value
+    (void)setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), 10);
+}
+
+void run_this_thread_promptly() {
+    sched_attributes a;
+    a.nice = getpriority(PRIO_PROCESS, static_cast<id_t>(gettid()));
+    // for SCHED_OTHER, kernels before 6.12 ignore the runtime: the thread keeps the default slice
+    a.runtime_ns = prompt_slice_ns;
+    (void)syscall(SYS_sched_setattr, 0, &a, 0);
+}
+
+}  // namespace neuroloop::core
