@@ -44,6 +44,8 @@ pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 # tinyxml, urdfdom's own XML parser, gives the line of a URDF that is not well-formed XML
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom tinyxml)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# the filmed frames' own llvmpipe screen (render/frame_buffers.hpp)
+pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 # SDF robot models beside URDF
 find_package(sdformat12 REQUIRED)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
@@ -114,7 +116,7 @@ target_include_directories(neuroloop_engine PUBLIC include PRIVATE src)
 target_compile_definitions(neuroloop_engine PUBLIC NEUROLOOP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(neuroloop_engine
   PUBLIC fmt::fmt Threads::Threads Eigen3::Eigen PkgConfig::ODE ${OpenCV_LIBS}
-  PRIVATE neuroloop_warnings yaml-cpp nlohmann_json::nlohmann_json muparser::muparser PkgConfig::URDFDOM sdformat12::sdformat12 PkgConfig::OSMESA PkgConfig::LIBAV assimp::assimp OpenSSL::Crypto PkgConfig::HTTPLIB HDF5::HDF5)
+  PRIVATE neuroloop_warnings yaml-cpp nlohmann_json::nlohmann_json muparser::muparser PkgConfig::URDFDOM sdformat12::sdformat12 PkgConfig::OSMESA PkgConfig::EGL PkgConfig::LIBAV assimp::assimp OpenSSL::Crypto PkgConfig::HTTPLIB HDF5::HDF5)
 target_include_directories(neuroloop_engine SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 if(NEUROLOOP_MPI)
   target_link_libraries(neuroloop_engine PRIVATE MPI::MPI_CXX)

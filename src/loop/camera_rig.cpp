@@ -172,10 +172,9 @@ void camera_rig::finish_all() {
 }
 
 render::renderer& camera_rig::renderer_of(std::size_t l) {
-    // each lane draws on a renderer of its own, so the filmed frames never hold up the sensors';
-    // the filmed ones' is in the background, as their frames wait for the video
+    // each lane draws on a renderer of its own, so the filmed frames never hold up the sensors'
     auto& r = lanes_[l].renderer;
-    if (!r) r = std::make_unique<render::renderer>(l, lane_count, l == 1);
+    if (!r) r = std::make_unique<render::renderer>(l, lane_count, l == 1 ? render::frames_for::film : render::frames_for::sensors);
     return *r;
 }
 

@@ -88,32 +88,8 @@ void multiply(const world::transform& t) {
 
 }  // namespace
 
-// OSMesa (Mesa 22's gallium one) keeps one framebuffer per pixel format, not per size: binding
-// a context to another size reallocates it, 4.5 ms a switch between 128x128 and 640x480
-// (measured), which made a 1 kHz eye beside a 25 Hz observer pay 9 ms every 40 ms. Each size
-// therefore gets a context whose formats differ (stencil and accumulation buffers, then the
-// colour channel order), sharing the first one's lists and textures; switching between them
-// costs nothing measurable. The depth buffer is 24 bits in all, so every size draws alike.
-namespace {
-struct context_format {
-    GLenum colour;
-    GLint stencil_bits, accum_bits;
-};
-constexpr context_format formats[] = {{OSMESA_BGRA, 0, 0}, {OSMESA_BGRA, 8, 0}, {OSMESA_BGRA, 0, 16}, {OSMESA_BGRA, 8, 16},
-                                      {OSMESA_RGBA, 0, 0}, {OSMESA_RGBA, 8, 0}, {OSMESA_RGBA, 0, 16}, {OSMESA_RGBA, 8, 16}};
-}  // namespace
-
-gl_scene::gl_scene(std::size_t share, std::size_t shares) {
-    max_targets_ = std::size(formats) / std::max<std::size_t>(shares, 1);
-    first_format_ = std::min(share, shares - 1) * max_targets_;
-    // llvmpipe rasterises on its own threads by default; on this machine's two cores the
-    // renderer's one thread is faster, even for the 640x480 observer, and leaves the other core
-    // to physics and the brain (measured, bare OSMesa, LP_NUM_THREADS 0 vs 2: 128x128 4500 vs
-    // 1700-2600 frames/s; dog_motions' 50 observer frames 111 vs 138-152 ms; snake_headturn's
-    // 2 s of cameras 523 vs 954 ms). A value set by the user wins.
-    ::setenv("LP_NUM_THREADS", "0", 0);
-    targets_.reserve(max_targets_);
-    bind(16, 16);  // the lists and textures below need a current context; its size is claimed later
+gl_scene::gl_scene(std::unique_ptr<frame_buffers> buffers) : buffers_(std::move(buffers)) {
+    if (buffers_->stand_in()) set_fixed_state();  // the lists and textures below need a current context
     box_ = compile([] { unit_box(); });
     cylinder_ = compile([] { unit_cylinder(); });
     sphere_ = compile([] { unit_sphere(); });
@@ -139,41 +115,11 @@ gl_scene::gl_scene(std::size_t share, std::size_t shares) {
         glTexCoord2f(0, repeats), glVertex3f(-half, half, 0);
         glEnd();
     });
-    placeholder_ = true;
 }
 
-gl_scene::~gl_scene() {
-    for (auto& t : targets_) OSMesaDestroyContext(t.ctx);
-}
+gl_scene::~gl_scene() = default;
 
-void gl_scene::bind(int width, int height) {
-    if (current_ && current_->width == width && current_->height == height) return;
-    current_ = nullptr;
-    for (auto& t : targets_)
-        if (t.width == width && t.height == height) current_ = &t, placeholder_ = false;
-    bool fresh_context = false;
-    if (!current_ && placeholder_) {
-        current_ = &targets_.front();  // the constructor's stand-in size, never drawn into
-        placeholder_ = false;
-    } else if (!current_ && targets_.size() < max_targets_) {
-        const auto& f = formats[first_format_ + targets_.size()];
-        OSMesaContext ctx = OSMesaCreateContextExt(f.colour, 24, f.stencil_bits, f.accum_bits, targets_.empty() ? nullptr : targets_.front().ctx);
-        if (!ctx) throw std::runtime_error("OSMesa could not create an OpenGL context");
-        current_ = &targets_.emplace_back(target{0, 0, ctx, {}});
-        fresh_context = true;
-    } else if (!current_) {
-        current_ = &targets_.back();  // more sizes than formats: the last one is resized each time, slowly
-    }
-    auto& t = *current_;
-    if (t.width != width || t.height != height) {
-        t.width = width, t.height = height;
-        t.bgra.assign(static_cast<std::size_t>(width) * height * 4, 0);
-    }
-    if (!OSMesaMakeCurrent(t.ctx, t.bgra.data(), GL_UNSIGNED_BYTE, width, height)) throw std::runtime_error("OSMesa could not bind the frame buffer");
-    glViewport(0, 0, width, height);
-    if (!fresh_context) return;
-    // state that is the same for every frame, once per context
-    OSMesaPixelStore(OSMESA_Y_UP, 0);  // first row at the top, as images are stored
+void gl_scene::set_fixed_state() {
     glEnable(GL_DEPTH_TEST);
     glEnable(GL_NORMALIZE);  // primitives are scaled unit shapes
     glEnable(GL_LIGHTING);
@@ -254,7 +200,11 @@ void gl_scene::draw_visual(const world::visual& v, const view_frustum& frustum) 
             glScaled(s.size.x(), s.size.y(), s.size.z());
             glCallList(box_);
             if (v.texture) {
-                // the picture on the +x face, just in front of it, upright
+                // the picture on the +x face, just in front of it, upright; pulled nearer in
+                // depth too, or at a few metres, where 24 depth bits resolve ~0.1 mm, it fights
+                // the face it lies on in stripes
+                glEnable(GL_POLYGON_OFFSET_FILL);
+                glPolygonOffset(-1, -4);
                 glEnable(GL_TEXTURE_2D);
                 glBindTexture(GL_TEXTURE_2D, texture(*v.texture));
                 glDisable(GL_LIGHTING);
@@ -267,6 +217,7 @@ void gl_scene::draw_visual(const world::visual& v, const view_frustum& frustum) 
                 glTexCoord2f(0, 1), glVertex3f(0.501f, -0.5f, 0.5f);
                 glEnd();
                 glDisable(GL_TEXTURE_2D);
+                glDisable(GL_POLYGON_OFFSET_FILL);
                 glEnable(GL_LIGHTING);
             }
             break;
@@ -287,7 +238,7 @@ void gl_scene::draw_visual(const world::visual& v, const view_frustum& frustum) 
 }
 
 void gl_scene::draw_gl(const std::vector<world::visual>& scene, const camera_view& view) {
-    bind(view.width, view.height);
+    if (buffers_->bind(view.width, view.height)) set_fixed_state();
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     const view_frustum frustum = set_camera(view);
     if (view.floor) {
@@ -302,8 +253,7 @@ void gl_scene::draw_gl(const std::vector<world::visual>& scene, const camera_vie
 
 void gl_scene::draw(const std::vector<world::visual>& scene, const camera_view& view, cv::Mat& out) {
     draw_gl(scene, view);
-    const cv::Mat pixels(view.height, view.width, CV_8UC4, current_->bgra.data());
-    cv::cvtColor(pixels, out, formats[first_format_ + static_cast<std::size_t>(current_ - targets_.data())].colour == OSMESA_BGRA ? cv::COLOR_BGRA2BGR : cv::COLOR_RGBA2BGR);
+    buffers_->read(out);
 }
 
 }  // namespace neuroloop::render

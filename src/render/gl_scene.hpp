@@ -1,12 +1,11 @@
 #pragma once
-// Everything that touches OpenGL, used only on the renderer's thread: the OSMesa contexts and
-// their colour buffers, display lists for the unit primitives and each mesh, textures, lights.
+// Everything that touches OpenGL, used only on the renderer's thread: display lists for the unit
+// primitives and each mesh, textures, lights, drawn into frame buffers of OSMesa's or EGL's.
 #include <map>
 #include <string>
 #include <vector>
 
-#include <GL/osmesa.h>
-
+#include "frame_buffers.hpp"
 #include "neuroloop/render/renderer.hpp"
 #include "view_frustum.hpp"
 
@@ -14,8 +13,7 @@ namespace neuroloop::render {
 
 class gl_scene {
 public:
-    /// Takes contexts of pixel formats share · n … (share + 1) · n − 1 of the eight, n = 8 / shares.
-    gl_scene(std::size_t share, std::size_t shares);
+    explicit gl_scene(std::unique_ptr<frame_buffers> buffers);
     ~gl_scene();
     gl_scene(const gl_scene&) = delete;
     gl_scene& operator=(const gl_scene&) = delete;
@@ -29,24 +27,15 @@ public:
     std::size_t culled() const { return culled_; }
 
 private:
-    /// One image size: its own context (sharing lists and textures with the first) and colour
-    /// buffer, both kept, so switching sizes is a change of current context and nothing more.
-    struct target {
-        int width = 0, height = 0;
-        OSMesaContext ctx = nullptr;
-        std::vector<unsigned char> bgra;
-    };
-    void bind(int width, int height);
+    /// Sets the state that is the same for every frame, once per context.
+    static void set_fixed_state();
     /// Sets the projection, the view and the light; returns the frustum it set.
     view_frustum set_camera(const camera_view& view);
     void draw_visual(const world::visual& v, const view_frustum& frustum);
     unsigned mesh_list(const world::triangle_mesh& m);
     unsigned texture(const std::string& file);
 
-    std::vector<target> targets_;
-    std::size_t first_format_ = 0, max_targets_ = 0;
-    target* current_ = nullptr;
-    bool placeholder_ = false;  ///< the first target's size is the constructor's stand-in
+    std::unique_ptr<frame_buffers> buffers_;
     unsigned box_ = 0, cylinder_ = 0, sphere_ = 0, floor_ = 0, floor_texture_ = 0;
     std::map<const world::triangle_mesh*, unsigned> meshes_;
     std::map<std::string, unsigned> textures_;

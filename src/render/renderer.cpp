@@ -7,6 +7,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <cstdlib>
 #include <exception>
 #include <thread>
 
@@ -35,6 +36,18 @@ struct job {
     std::exception_ptr error;
 };
 
+std::unique_ptr<frame_buffers> make_buffers(std::size_t share, std::size_t shares, frames_for use) {
+    // llvmpipe rasterises on its own threads by default; on this machine's two cores the
+    // renderer's one thread is faster, even for the 640x480 observer, and leaves the other core
+    // to physics and the brain (measured, bare OSMesa, LP_NUM_THREADS 0 vs 2: 128x128 4500 vs
+    // 1700-2600 frames/s; dog_motions' 50 observer frames 111 vs 138-152 ms; snake_headturn's
+    // 2 s of cameras 523 vs 954 ms). Read when a screen starts; a value set by the user wins.
+    ::setenv("LP_NUM_THREADS", "0", 0);
+    if (use == frames_for::film)
+        if (auto egl = egl_buffers()) return egl;
+    return osmesa_buffers(share, shares);
+}
+
 void run(gl_scene& s, job& j) {
     if (j.what == job::kind::frames) {
         const auto t0 = std::chrono::steady_clock::now();
@@ -58,12 +71,13 @@ struct renderer::gl_thread {
     double drawing_s = 0;                           ///< the caller's: frames jobs' time, summed
     std::thread worker;
 
-    gl_thread(std::size_t share, std::size_t shares, bool background)
-        : worker([this, share, shares, background] {
-              core::name_this_thread(background ? "nl-render-film" : "nl-render");
-              if (background) core::run_this_thread_in_background();
+    gl_thread(std::size_t share, std::size_t shares, frames_for use)
+        : worker([this, share, shares, use] {
+              const bool film = use == frames_for::film;
+              core::name_this_thread(film ? "nl-render-film" : "nl-render");
+              if (film) core::run_this_thread_in_background();
               else core::run_this_thread_promptly();
-              serve(share, shares);
+              serve(share, shares, use);
           }) {}
     ~gl_thread() {
         if (pending) {
@@ -76,11 +90,11 @@ struct renderer::gl_thread {
         post();
         worker.join();
     }
-    void serve(std::size_t share, std::size_t shares) {
+    void serve(std::size_t share, std::size_t shares, frames_for use) {
         std::unique_ptr<gl_scene> scene;
         std::exception_ptr failed;
         try {
-            scene = std::make_unique<gl_scene>(share, shares);
+            scene = std::make_unique<gl_scene>(make_buffers(share, shares, use));
         } catch (...) {
             failed = std::current_exception();
         }
@@ -114,7 +128,7 @@ struct renderer::gl_thread {
     }
 };
 
-renderer::renderer(std::size_t share, std::size_t shares, bool background) : thread_(std::make_unique<gl_thread>(share, shares, background)) {}
+renderer::renderer(std::size_t share, std::size_t shares, frames_for use) : thread_(std::make_unique<gl_thread>(share, shares, use)) {}
 renderer::~renderer() = default;
 
 void renderer::begin(const std::vector<world::visual>& scene, std::span<const camera_view> views, std::span<cv::Mat* const> outs) {

@@ -14,7 +14,7 @@
 namespace neuroloop::test {
 
 TEST(Culling, skipping_what_a_camera_cannot_see_changes_no_pixel) {
-    render::gl_scene gl(0, 1);
+    render::gl_scene gl(render::osmesa_buffers(0, 1));
     for (const char* scene : {"vnr_dog", "snake_headturn", "snake_pole"}) {
         const auto spec = scenario::read_scenario(source(std::string("scenes/") + scene + ".yaml"));
         loop::trial_state state(loop::build_trial(spec, {}), 1);

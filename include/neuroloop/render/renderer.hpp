@@ -1,5 +1,6 @@
 #pragma once
-// Off-screen OpenGL rendering through OSMesa (Mesa's software rasteriser: no display, no GPU).
+// Off-screen OpenGL rendering through OSMesa or EGL's surfaceless display (Mesa's software
+// rasteriser, llvmpipe, either way: no display, no GPU).
 // The context lives on the renderer's own thread, as an OpenGL context must stay on one thread.
 // begin() hands a batch of frames over and returns at once, finish() waits for them, so the
 // caller's thread can step physics meanwhile; render() does both. Meshes and textures are
@@ -26,14 +27,24 @@ struct camera_view {
 /// The pixel (column, row from the top) where a world point projects, for checking renders.
 Eigen::Vector2d project(const camera_view& view, const Eigen::Vector3d& point);
 
+/// What a renderer's frames are for.
+enum class frames_for {
+    /// A step waits for them: the thread runs promptly (core::run_this_thread_promptly) and draws
+    /// through OSMesa.
+    sensors,
+    /// Only filmed: the thread runs in the background (core::run_this_thread_in_background) and
+    /// draws on a rasteriser of its own, EGL's, so that the sensors' frames never wait for its
+    /// large ones (render/frame_buffers.hpp); through OSMesa where EGL cannot start.
+    film,
+};
+
 class renderer {
 public:
     /// OSMesa keeps one framebuffer per pixel format for the whole process, so renderers that
-    /// draw at the same time each take a share of the formats: share `share` of `shares` equal
-    /// ones (a renderer keeps as many image sizes as it has formats without reallocating).
-    /// `background`: its frames are only filmed, never waited for by a step, so its thread runs
-    /// at a lower priority (core::run_this_thread_in_background).
-    explicit renderer(std::size_t share = 0, std::size_t shares = 1, bool background = false);
+    /// draw through it at the same time each take a share of the formats: share `share` of
+    /// `shares` equal ones (a renderer keeps as many image sizes as it has formats without
+    /// reallocating).
+    explicit renderer(std::size_t share = 0, std::size_t shares = 1, frames_for use = frames_for::sensors);
     ~renderer();
     renderer(const renderer&) = delete;
     renderer& operator=(const renderer&) = delete;
