@@ -1,14 +1,18 @@
 #include "neuroloop/io/video_frame.hpp"
 
+#include "neuroloop/core/assert.hpp"
+
 #include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
+#include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
 namespace neuroloop::io {
 
 namespace {
+const cv::Vec3b strip_background(20, 20, 20);
 const cv::Scalar palette[] = {{80, 200, 255}, {255, 160, 80}, {120, 255, 120}, {220, 120, 255}, {90, 90, 255}, {255, 255, 120}};
 
 void label(cv::Mat& img, const std::string& text, cv::Point at, double scale) {
@@ -18,33 +22,47 @@ void label(cv::Mat& img, const std::string& text, cv::Point at, double scale) {
 }
 }  // namespace
 
-raster_strip::raster_strip(std::vector<raster_group> groups, double window_ms, std::size_t capacity)
-    : groups_(std::move(groups)), window_ms_(window_ms), ring_(capacity) {
+raster_strip::raster_strip(std::vector<raster_group> groups, double window_ms, cv::Size size)
+    : groups_(std::move(groups)),
+      size_(size),
+      column_ms_(window_ms / std::max(1, size.width)),
+      ring_(size.height, 2 * size.width, CV_8UC3, cv::Scalar(strip_background)),
+      bins_(static_cast<std::size_t>(2 * size.width), -1) {
     for (const auto& g : groups_) n_neurons_ = std::max(n_neurons_, g.first + g.size);
 }
 
 void raster_strip::add(double t_ms, std::size_t neuron) {
-    ring_[next_] = {static_cast<float>(t_ms), static_cast<std::uint32_t>(neuron)};
-    next_ = (next_ + 1) % ring_.size();
-    filled_ = std::min(filled_ + 1, ring_.size());
+    if (n_neurons_ == 0 || ring_.empty()) return;
+    const std::int64_t b = bin(t_ms);
+    const int c = static_cast<int>(((b % ring_.cols) + ring_.cols) % ring_.cols);
+    auto& held = bins_[static_cast<std::size_t>(c)];
+    if (b < held) return;
+    if (b > held) ring_.col(c).setTo(cv::Scalar(strip_background)), held = b;
+    const int y = static_cast<int>(std::min(neuron, n_neurons_ - 1) * static_cast<std::size_t>(ring_.rows) / n_neurons_);
+    std::size_t g = 0;
+    while (g + 1 < groups_.size() && neuron >= groups_[g + 1].first) ++g;
+    const cv::Scalar& colour = palette[g % std::size(palette)];
+    ring_.at<cv::Vec3b>(y, c) = cv::Vec3b(static_cast<uchar>(colour[0]), static_cast<uchar>(colour[1]), static_cast<uchar>(colour[2]));
+}
+
+std::optional<int> raster_strip::column(double t_ms, double now_ms) const {
+    const std::int64_t back = bin(now_ms) - bin(t_ms);
+    if (back < 0 || back >= size_.width) return std::nullopt;
+    return size_.width - 1 - static_cast<int>(back);
 }
 
 void raster_strip::draw(cv::Mat& area, double now_ms) const {
-    area.setTo(cv::Scalar(20, 20, 20));
+    NEUROLOOP_ASSERT(area.size() == size_);
+    area.setTo(cv::Scalar(strip_background));
     if (n_neurons_ == 0) return;
-    const double start = now_ms - window_ms_;
-    for (std::size_t i = 0; i < filled_; ++i) {
-        const auto [t, n] = ring_[i];
-        if (t <= start || t > now_ms) continue;
-        const int x = std::min(area.cols - 1, static_cast<int>((t - start) / window_ms_ * area.cols));
-        const int y = std::min(area.rows - 1, static_cast<int>(static_cast<double>(n) / static_cast<double>(n_neurons_) * area.rows));
-        std::size_t g = 0;
-        while (g + 1 < groups_.size() && n >= groups_[g + 1].first) ++g;
-        const cv::Scalar& c = palette[g % std::size(palette)];
-        area.at<cv::Vec3b>(y, x) = cv::Vec3b(static_cast<uchar>(c[0]), static_cast<uchar>(c[1]), static_cast<uchar>(c[2]));
+    const std::int64_t now = bin(now_ms);
+    for (int x = 0; x < area.cols; ++x) {
+        const std::int64_t b = now - (area.cols - 1 - x);
+        const int c = static_cast<int>(((b % ring_.cols) + ring_.cols) % ring_.cols);
+        if (bins_[static_cast<std::size_t>(c)] == b) ring_.col(c).copyTo(area.col(x));
     }
     for (std::size_t g = 0; g < groups_.size(); ++g) {
-        const int y = static_cast<int>(static_cast<double>(groups_[g].first) / static_cast<double>(n_neurons_) * area.rows);
+        const int y = static_cast<int>(groups_[g].first * static_cast<std::size_t>(area.rows) / n_neurons_);
         if (g) cv::line(area, {0, y}, {area.cols - 1, y}, {70, 70, 70});
         cv::putText(area, groups_[g].name, {4, y + 12}, cv::FONT_HERSHEY_SIMPLEX, 0.35, palette[g % std::size(palette)], 1, cv::LINE_AA);
     }

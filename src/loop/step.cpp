@@ -54,9 +54,11 @@ void advance(trial_state::parts& p) {
     const auto t0 = clock_type::now();
     if (beside) p.brain_thread->start(p.brain_stage);
     else p.advance_brain();
+    const auto t1 = clock_type::now();
     if (!p.world.empty()) p.advance_world();
+    const auto t2 = clock_type::now();
     if (beside) p.brain_thread->finish();
-    p.placement.note(p.steps_done, std::chrono::duration<double>(clock_type::now() - t0).count());
+    p.placement.note(p.steps_done, std::chrono::duration<double>((t1 - t0) + (clock_type::now() - t2)).count());
     if (cameras) p.rig->finish_render(p.world_until);
 }
 

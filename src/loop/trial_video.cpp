@@ -34,7 +34,7 @@ trial_video::trial_video(const std::string& dir, const camera_rig& rig, std::siz
       rate_hz_(rig.spec(observer).rate_hz),
       writer_(dir + "/video", rig.spec(observer).width, frame_height(rig.spec(observer), brain), rig.spec(observer).rate_hz,
               {.encoder_thread = encoder_thread}),
-      strip_(groups_of(brain), 2000) {
+      strip_(groups_of(brain), 2000, {rig.spec(observer).width, io::strip_height_px}) {
     if (sounds) sound_.emplace(std::move(sounds));
 }
 

@@ -2,6 +2,7 @@
 // One frame of the trial video in the style of seed 000's Fig. 4: the observer's view, the
 // robot's eye inset in a corner clear of the robot, the time, behaviour and actor action as labels, and a
 // scrolling spike-raster strip along the bottom.
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -13,20 +14,30 @@
 
 namespace neuroloop::io {
 
-/// The last window_ms of spikes, kept in a ring of fixed capacity (the oldest are overwritten).
+/// The last window_ms of spikes as a picture: each spike is plotted as it comes into a ring of
+/// pixel columns, one per window_ms / width of time, so that drawing a frame copies columns
+/// rather than reading back every spike of the window (a quarter of a million in the snakes'
+/// NEF brains). The ring holds two windows, as a frame is filmed a little before the newest
+/// spikes, which must not overwrite its oldest columns.
 class raster_strip {
 public:
-    raster_strip(std::vector<raster_group> groups, double window_ms, std::size_t capacity = 1 << 18);
+    raster_strip(std::vector<raster_group> groups, double window_ms, cv::Size size);
+    /// Spikes come in time order; one older than the ring's columns is left out.
     void add(double t_ms, std::size_t neuron);
-    /// Draws the window ending at now_ms into `area` (a region of the frame).
+    /// Draws the window ending at now_ms into `area`, a region of the frame of the strip's size:
+    /// the column of now_ms at its right edge.
     void draw(cv::Mat& area, double now_ms) const;
+    /// The column of `area` where a spike at t_ms shows in the window ending at now_ms, if any.
+    std::optional<int> column(double t_ms, double now_ms) const;
 
 private:
+    std::int64_t bin(double t_ms) const { return static_cast<std::int64_t>(std::floor(t_ms / column_ms_)); }
     std::vector<raster_group> groups_;
     std::size_t n_neurons_ = 0;
-    double window_ms_;
-    std::vector<std::pair<float, std::uint32_t>> ring_;
-    std::size_t next_ = 0, filled_ = 0;
+    cv::Size size_;
+    double column_ms_;
+    cv::Mat ring_;                     ///< size.height × 2·size.width: ring column c holds time bin bins_[c]
+    std::vector<std::int64_t> bins_;  ///< −1: none yet
 };
 
 struct frame_labels {
