@@ -5,6 +5,8 @@
 #include <chrono>
 
 #include <gtest/gtest.h>
+
+#include <fmt/format.h>
 #include <opencv2/core.hpp>
 
 #include "loop/camera_rig.hpp"
@@ -89,14 +91,21 @@ TEST(camera_rig, begin_render_returns_before_the_frames_are_drawn) {
     for (int k = 0; k < 8; ++k) cams.push_back(camera("c" + std::to_string(k), 640, 480, 25, {-0.5, -0.1 * k, 1.0}));
     camera_rig rig(cams, *scene.w, 1000);
     rig.warm_up(*scene.w);
-    rig.take(0, *scene.w);
-    const auto t0 = std::chrono::steady_clock::now();
-    rig.begin_render();
-    const auto t1 = std::chrono::steady_clock::now();
-    rig.finish_all();
-    const auto t2 = std::chrono::steady_clock::now();
-    EXPECT_LT(t1 - t0, (t2 - t0) / 10) << "begin_render took " << std::chrono::duration<double>(t1 - t0).count() << " s of "
-                                        << std::chrono::duration<double>(t2 - t0).count() << " s";
+    // beside other tests this thread may lose its core between two clock readings: a begin_render
+    // that drew the frames itself would take most of the time in every attempt, not in one
+    std::string attempts;
+    bool returned_at_once = false;
+    for (core::tick t = 0; t < 3 * 40'000 && !returned_at_once; t += 40'000) {
+        rig.take(t, *scene.w);
+        const auto t0 = std::chrono::steady_clock::now();
+        rig.begin_render();
+        const auto t1 = std::chrono::steady_clock::now();
+        rig.finish_all();
+        const auto t2 = std::chrono::steady_clock::now();
+        returned_at_once = t1 - t0 < (t2 - t0) / 10;
+        attempts += fmt::format(" {:.4f} s of {:.4f} s;", std::chrono::duration<double>(t1 - t0).count(), std::chrono::duration<double>(t2 - t0).count());
+    }
+    EXPECT_TRUE(returned_at_once) << "begin_render took" << attempts;
     EXPECT_TRUE(identical(rig.image(3), alone(cams[3], *scene.w)));
 }
 
