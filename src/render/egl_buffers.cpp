@@ -30,6 +30,10 @@ public:
             eglDestroyContext(display_, context_);
             throw std::runtime_error("EGL could not make its context current without a surface");
         }
+        // Mesa reads back rows top first when asked, as images are stored: no flip afterwards
+        const auto* extensions = reinterpret_cast<const char*>(glGetString(GL_EXTENSIONS));
+        invert_ = extensions && std::strstr(extensions, "GL_MESA_pack_invert");
+        if (invert_) glPixelStorei(GL_PACK_INVERT_MESA, GL_TRUE);
     }
     ~egl_frame_buffers() override {
         for (auto& t : targets_) {
@@ -55,11 +59,10 @@ public:
 
     void read(cv::Mat& out) override {
         auto& t = *current_;
-        // rows come bottom first, as OpenGL counts them
         glReadPixels(0, 0, t.width, t.height, GL_BGRA, GL_UNSIGNED_BYTE, t.bgra.data());
         const cv::Mat pixels(t.height, t.width, CV_8UC4, t.bgra.data());
         cv::cvtColor(pixels, out, cv::COLOR_BGRA2BGR);
-        cv::flip(out, out, 0);
+        if (!invert_) cv::flip(out, out, 0);  // rows came bottom first, as OpenGL counts them
     }
 
 private:
@@ -87,6 +90,7 @@ private:
 
     EGLDisplay display_;
     EGLContext context_ = EGL_NO_CONTEXT;
+    bool invert_ = false;  ///< GL_MESA_pack_invert: rows read back top first
     std::vector<target> targets_;
     target* current_ = nullptr;
 };
