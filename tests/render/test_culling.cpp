@@ -6,36 +6,29 @@
 
 #include <opencv2/core.hpp>
 
-#include "../test_util.hpp"
-#include "loop/trial_parts.hpp"
-#include "neuroloop/scenario/scenario.hpp"
 #include "render/gl_scene.hpp"
+#include "seed_cameras.hpp"
 
 namespace neuroloop::test {
 
 TEST(Culling, skipping_what_a_camera_cannot_see_changes_no_pixel) {
     render::gl_scene gl(render::osmesa_buffers(0, 1));
     for (const char* scene : {"vnr_dog", "snake_headturn", "snake_pole"}) {
-        const auto spec = scenario::read_scenario(source(std::string("scenes/") + scene + ".yaml"));
-        loop::trial_state state(loop::build_trial(spec, {}), 1);
-        loop::camera_rig& rig = *state.engine().rig;
-        rig.take(0, state.world());
-        std::vector<world::visual> visuals;
-        state.world().visuals(visuals);
+        const seed_cameras cameras(scene);
         std::size_t culled_as_placed = 0;
-        for (std::size_t i = 0; i < rig.size(); ++i) {
+        for (std::size_t i = 0; i < cameras.views.size(); ++i) {
             for (int heading = 0; heading < 8; ++heading)
                 for (const double tilt : {-0.6, 0.0, 0.6}) {
-                    render::camera_view view = rig.view(i);
+                    render::camera_view view = cameras.views[i];
                     // about the camera link's own z (up) and y (across) axes
                     view.pose = view.pose * Eigen::AngleAxisd(heading * M_PI / 4, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitY());
                     cv::Mat all, skipped;
                     gl.set_culling(false);
-                    gl.draw(visuals, view, all);
+                    gl.draw(cameras.visuals, view, all);
                     gl.set_culling(true);
                     const std::size_t before = gl.culled();
-                    gl.draw(visuals, view, skipped);
-                    ASSERT_EQ(cv::norm(all, skipped, cv::NORM_INF), 0) << scene << " camera " << rig.spec(i).name << " heading " << heading << " tilt " << tilt;
+                    gl.draw(cameras.visuals, view, skipped);
+                    ASSERT_EQ(cv::norm(all, skipped, cv::NORM_INF), 0) << scene << " camera " << cameras.names[i] << " heading " << heading << " tilt " << tilt;
                     if (heading == 0 && tilt == 0) culled_as_placed += gl.culled() - before;
                 }
         }
