@@ -1,13 +1,13 @@
 #include "neuroloop/io/video_frame.hpp"
 
-#include "neuroloop/core/assert.hpp"
-
 #include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
+
+#include "neuroloop/core/assert.hpp"
 
 namespace neuroloop::io {
 
@@ -34,7 +34,7 @@ raster_strip::raster_strip(std::vector<raster_group> groups, double window_ms, c
 void raster_strip::add(double t_ms, std::size_t neuron) {
     if (n_neurons_ == 0 || ring_.empty()) return;
     const std::int64_t b = bin(t_ms);
-    const int c = static_cast<int>(((b % ring_.cols) + ring_.cols) % ring_.cols);
+    const int c = ring_column(b);
     auto& held = bins_[static_cast<std::size_t>(c)];
     if (b < held) return;
     if (b > held) ring_.col(c).setTo(cv::Scalar(strip_background)), held = b;
@@ -58,7 +58,7 @@ void raster_strip::draw(cv::Mat& area, double now_ms) const {
     const std::int64_t now = bin(now_ms);
     for (int x = 0; x < area.cols; ++x) {
         const std::int64_t b = now - (area.cols - 1 - x);
-        const int c = static_cast<int>(((b % ring_.cols) + ring_.cols) % ring_.cols);
+        const int c = ring_column(b);
         if (bins_[static_cast<std::size_t>(c)] == b) ring_.col(c).copyTo(area.col(x));
     }
     for (std::size_t g = 0; g < groups_.size(); ++g) {

@@ -128,7 +128,7 @@ bool camera_rig::take(core::tick t, const world::world& w) {
             lane.views.push_back(c.view);
             lane.outs.push_back(&c.image);
         }
-        if (!lane.views.empty()) renderer_of(l), w.visuals(lane.visuals);
+        if (!lane.views.empty()) w.visuals(lane.visuals);
         lane.taken_t = t;
         lane.due_t = t + latency;
         lane.state = batch::taken;
@@ -148,7 +148,7 @@ void camera_rig::begin_render() {
             lane.state = batch::drawn;
             continue;
         }
-        lane.renderer->begin(lane.visuals, lane.views, lane.outs);
+        renderer_of(l).begin(lane.visuals, lane.views, lane.outs);
         lane.state = batch::posted;
     }
 }

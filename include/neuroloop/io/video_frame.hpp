@@ -32,6 +32,8 @@ public:
 
 private:
     std::int64_t bin(double t_ms) const { return static_cast<std::int64_t>(std::floor(t_ms / column_ms_)); }
+    /// The ring column that holds time bin b.
+    int ring_column(std::int64_t b) const { return static_cast<int>(((b % ring_.cols) + ring_.cols) % ring_.cols); }
     std::vector<raster_group> groups_;
     std::size_t n_neurons_ = 0;
     cv::Size size_;
