@@ -22,6 +22,7 @@
 
 #include <fmt/format.h>
 
+#include "neuroloop/core/thread_roles.hpp"
 #include "neuroloop/core/thread_team.hpp"
 #include "neuroloop/loop/trial.hpp"
 
@@ -108,8 +109,12 @@ json pipeline_benchmarks(const json& baseline, const fs::path& base_dir, std::si
                    r["wall_over_physics"].get<double>(), r["cpu_1"].get<double>(), r["cpu_2"].get<double>(), r["work_floor_s"].get<double>(), verdict);
         json out = r;
         out["target_met"] = missed.empty();
+        out["prompt_threads"] = core::prompt_threads_scheduling();
         results.push_back(out);
     }
+    // without the right to real-time scheduling the sensors' frames wait longer for a core
+    // (thread_roles.hpp): say which the numbers were measured with
+    fmt::print("threads a step waits for (sensors' renderer, brain stage): {}\n", core::prompt_threads_scheduling());
     return results;
 }
 

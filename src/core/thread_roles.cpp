@@ -6,6 +6,7 @@
 #include <sys/syscall.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cstdint>
 
 namespace neuroloop::core {
@@ -22,6 +23,8 @@ struct sched_attributes {
     std::uint32_t util_min = 0, util_max = 0;
 };
 constexpr std::uint64_t prompt_slice_ns = 100'000;  // the shortest slice the kernel grants
+constexpr std::uint64_t reset_on_fork = 0x01;  // SCHED_FLAG_RESET_ON_FORK: threads it starts get SCHED_OTHER
+std::atomic<promptness> last_promptness{promptness::plain};
 }  // namespace
 
 void name_this_thread(const char* name) { (void)pthread_setname_np(pthread_self(), name); }
@@ -31,12 +34,30 @@ void run_this_thread_in_background() {
     (void)setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), 10);
 }
 
-void run_this_thread_promptly() {
+promptness run_this_thread_promptly() {
     sched_attributes a;
-    a.nice = getpriority(PRIO_PROCESS, static_cast<id_t>(gettid()));
-    // for SCHED_OTHER, kernels before 6.12 ignore the runtime: the thread keeps the default slice
-    a.runtime_ns = prompt_slice_ns;
-    (void)syscall(SYS_sched_setattr, 0, &a, 0);
+    a.policy = SCHED_FIFO;
+    a.priority = 1;
+    a.flags = reset_on_fork;
+    promptness got = promptness::realtime;
+    if (syscall(SYS_sched_setattr, 0, &a, 0) != 0) {
+        a = {};
+        a.nice = getpriority(PRIO_PROCESS, static_cast<id_t>(gettid()));
+        // for SCHED_OTHER, kernels before 6.12 ignore the runtime: the thread keeps the default slice
+        a.runtime_ns = prompt_slice_ns;
+        got = syscall(SYS_sched_setattr, 0, &a, 0) == 0 ? promptness::short_slice : promptness::plain;
+    }
+    last_promptness.store(got, std::memory_order_relaxed);
+    return got;
+}
+
+const char* prompt_threads_scheduling() {
+    switch (last_promptness.load(std::memory_order_relaxed)) {
+        case promptness::realtime: return "SCHED_FIFO 1";
+        case promptness::short_slice: return "SCHED_OTHER, 0.1 ms slices (Linux 6.12+)";
+        case promptness::plain: break;
+    }
+    return "SCHED_OTHER";
 }
 
 }  // namespace neuroloop::core

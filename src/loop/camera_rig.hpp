@@ -62,7 +62,8 @@ public:
     /// Waits for every frame begun and delivers it: the end of a trial.
     void finish_all();
     /// Renders every camera once and throws the images away, so that the renderer's one-time
-    /// costs (uploading meshes and textures, compiling shaders) are paid before a paced run starts.
+    /// costs (uploading meshes and textures, compiling shaders; tens of ms) are paid while the
+    /// trial is set up, not by the first steps, which would wait for them.
     void warm_up(const world::world& w);
     std::optional<std::size_t> find(const std::string& name) const;
     const render::camera_spec& spec(std::size_t i) const { return cams_[i].spec; }

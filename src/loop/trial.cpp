@@ -199,7 +199,7 @@ void trial::impl::start(run_log* log) {
     rec->event(0, "loop", "start", fmt::format("seed={} steps={}", m.seed, m.n_steps));
     rec->traces(0, p.brain, p.bus);
     progress.emplace(opt.progress);
-    if (opt.realtime) p.rig->warm_up(p.world);
+    p.rig->warm_up(p.world);
     prof.setup_s = seconds_since(t_setup);
     t_run = t_pace = clock_type::now();
     cpu_at_run = process_cpu_s();

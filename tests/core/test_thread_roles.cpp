@@ -25,20 +25,6 @@ std::string comm_of(pid_t tid) {
     return name;
 }
 
-// the kernel's own record of a thread's slice: sched_getattr, as `chrt -p` reads it
-std::uint64_t slice_ns_of(pid_t tid) {
-    struct {
-        std::uint32_t size, policy;
-        std::uint64_t flags;
-        std::int32_t nice;
-        std::uint32_t priority;
-        std::uint64_t runtime, deadline, period;
-        std::uint32_t util_min, util_max;
-    } a{};
-    if (syscall(SYS_sched_getattr, tid, &a, sizeof a, 0) != 0) return 0;
-    return a.runtime;
-}
-
 bool kernel_at_least(int major, int minor) {
     utsname u{};
     uname(&u);
@@ -70,20 +56,58 @@ TEST(thread_roles, a_background_thread_is_niced_and_keeps_the_default_policy) {
     EXPECT_EQ(policy, SCHED_OTHER);  // not SCHED_IDLE, which another busy process could starve
 }
 
-// the brain's stage thread asks for short slices, so that woken it preempts background work
-TEST(thread_roles, the_stage_thread_runs_with_short_slices_where_the_kernel_grants_them) {
-    if (!kernel_at_least(6, 12)) GTEST_SKIP() << "custom slices for SCHED_OTHER came with Linux 6.12";
+namespace {
+struct attributes {
+    std::uint32_t size, policy;
+    std::uint64_t flags;
+    std::int32_t nice;
+    std::uint32_t priority;
+    std::uint64_t runtime, deadline, period;
+    std::uint32_t util_min, util_max;
+};
+// the kernel's own record of a thread's scheduling: sched_getattr, as `chrt -p` reads it
+attributes attributes_of(pid_t tid) {
+    attributes a{};
+    if (syscall(SYS_sched_getattr, tid, &a, sizeof a, 0) != 0) ADD_FAILURE() << "sched_getattr failed";
+    return a;
+}
+}  // namespace
+
+// the brain's stage thread runs promptly: real-time where permitted, else with short slices, so
+// that woken it preempts background work
+TEST(thread_roles, the_stage_thread_runs_promptly_as_far_as_it_is_permitted) {
     stage_thread stage;
     pid_t tid = 0;
-    int nice = -1;
+    int nice = -1, child_policy = -1;
     auto job = [&] {
         tid = static_cast<pid_t>(gettid());
         nice = getpriority(PRIO_PROCESS, static_cast<id_t>(tid));
+        // a thread it starts (Mesa starts some in a renderer) must not inherit real-time priority
+        std::thread([&] { child_policy = sched_getscheduler(0); }).join();
     };
     stage.start(job);
     stage.finish();
     EXPECT_NE(tid, static_cast<pid_t>(gettid()));
     EXPECT_EQ(comm_of(tid), "nl-stage");
-    EXPECT_EQ(slice_ns_of(tid), 100'000u);
-    EXPECT_EQ(nice, 0);  // prompt, not raised above the loop's own thread
+    EXPECT_EQ(child_policy, SCHED_OTHER);
+    const attributes a = attributes_of(tid);
+    const std::string got = prompt_threads_scheduling();
+    // what this process may do decides which (root without CAP_SYS_NICE, in a container, may
+    // not): asked on a thread of the test's own
+    bool permitted = false;
+    std::thread([&] {
+        sched_param p{};
+        p.sched_priority = 1;
+        permitted = sched_setscheduler(0, SCHED_FIFO, &p) == 0;
+    }).join();
+    if (a.policy == SCHED_FIFO) {
+        EXPECT_EQ(a.priority, 1u);  // the lowest: never above a user's own real-time threads
+        EXPECT_EQ(got, "SCHED_FIFO 1");
+    } else {
+        EXPECT_FALSE(permitted) << "real-time scheduling was permitted but not taken";
+        EXPECT_EQ(a.policy, static_cast<std::uint32_t>(SCHED_OTHER));
+        EXPECT_EQ(nice, 0);  // prompt, not raised above the loop's own thread
+        if (kernel_at_least(6, 12)) EXPECT_EQ(a.runtime, 100'000u);
+        EXPECT_NE(got.find("0.1 ms"), std::string::npos);
+    }
 }
