@@ -109,12 +109,12 @@ json pipeline_benchmarks(const json& baseline, const fs::path& base_dir, std::si
                    r["wall_over_physics"].get<double>(), r["cpu_1"].get<double>(), r["cpu_2"].get<double>(), r["work_floor_s"].get<double>(), verdict);
         json out = r;
         out["target_met"] = missed.empty();
-        out["prompt_threads"] = core::prompt_threads_scheduling();
+        out["sensor_renderer"] = core::prompt_threads_scheduling();
         results.push_back(out);
     }
     // without the right to real-time scheduling the sensors' frames wait longer for a core
-    // (thread_roles.hpp): say which the numbers were measured with
-    fmt::print("threads a step waits for (sensors' renderer, brain stage): {}\n", core::prompt_threads_scheduling());
+    // (thread_roles.hpp): say how the numbers were measured
+    fmt::print("the sensors' renderer ran as {}\n", core::prompt_threads_scheduling());
     return results;
 }
 

@@ -9,7 +9,7 @@ namespace neuroloop::core {
 stage_thread::stage_thread()
     : thread_([this] {
           name_this_thread("nl-stage");
-          run_this_thread_promptly();
+          run_this_thread_with_short_slices();
           main();
       }) {}
 

@@ -34,19 +34,19 @@ void run_this_thread_in_background() {
     (void)setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), 10);
 }
 
+promptness run_this_thread_with_short_slices() {
+    sched_attributes a;
+    a.nice = getpriority(PRIO_PROCESS, static_cast<id_t>(gettid()));
+    a.runtime_ns = prompt_slice_ns;
+    return syscall(SYS_sched_setattr, 0, &a, 0) == 0 ? promptness::short_slice : promptness::plain;
+}
+
 promptness run_this_thread_promptly() {
     sched_attributes a;
     a.policy = SCHED_FIFO;
     a.priority = 1;
     a.flags = reset_on_fork;
-    promptness got = promptness::realtime;
-    if (syscall(SYS_sched_setattr, 0, &a, 0) != 0) {
-        a = {};
-        a.nice = getpriority(PRIO_PROCESS, static_cast<id_t>(gettid()));
-        // for SCHED_OTHER, kernels before 6.12 ignore the runtime: the thread keeps the default slice
-        a.runtime_ns = prompt_slice_ns;
-        got = syscall(SYS_sched_setattr, 0, &a, 0) == 0 ? promptness::short_slice : promptness::plain;
-    }
+    const promptness got = syscall(SYS_sched_setattr, 0, &a, 0) == 0 ? promptness::realtime : run_this_thread_with_short_slices();
     last_promptness.store(got, std::memory_order_relaxed);
     return got;
 }

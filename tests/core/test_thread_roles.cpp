@@ -73,41 +73,59 @@ attributes attributes_of(pid_t tid) {
 }
 }  // namespace
 
-// the brain's stage thread runs promptly: real-time where permitted, else with short slices, so
-// that woken it preempts background work
-TEST(thread_roles, the_stage_thread_runs_promptly_as_far_as_it_is_permitted) {
-    stage_thread stage;
-    pid_t tid = 0;
-    int nice = -1, child_policy = -1;
-    auto job = [&] {
-        tid = static_cast<pid_t>(gettid());
-        nice = getpriority(PRIO_PROCESS, static_cast<id_t>(tid));
-        // a thread it starts (Mesa starts some in a renderer) must not inherit real-time priority
-        std::thread([&] { child_policy = sched_getscheduler(0); }).join();
-    };
-    stage.start(job);
-    stage.finish();
-    EXPECT_NE(tid, static_cast<pid_t>(gettid()));
-    EXPECT_EQ(comm_of(tid), "nl-stage");
-    EXPECT_EQ(child_policy, SCHED_OTHER);
-    const attributes a = attributes_of(tid);
-    const std::string got = prompt_threads_scheduling();
-    // what this process may do decides which (root without CAP_SYS_NICE, in a container, may
-    // not): asked on a thread of the test's own
+// what this process may do decides whether a thread can run real-time (root without
+// CAP_SYS_NICE, in a container, may not): asked on a thread of the test's own
+bool realtime_permitted() {
     bool permitted = false;
     std::thread([&] {
         sched_param p{};
         p.sched_priority = 1;
         permitted = sched_setscheduler(0, SCHED_FIFO, &p) == 0;
     }).join();
-    if (a.policy == SCHED_FIFO) {
-        EXPECT_EQ(a.priority, 1u);  // the lowest: never above a user's own real-time threads
-        EXPECT_EQ(got, "SCHED_FIFO 1");
-    } else {
-        EXPECT_FALSE(permitted) << "real-time scheduling was permitted but not taken";
-        EXPECT_EQ(a.policy, static_cast<std::uint32_t>(SCHED_OTHER));
-        EXPECT_EQ(nice, 0);  // prompt, not raised above the loop's own thread
-        if (kernel_at_least(6, 12)) EXPECT_EQ(a.runtime, 100'000u);
-        EXPECT_NE(got.find("0.1 ms"), std::string::npos);
-    }
+    return permitted;
+}
+
+// the sensors' renderer runs promptly: real-time where permitted, else with short slices
+TEST(thread_roles, a_prompt_thread_runs_realtime_where_permitted_and_its_children_do_not) {
+    pid_t tid = 0;
+    int child_policy = -1;
+    promptness got{};
+    std::thread([&] {
+        got = run_this_thread_promptly();
+        tid = static_cast<pid_t>(gettid());
+        // a thread it starts (Mesa starts some in a renderer) must not inherit real-time priority
+        std::thread([&] { child_policy = sched_getscheduler(0); }).join();
+        const attributes a = attributes_of(tid);
+        if (realtime_permitted()) {
+            EXPECT_EQ(got, promptness::realtime);
+            EXPECT_EQ(a.policy, static_cast<std::uint32_t>(SCHED_FIFO));
+            EXPECT_EQ(a.priority, 1u);  // the lowest: never above a user's own real-time threads
+            EXPECT_EQ(std::string(prompt_threads_scheduling()), "SCHED_FIFO 1");
+        } else {
+            EXPECT_EQ(got, promptness::short_slice);
+            EXPECT_EQ(a.policy, static_cast<std::uint32_t>(SCHED_OTHER));
+            EXPECT_NE(std::string(prompt_threads_scheduling()).find("0.1 ms"), std::string::npos);
+        }
+    }).join();
+    EXPECT_EQ(child_policy, SCHED_OTHER);
+}
+
+// the brain's stage thread asks for short slices only: woken real-time it would preempt the
+// loop's own thread on the core it last ran on
+TEST(thread_roles, the_stage_thread_runs_with_short_slices_and_not_realtime) {
+    stage_thread stage;
+    pid_t tid = 0;
+    int nice = -1;
+    auto job = [&] {
+        tid = static_cast<pid_t>(gettid());
+        nice = getpriority(PRIO_PROCESS, static_cast<id_t>(tid));
+    };
+    stage.start(job);
+    stage.finish();
+    EXPECT_NE(tid, static_cast<pid_t>(gettid()));
+    EXPECT_EQ(comm_of(tid), "nl-stage");
+    const attributes a = attributes_of(tid);
+    EXPECT_EQ(a.policy, static_cast<std::uint32_t>(SCHED_OTHER));
+    EXPECT_EQ(nice, 0);  // prompt, not raised above the loop's own thread
+    if (kernel_at_least(6, 12)) EXPECT_EQ(a.runtime, 100'000u);
 }

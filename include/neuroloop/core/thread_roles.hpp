@@ -15,25 +15,32 @@ void name_this_thread(const char* name);
 /// the encoder and, through its full queue, the loop.
 void run_this_thread_in_background();
 
-/// How the threads a step waits for are scheduled, as far as this process is allowed.
+/// How a thread the step waits for is scheduled, as far as this process is allowed.
 enum class promptness {
     realtime,     ///< SCHED_FIFO at the lowest real-time priority
     short_slice,  ///< SCHED_OTHER with a 0.1 ms slice (Linux 6.12+)
     plain,        ///< the kernel's defaults
 };
 
-/// For threads the step waits for soon after handing them work (the sensors' renderer, the
-/// brain's stage thread): woken, they must get a core within microseconds, not after a busy
-/// thread's slice, which is longer than the few loop steps a sensor frame has before it is due.
-/// SCHED_FIFO where permitted (root, CAP_SYS_NICE or an rtprio limit): measured on Linux 6.18,
-/// a woken SCHED_OTHER thread, even with the shortest slice, waited 0.8–2.4 ms for a core one
-/// time in ten, behind the filmed renderer or the encoder whatever their nice value. The threads
-/// block between jobs, the kernel throttles real-time threads to 95 % of a core, and threads
-/// they start (Mesa's) do not inherit the policy. Elsewhere: short time slices (0.1 ms, an
-/// earlier deadline under EEVDF). Returns what the thread got.
+/// For the sensors' renderer, whose frames a step waits for a few steps after handing them over:
+/// woken, it must get a core within microseconds, not after a busy thread's slice, which is
+/// longer than the few loop steps a sensor frame has before it is due. SCHED_FIFO where
+/// permitted (root, CAP_SYS_NICE or an rtprio limit): measured on Linux 6.18, a woken
+/// SCHED_OTHER thread, even with the shortest slice, waited 0.8–2.4 ms for a core one time in
+/// ten, behind the filmed renderer or the encoder whatever their nice value. The thread blocks
+/// between jobs, the kernel throttles real-time threads to 95 % of a core, and threads it starts
+/// (Mesa's) do not inherit the policy. Elsewhere: short slices (run_this_thread_with_short_slices).
+/// Returns what the thread got.
 promptness run_this_thread_promptly();
 
-/// What the last call of run_this_thread_promptly got, in words, for the bench and summary.json.
+/// Short time slices (0.1 ms; under EEVDF, Linux 6.12+, a shorter slice is an earlier deadline,
+/// so the thread preempts background work when woken; older kernels ignore it): for the brain's
+/// stage thread. Not SCHED_FIFO: a woken real-time thread goes back to the core it last ran on
+/// and preempts whatever runs there, often the loop's own thread, so a hand-over every step
+/// cost more than the brain itself (vnr_dog unfilmed: 0.077 s of hand-overs for a 0.033 s brain).
+promptness run_this_thread_with_short_slices();
+
+/// What the last call of run_this_thread_promptly got, in words, for the bench.
 const char* prompt_threads_scheduling();
 
 }  // namespace neuroloop::core
