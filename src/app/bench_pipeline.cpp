@@ -3,7 +3,7 @@
 //                              the second thread buys
 //   floor_s                    the busiest thread's time at 2 threads, filmed: the loop thread
 //                              (the world and every serial stage after it), the brain's, either
-//                              renderer's or the encoder's — a pipeline cannot beat it; wall /
+//                              renderer's (the sensors' with their reading) or the encoder's — a pipeline cannot beat it; wall /
 //                              floor is its overhead
 //   wall_over_physics          unfilmed at 2 threads, wall time over the world stage's own time:
 //                              physics is then the floor
@@ -54,7 +54,8 @@ double floor_s(const json& summary) {
     // the brain may advance on the loop thread or beside it (brain_placement.hpp): leaving it out
     // of the loop thread keeps this a floor either way
     const double loop_thread = x("world") + x("take") + x("sense") + x("record") + x("transfer") + x("motor") + x("video");
-    return std::max({loop_thread, x("brain"), x("render_sensors"), x("render_filmed"), x("encode")});
+    // the sensors read their frames on the thread that drew them
+    return std::max({loop_thread, x("brain"), x("render_sensors") + x("sense_read"), x("render_filmed"), x("encode")});
 }
 
 }  // namespace

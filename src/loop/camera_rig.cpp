@@ -1,5 +1,6 @@
 #include "camera_rig.hpp"
 
+#include <chrono>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -38,7 +39,11 @@ camera_rig::camera_rig(std::vector<render::camera_spec> cameras, const world::wo
         if (!c.source.empty()) cam.live = std::make_unique<sense::video_input>(sense::video_spec{c.source, c.width, c.height, false, c.source_loc});
         cams_.push_back(std::move(cam));
     }
-    for (auto& lane : lanes_) lane.views.reserve(cams_.size()), lane.outs.reserve(cams_.size()), lane.members.reserve(cams_.size());
+    for (std::size_t l = 0; l < lane_count; ++l) {
+        auto& lane = lanes_[l];
+        lane.views.reserve(cams_.size()), lane.outs.reserve(cams_.size()), lane.members.reserve(cams_.size());
+        lane.reading.rig = this, lane.reading.lane = l;
+    }
 }
 
 camera_rig::~camera_rig() = default;
@@ -52,6 +57,19 @@ std::optional<std::size_t> camera_rig::find(const std::string& name) const {
 void camera_rig::deliver_to_sensors(std::size_t i) {
     NEUROLOOP_ASSERT(idle());
     cams_[i].lane = 0;
+}
+
+void camera_rig::read_by(std::size_t i, sensor& s) {
+    deliver_to_sensors(i);
+    cams_[i].readers.push_back(&s);
+}
+
+void camera_rig::read_frames(std::size_t l) {
+    auto& lane = lanes_[l];
+    const auto t0 = std::chrono::steady_clock::now();
+    for (const auto i : lane.members)
+        for (auto* s : cams_[i].readers) s->read(lane.taken_t, cams_[i].image);
+    lane.reading_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 void camera_rig::track(std::size_t i, const std::string& robot, const world::world& w) {
@@ -101,6 +119,9 @@ bool camera_rig::take(core::tick t, const world::world& w) {
             // the end of a file the last frame stays
             c.live->read_at(core::to_s(t), c.image);
             c.ready = true, c.taken_t = t;
+            const auto t0 = std::chrono::steady_clock::now();
+            for (auto* s : c.readers) s->read(t, c.image);
+            live_reading_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             continue;
         }
         due[c.lane] = true;
@@ -144,11 +165,12 @@ void camera_rig::begin_render() {
     for (std::size_t l = 0; l < lane_count; ++l) {
         auto& lane = lanes_[l];
         if (lane.state != batch::taken) continue;
-        if (lane.views.empty()) {  // clock cameras only
+        if (lane.views.empty()) {  // clock cameras only: nothing to draw, nothing to wait for
+            read_frames(l);
             lane.state = batch::drawn;
             continue;
         }
-        renderer_of(l).begin(lane.visuals, lane.views, lane.outs);
+        renderer_of(l).begin(lane.visuals, lane.views, lane.outs, &lane.reading);
         lane.state = batch::posted;
     }
 }

@@ -12,6 +12,7 @@
 
 #include <opencv2/core/mat.hpp>
 
+#include "neuroloop/loop/sensor.hpp"
 #include "neuroloop/render/camera.hpp"
 #include "neuroloop/render/renderer.hpp"
 #include "neuroloop/sense/video_input.hpp"
@@ -38,6 +39,10 @@ public:
     /// when their next frame is taken, so a large observer frame renders over many steps.
     /// Before the first take().
     void deliver_to_sensors(std::size_t i);
+    /// Camera i's frames are read by `s` (sensor::read) as soon as they are drawn, on the
+    /// renderer's thread (a live camera's when it is read, a clock camera's when it would have
+    /// been drawn, on the loop's), and delivered to sensors. Before the first take().
+    void read_by(std::size_t i, sensor& s);
     /// Notes where robot `robot`'s bounds fall in camera i's frames (robot_box(i)); a camera that
     /// follows a robot tracks it already. Before the first take().
     void track(std::size_t i, const std::string& robot, const world::world& w);
@@ -86,6 +91,8 @@ public:
     double render_seconds() const { return render_seconds(0) + render_seconds(1); }
     /// The same, for the frames sensors read (0) or only filmed (1).
     double render_seconds(std::size_t lane) const { return lanes_[lane].renderer ? lanes_[lane].renderer->drawing_seconds() : 0; }
+    /// What the sensors' read() took, on whichever thread; once every frame is delivered (finish_all).
+    double reading_seconds() const { return lanes_[0].reading_s + lanes_[1].reading_s + live_reading_s_; }
 
 private:
     struct camera {
@@ -105,10 +112,17 @@ private:
         std::optional<cv::Rect2d> taken_box, box;  ///< in the image taken last, and in the one delivered
         Eigen::Vector3d followed = Eigen::Vector3d::Zero();  ///< where a following camera looks
         std::optional<core::tick> followed_t;
+        std::vector<sensor*> readers;  ///< read_by
     };
     std::vector<camera> cams_;
     /// What take() copied for one lane, and where its frames are.
     static constexpr std::size_t lane_count = 2;
+    /// A lane's sensors reading its frames, run by its renderer once they are drawn.
+    struct frame_reading final : render::frames_drawn {
+        camera_rig* rig = nullptr;
+        std::size_t lane = 0;
+        void drawn() override { rig->read_frames(lane); }
+    };
     struct batch {
         enum { idle, taken, posted, drawn } state = idle;
         std::vector<world::visual> visuals;
@@ -116,16 +130,20 @@ private:
         std::vector<cv::Mat*> outs;
         std::vector<std::size_t> members;  ///< the cameras drawn
         core::tick taken_t = 0, due_t = 0;  ///< due_t: when its frames are delivered (the sensors' lane)
+        frame_reading reading;
+        double reading_s = 0;  ///< written by whichever thread reads its frames, read once they are delivered
         /// last, so it is destroyed first: it waits for a job in flight, which reads the above
         std::unique_ptr<render::renderer> renderer;
     };
     batch lanes_[lane_count];
     void deliver(std::size_t lane, bool next_step = false);
+    void read_frames(std::size_t lane);
     render::renderer& renderer_of(std::size_t lane);
     /// Moves a following camera after its robot and notes where the robot falls in its frame.
     static void frame_robot(camera& c, core::tick t, const world::world& w);
     bool idle() const { return lanes_[0].state == batch::idle && lanes_[1].state == batch::idle; }
     std::size_t rendered_ = 0;
+    double live_reading_s_ = 0;
 };
 
 }  // namespace neuroloop::loop

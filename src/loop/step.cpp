@@ -1,14 +1,15 @@
 // The step. Loop step k ends at t = (k+1)·Δ and runs these stages, each timed:
-//   1. advance   brain by Δ/dt steps ‖ world to t ‖ the renderers draw what cameras took (with
-//                one thread, one after the other; the results are the same). Frames a sensor
-//                reads are delivered at the end of this stage once their latency is up (their
-//                frame period, at most 5 ms, at least this one step); frames only filmed keep
-//                drawing over the steps to their camera's next frame
+//   1. advance   brain by Δ/dt steps ‖ world to t ‖ the renderers draw what cameras took and
+//                the sensors read their frames as soon as they are drawn (with one thread, one
+//                after the other; the results are the same). Frames a sensor reads are
+//                delivered at the end of this stage once their latency is up (their frame
+//                period, at most 5 ms, at least this one step); frames only filmed keep drawing
+//                over the steps to their camera's next frame
 //   2. check     a non-finite brain state, body or command ends the trial, naming the neuron,
 //                body or channel (exit 3)
 //   3. record    the step's spikes → counts, spikes.csv, raster; what world objects did → events.csv
-//   4. sense     sensors read the frames delivered in 1: a camera's picture reaches the brain
-//                after its latency, as a real camera's does
+//   4. sense     sensors write what they read in the frames delivered in 1: a camera's picture
+//                reaches the brain after its latency, as a real camera's does
 //   5. transfer  what 1 and 4 wrote is published; due transfer functions read it and the spikes,
 //                and write brain inputs and signals
 //   6. motor     motor programs read what transfer functions published and write joint commands,
@@ -90,7 +91,7 @@ void record(trial_state::parts& p, std::uint64_t first_brain_step) {
 void sense(trial_state::parts& p) {
     timed t(p.times.sense);
     for (auto& [camera, sensor] : p.sensors)
-        if (p.rig->delivered(camera)) sensor->process(p.rig->delivered_at(camera), p.rig->image(camera), p.bus);
+        if (p.rig->delivered(camera)) sensor->deliver(p.rig->delivered_at(camera), p.rig->image(camera), p.bus);
 }
 
 void transfer(trial_state::parts& p) {

@@ -83,7 +83,7 @@ void write_summary(const std::string& path, const trial_state& state, const reco
         // wall seconds per stage; advance is brain ‖ world ‖ render together (see step.cpp)
         {"component_s", {{"advance", t.advance}, {"brain", t.brain}, {"world", t.world}, {"world_ode", p.world_ode_s}, {"render", t.render},
                          {"render_sensors", t.render_sensors}, {"render_filmed", t.render_filmed},
-                         {"take", t.take}, {"sense", t.sense}, {"record", t.record}, {"transfer", t.transfer}, {"motor", t.motor},
+                         {"take", t.take}, {"sense_read", t.sense_read}, {"sense", t.sense}, {"record", t.record}, {"transfer", t.transfer}, {"motor", t.motor},
                          {"video", t.video}, {"encode", p.encode_s}}},
         {"frames_rendered", p.render_frames},
         {"video", p.video.path.empty() ? nlohmann::json(nullptr)

@@ -157,6 +157,7 @@ void trial::impl::fill_profile() {
     prof.stages = p.times;
     prof.stages.render_sensors = p.rig->render_seconds(0), prof.stages.render_filmed = p.rig->render_seconds(1);
     prof.stages.render = prof.stages.render_sensors + prof.stages.render_filmed;
+    prof.stages.sense_read = p.rig->reading_seconds();
     prof.world_ode_s = p.world.ode_seconds();
     prof.render_frames = p.rig->frames_rendered();
     if (video) prof.encode_s = video->writer().encode_seconds();

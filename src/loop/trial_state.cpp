@@ -56,7 +56,7 @@ trial_state::parts::parts(std::shared_ptr<const trial_model> m, std::size_t n_th
         const auto cam = rig->find(x.camera);
         if (!cam) throw core::input_error(x.camera_loc, fmt::format("sensor '{}': no camera '{}'", x.name, x.camera), "the name of a camera in cameras");
         sensors.emplace_back(*cam, make_sensor({x, rig->spec(*cam), bus, model->seed}));
-        rig->deliver_to_sensors(*cam);
+        rig->read_by(*cam, *sensors.back().second);
     }
     if (observer && inset)
         for (auto& [cam, sensor] : sensors)
@@ -142,7 +142,7 @@ namespace {
 /// image, which the renderer overwrites while the world moves on).
 class frame_keeper final : public sensor {
 public:
-    void process(core::tick t, const cv::Mat& frame, core::signal_bus&) override {
+    void deliver(core::tick t, const cv::Mat& frame, core::signal_bus&) override {
         frame.copyTo(frame_);
         taken_ = t;
     }
@@ -168,7 +168,7 @@ std::size_t trial_state::watch_camera(const std::string& name) {
     keeper->frame_ = cv::Mat(spec.height, spec.width, CV_8UC3, cv::Scalar(0, 0, 0));
     p.watched.emplace_back(*cam, keeper.get());
     p.sensors.emplace_back(*cam, std::move(keeper));
-    p.rig->deliver_to_sensors(*cam);
+    p.rig->read_by(*cam, *p.sensors.back().second);
     return p.watched.size() - 1;
 }
 

@@ -31,6 +31,7 @@ struct job {
     const std::vector<world::visual>* scene = nullptr;
     std::span<const camera_view> views;
     std::span<cv::Mat* const> outs;  ///< frames: one per view
+    frames_drawn* then = nullptr;    ///< frames: run once they are drawn
     int passes = 1;                  ///< bare: timed passes over the views
     double seconds = 0;              ///< the job's wall time on the renderer's thread
     std::exception_ptr error;
@@ -53,6 +54,7 @@ void run(gl_scene& s, job& j) {
         const auto t0 = std::chrono::steady_clock::now();
         for (std::size_t i = 0; i < j.views.size(); ++i) s.draw(*j.scene, j.views[i], *j.outs[i]);
         j.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        if (j.then) j.then->drawn();
         return;
     }
     for (const auto& v : j.views) s.draw_gl(*j.scene, v);  // warm: lists compiled, buffers bound
@@ -131,10 +133,10 @@ struct renderer::gl_thread {
 renderer::renderer(std::size_t share, std::size_t shares, frames_for use) : thread_(std::make_unique<gl_thread>(share, shares, use)) {}
 renderer::~renderer() = default;
 
-void renderer::begin(const std::vector<world::visual>& scene, std::span<const camera_view> views, std::span<cv::Mat* const> outs) {
+void renderer::begin(const std::vector<world::visual>& scene, std::span<const camera_view> views, std::span<cv::Mat* const> outs, frames_drawn* then) {
     NEUROLOOP_ASSERT(views.size() == outs.size());
     job& j = thread_->slot;
-    j.what = job::kind::frames, j.scene = &scene, j.views = views, j.outs = outs;
+    j.what = job::kind::frames, j.scene = &scene, j.views = views, j.outs = outs, j.then = then;
     thread_->post();
 }
 

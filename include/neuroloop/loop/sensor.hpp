@@ -1,8 +1,10 @@
 #pragma once
 // Sensors turn a camera's frames into signals (and, for a DVS, events): each frame reaches its
 // sensors after its camera's latency (it renders while the world moves on; scenes/README.md),
-// before that step's transfer functions. A new kind is one file in src/loop/sensors/ plus a
-// line in its registry.cpp.
+// before that step's transfer functions. A sensor reads a frame as soon as it is drawn, on the
+// renderer's thread, so that its filtering overlaps physics as the drawing does; what it found
+// reaches the signals when the frame is delivered. A new kind is one file in src/loop/sensors/
+// plus a line in its registry.cpp.
 //   gabor        sense.<name>.p<i>  spike probability per orientation and grid position (i =
 //                orientation · rows · cols + row · cols + col; orientations vertical,
 //                horizontal, diagonal_45, diagonal_135), sense.<name>.energy.<orientation>
@@ -26,8 +28,14 @@ namespace neuroloop::loop {
 class sensor {
 public:
     virtual ~sensor() = default;
-    /// The camera's frame taken at t; writes the sensor's signals.
-    virtual void process(core::tick t, const cv::Mat& frame, core::signal_bus& bus) = 0;
+    /// The costly part of the camera's frame taken at t (filtering, detecting, emulating events).
+    /// It runs where the frame was drawn, on the renderer's thread while the loop steps on (a
+    /// live or clock camera's: on the loop's), so it may touch only the sensor's own state; the
+    /// frame is next read by deliver(), and the next read() comes after that.
+    virtual void read(core::tick /*t*/, const cv::Mat& /*frame*/) {}
+    /// The frame taken at t reaches the brain, its camera's latency after it was taken: writes
+    /// the sensor's signals from what read() found, and its events, logs and files. On the loop's thread.
+    virtual void deliver(core::tick t, const cv::Mat& frame, core::signal_bus& bus) = 0;
     /// Opens what the sensor writes into the run directory.
     virtual void start(const std::string& /*out_dir*/) {}
     /// Writes out the whole rows recorded so far (every simulated second, so a killed run keeps them).

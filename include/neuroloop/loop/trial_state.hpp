@@ -26,6 +26,7 @@ class transfer_function;
 struct stage_times {
     double advance = 0, brain = 0, world = 0, render = 0, sense = 0, record = 0, transfer = 0, motor = 0, video = 0, take = 0;
     double render_sensors = 0, render_filmed = 0;  ///< render, per renderer thread: frames sensors read, frames only filmed
+    double sense_read = 0;  ///< the sensors reading their frames (sensor::read), mostly on the sensors' renderer thread
 };
 
 class trial_state {

@@ -4,7 +4,8 @@
 // The context lives on the renderer's own thread, as an OpenGL context must stay on one thread.
 // begin() hands a batch of frames over and returns at once, finish() waits for them, so the
 // caller's thread can step physics meanwhile; render() does both. Meshes and textures are
-// uploaded once and reused.
+// uploaded once and reused. What reads the frames first (the sensors) can run on the renderer's
+// thread too, right after they are drawn (frames_drawn), so that it also overlaps physics.
 #include <memory>
 #include <span>
 #include <vector>
@@ -38,6 +39,16 @@ enum class frames_for {
     film,
 };
 
+/// Work a batch's frames are drawn for, run on the renderer's thread as soon as they are, before
+/// finish() returns. It may touch only what nothing else touches until then.
+class frames_drawn {
+public:
+    virtual void drawn() = 0;
+
+protected:
+    ~frames_drawn() = default;
+};
+
 class renderer {
 public:
     /// OSMesa keeps one framebuffer per pixel format for the whole process, so renderers that
@@ -51,9 +62,10 @@ public:
 
     /// Starts drawing `scene` as each of `views` sees it into the matching `outs` (BGR, 8 bits a
     /// channel; an image already of the view's size is written in place, without allocating) and
-    /// returns at once. Everything passed must stay alive and untouched until finish().
-    void begin(const std::vector<world::visual>& scene, std::span<const camera_view> views, std::span<cv::Mat* const> outs);
-    /// Waits for begin()'s frames; rethrows an error the drawing raised.
+    /// returns at once; `then`, if given, runs once they are drawn. Everything passed must stay
+    /// alive and untouched until finish().
+    void begin(const std::vector<world::visual>& scene, std::span<const camera_view> views, std::span<cv::Mat* const> outs, frames_drawn* then = nullptr);
+    /// Waits for begin()'s frames and its `then`; rethrows an error either raised.
     void finish();
     /// Wall seconds the renderer's thread spent drawing frames (begin/finish and render), summed.
     double drawing_seconds() const;

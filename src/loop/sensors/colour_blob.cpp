@@ -1,5 +1,6 @@
 // colour_blob: the target of seed 001's visual pursuit, as camera angles of an HSV range.
 #include <cmath>
+#include <optional>
 
 #include "neuroloop/sense/colour_blob.hpp"
 #include "sensors.hpp"
@@ -16,8 +17,9 @@ public:
         y_ = sensor_output(a, "angle_y_deg");
         pixels_ = sensor_output(a, "pixels");
     }
-    void process(core::tick, const cv::Mat& frame, core::signal_bus& bus) override {
-        const auto b = blob_.detect(frame);
+    void read(core::tick, const cv::Mat& frame) override { found_blob_ = blob_.detect(frame); }
+    void deliver(core::tick, const cv::Mat&, core::signal_bus& bus) override {
+        const auto& b = found_blob_;
         bus.write(found_, b ? 1 : 0);
         bus.write(pixels_, b ? static_cast<double>(b->pixels) : 0);
         if (!b) return;  // the angles keep their last values
@@ -41,6 +43,7 @@ private:
         return c;
     }
     sense::colour_blob blob_;
+    std::optional<sense::blob_position> found_blob_;  ///< in the frame read last
     std::size_t found_, x_, y_, pixels_;
 };
 

@@ -40,17 +40,18 @@ public:
         sidecar.close();
     }
     bool reads_pixels() const override { return !replay_; }
-    void process(core::tick t, const cv::Mat& frame, core::signal_bus& bus) override {
+    void read(core::tick t, const cv::Mat& frame) override {
         buffer_.clear();
-        std::size_t n = 0;
         if (replay_) {
-            n = replay_->read_until(t, buffer_);
+            n_ = replay_->read_until(t, buffer_);
             emulator_.count(buffer_, t);
         } else {
-            n = emulator_.process(frame, t, buffer_);
+            n_ = emulator_.process(frame, t, buffer_);
         }
+    }
+    void deliver(core::tick, const cv::Mat&, core::signal_bus& bus) override {
         const auto r = emulator_.ratios();
-        bus.write(events_, static_cast<double>(n));
+        bus.write(events_, static_cast<double>(n_));
         bus.write(left_, r.alpha_left);
         bus.write(right_, r.alpha_right);
         bus.write(centroid_, r.centroid_x);
@@ -145,7 +146,8 @@ private:
     std::optional<sense::dvs_event_file> replay_;
     std::vector<std::vector<sense::dvs_event>*> logs_;  ///< the readers' (the video's, a test's, the live view's)
     sense::dvs_emulator emulator_;
-    std::vector<sense::dvs_event> buffer_;
+    std::vector<sense::dvs_event> buffer_;  ///< the events of the frame read last
+    std::size_t n_ = 0;                     ///< how many it emitted
     std::unique_ptr<io::output_file> out_;
     std::size_t events_, left_, right_, centroid_, spread_, window_events_;
 };

@@ -16,8 +16,8 @@ public:
         for (std::size_t i = 1; i < bank_.probabilities().size(); ++i) sensor_output(a, fmt::format("p{}", i));
         for (const char* o : {"vertical", "horizontal", "diagonal_45", "diagonal_135"}) energy_.push_back(sensor_output(a, std::string("energy.") + o));
     }
-    void process(core::tick, const cv::Mat& frame, core::signal_bus& bus) override {
-        bank_.process(frame);
+    void read(core::tick, const cv::Mat& frame) override { bank_.process(frame); }
+    void deliver(core::tick, const cv::Mat&, core::signal_bus& bus) override {
         const auto p = bank_.probabilities();
         for (std::size_t i = 0; i < p.size(); ++i) bus.write(first_ + i, p[i]);
         const auto e = bank_.channel_energy();
