@@ -1,8 +1,10 @@
 // The camera rig's pipelined path: cameras of different sizes rendered alternately through
 // take/begin_render/finish_all give exactly the images each renders alone, the frames are
-// drawn from what take() copied even when the world moves on meanwhile, and begin_render()
-// hands the work over instead of doing it.
+// drawn from what take() copied even when the world moves on meanwhile, begin_render() hands
+// the work over instead of doing it, and sensors read each frame on the renderer's thread
+// before it is delivered to them.
 #include <chrono>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -50,6 +52,22 @@ cv::Mat alone(const render::camera_spec& spec, const world::world& w) {
 }
 
 bool identical(const cv::Mat& a, const cv::Mat& b) { return a.size() == b.size() && cv::norm(a, b, cv::NORM_INF) == 0; }
+
+// notes each frame it reads and is delivered: when it was taken, on which thread, what it showed
+struct noting_sensor final : sensor {
+    std::vector<std::thread::id> read_on;
+    std::string calls;
+    std::vector<cv::Mat> read_frames, delivered_frames;
+    void read(core::tick t, const cv::Mat& frame) override {
+        read_on.push_back(std::this_thread::get_id());
+        calls += fmt::format("read {}; ", t);
+        read_frames.push_back(frame.clone());
+    }
+    void deliver(core::tick t, const cv::Mat& frame, core::signal_bus&) override {
+        calls += fmt::format("deliver {}; ", t);
+        delivered_frames.push_back(frame.clone());
+    }
+};
 
 }  // namespace
 
@@ -107,6 +125,44 @@ TEST(camera_rig, begin_render_returns_before_the_frames_are_drawn) {
     }
     EXPECT_TRUE(returned_at_once) << "begin_render took" << attempts;
     EXPECT_TRUE(identical(rig.image(3), alone(cams[3], *scene.w)));
+}
+
+// step's order (step.cpp): begin_render, the world moves, finish_render, sense, take. A 250 Hz and
+// a 200 Hz eye on one lane: at 5 ms the 200 Hz frame replaces the 250 Hz one taken at 4 ms before
+// its latency is up, which is then delivered a step early
+TEST(camera_rig, sensors_read_each_frame_on_the_renderers_thread_before_it_is_delivered) {
+    walking_actor scene;
+    camera_rig rig({camera("a", 64, 48, 200, {-0.5, -0.6, 1.2}), camera("b", 80, 60, 250, {-0.5, 0.6, 1.2})}, *scene.w, 1000);
+    noting_sensor a, b;
+    rig.read_by(0, a), rig.read_by(1, b);
+    core::signal_bus bus;
+    const auto sense = [&] {
+        if (rig.delivered(0)) a.deliver(rig.delivered_at(0), rig.image(0), bus);
+        if (rig.delivered(1)) b.deliver(rig.delivered_at(1), rig.image(1), bus);
+    };
+    rig.take(0, *scene.w);
+    for (core::tick t = 1000; t <= 20'000; t += 1000) {
+        rig.begin_render();
+        scene.w->advance(t, scene.bus), scene.bus.publish();
+        rig.finish_render(t);
+        sense();
+        rig.take(t, *scene.w);
+    }
+    rig.begin_render();
+    rig.finish_all();
+    sense();
+    EXPECT_EQ(a.calls, "read 0; deliver 0; read 5000; deliver 5000; read 10000; deliver 10000; read 15000; deliver 15000; read 20000; deliver 20000; ");
+    EXPECT_EQ(b.calls, "read 0; deliver 0; read 4000; deliver 4000; read 8000; deliver 8000; read 12000; deliver 12000; read 16000; deliver 16000; "
+                       "read 20000; deliver 20000; ");
+    for (const auto* s : {&a, &b}) {
+        ASSERT_EQ(s->read_frames.size(), s->delivered_frames.size());
+        for (std::size_t k = 0; k < s->read_frames.size(); ++k) {
+            EXPECT_NE(s->read_on[k], std::this_thread::get_id()) << "frame " << k << " was read on the loop's thread";
+            EXPECT_TRUE(identical(s->read_frames[k], s->delivered_frames[k])) << "frame " << k << " changed between reading and delivery";
+        }
+        EXPECT_FALSE(identical(s->read_frames.front(), s->read_frames.back()));  // the actor walked: real frames, not one blank
+    }
+    EXPECT_GT(rig.reading_seconds(), 0);
 }
 
 }  // namespace neuroloop::loop
