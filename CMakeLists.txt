@@ -62,13 +62,11 @@ if(NEUROLOOP_MPI AND NOT MPI_CXX_FOUND)
   message(FATAL_ERROR "NEUROLOOP_MPI is on, but no MPI was found (Debian: openmpi-bin libopenmpi-dev)")
 endif()
 
-# the revision summary.json records, taken when the build is configured
-execute_process(COMMAND git describe --always --dirty WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-  OUTPUT_VARIABLE NEUROLOOP_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE git_status)
-if(NOT git_status EQUAL 0 OR NEUROLOOP_GIT_REVISION STREQUAL "")
-  set(NEUROLOOP_GIT_REVISION unknown)
-endif()
-configure_file(src/loop/revision.cpp.in ${PROJECT_BINARY_DIR}/generated/revision.cpp @ONLY)
+# the revision summary.json records, taken at every build (src/loop/revision.cmake)
+set(revision_cpp ${PROJECT_BINARY_DIR}/generated/revision.cpp)
+set(write_revision ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${revision_cpp} -P ${PROJECT_SOURCE_DIR}/src/loop/revision.cmake)
+execute_process(COMMAND ${write_revision})
+add_custom_target(neuroloop_revision COMMAND ${write_revision} BYPRODUCTS ${revision_cpp} VERBATIM)
 # the trial video is written with FFmpeg's own libraries: OpenCV's writer takes no muxer options
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libavutil)
 
@@ -103,7 +101,8 @@ add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/generated/live_page.cpp
   COMMAND ${CMAKE_COMMAND} "-DFILES=${live_page_files}" -DOUT=${PROJECT_BINARY_DIR}/generated/live_page.cpp
           -P ${PROJECT_SOURCE_DIR}/src/loop/live/embed_page.cmake
   DEPENDS ${live_page_files} src/loop/live/embed_page.cmake VERBATIM)
-add_library(neuroloop_engine STATIC ${engine_sources} ${PROJECT_BINARY_DIR}/generated/revision.cpp ${PROJECT_BINARY_DIR}/generated/live_page.cpp)
+add_library(neuroloop_engine STATIC ${engine_sources} ${revision_cpp} ${PROJECT_BINARY_DIR}/generated/live_page.cpp)
+add_dependencies(neuroloop_engine neuroloop_revision)
 # the Hodgkin–Huxley membranes spend their time in exp: fast math lets the compiler call the
 # vector exp of glibc's libmvec (contraction stays off, as everywhere)
 set_source_files_properties(src/brain/neurons/hh.cpp PROPERTIES COMPILE_OPTIONS "-ffast-math;-ffp-contract=off")

@@ -210,7 +210,10 @@ TEST(run_directory, summary_records_the_command_line_revision_and_a_sha256_of_ev
     ASSERT_EQ(r.status, 0) << r.output;
     const auto s = summary_of(d / "r");
     EXPECT_EQ(s["command_line"], nlohmann::json({NEUROLOOP_BINARY, "run", scene, "--duration-s", "0.05", "--no-video", "--out", d / "r"}));
-    EXPECT_FALSE(s["revision"].get<std::string>().empty());
+    // the commit the binary was built from (taken at build time, not when the build was configured)
+    const auto head = run_command("git -C '" + source("") + "' rev-parse --short=7 HEAD 2>/dev/null");
+    if (head.status == 0) EXPECT_NE(s["revision"].get<std::string>().find(head.output.substr(0, 7)), std::string::npos) << s["revision"] << " is not HEAD " << head.output;
+    else EXPECT_EQ(s["revision"], "unknown");
     std::map<std::string, nlohmann::json> by_role;
     for (const auto& i : s["inputs"]) by_role.emplace(i["role"].get<std::string>(), i);
     for (const char* role : {"scene", "brain", "urdf", "mesh", "motor_file", "image"}) ASSERT_TRUE(by_role.count(role)) << role << s["inputs"];
