@@ -62,6 +62,8 @@ public:
     /// Waits until begin_render()'s frames are drawn, delivering none (one thread: the work
     /// happens here, the deliveries when they would have happened with more).
     void wait_for_drawing();
+    /// Whether the sensors' renderer is still drawing (or reading) frames begun: it holds a core.
+    bool sensors_drawing() const { return lanes_[0].state == batch::posted && lanes_[0].renderer->busy(); }
     /// Delivers the sensors' frames whose latency is up at t (the end of the step), waiting for them.
     void finish_render(core::tick t);
     /// Waits for every frame begun and delivers it: the end of a trial.

@@ -51,7 +51,8 @@ void advance(trial_state::parts& p) {
     // the world on this thread: it is the longest stage of a closed loop, and the serial stages
     // follow it here without waiting for a thread to be woken; the brain beside it, or before it
     // when that is faster (brain_placement.hpp)
-    const bool beside = p.brain_thread && p.placement.beside(p.steps_done);
+    const bool drawing = cameras && p.rig->sensors_drawing();
+    const bool beside = p.brain_thread && p.placement.beside(drawing);
     const auto t0 = clock_type::now();
     if (beside) p.brain_thread->start(p.brain_stage);
     else p.advance_brain();
@@ -59,7 +60,7 @@ void advance(trial_state::parts& p) {
     if (!p.world.empty()) p.advance_world();
     const auto t2 = clock_type::now();
     if (beside) p.brain_thread->finish();
-    p.placement.note(p.steps_done, std::chrono::duration<double>((t1 - t0) + (clock_type::now() - t2)).count());
+    p.placement.note(drawing, std::chrono::duration<double>((t1 - t0) + (clock_type::now() - t2)).count());
     if (cameras) p.rig->finish_render(p.world_until);
 }
 

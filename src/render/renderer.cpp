@@ -142,6 +142,8 @@ void renderer::begin(const std::vector<world::visual>& scene, std::span<const ca
 
 void renderer::finish() { thread_->wait(); }
 
+bool renderer::busy() const { return thread_->pending && thread_->done.load(std::memory_order_acquire) != thread_->posted.load(std::memory_order_relaxed); }
+
 double renderer::drawing_seconds() const { return thread_->drawing_s; }
 
 void renderer::render(const std::vector<world::visual>& scene, const camera_view& view, cv::Mat& out) {

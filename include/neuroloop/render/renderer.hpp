@@ -67,6 +67,8 @@ public:
     void begin(const std::vector<world::visual>& scene, std::span<const camera_view> views, std::span<cv::Mat* const> outs, frames_drawn* then = nullptr);
     /// Waits for begin()'s frames and its `then`; rethrows an error either raised.
     void finish();
+    /// Whether begin()'s job is still running: finish() would wait. Costs one atomic load.
+    bool busy() const;
     /// Wall seconds the renderer's thread spent drawing frames (begin/finish and render), summed.
     double drawing_seconds() const;
 
