@@ -150,10 +150,10 @@ view_frustum gl_scene::set_camera(const camera_view& view) {
     return {eye_from_world, right, top, near_m, far_m};
 }
 
-unsigned gl_scene::mesh_list(const world::triangle_mesh& m) {
-    auto& list = meshes_[&m];
-    if (list) return list;
-    list = glGenLists(1);
+unsigned gl_scene::mesh_list(const std::shared_ptr<const world::triangle_mesh>& mesh) {
+    if (const auto known = meshes_.find(mesh); known != meshes_.end()) return known->second;
+    const auto& m = *mesh;
+    const unsigned list = meshes_[mesh] = glGenLists(1);
     glNewList(list, GL_COMPILE);
     glBegin(GL_TRIANGLES);
     for (const auto& t : m.triangles)
@@ -230,7 +230,7 @@ void gl_scene::draw_visual(const world::visual& v, const view_frustum& frustum) 
             glCallList(sphere_);
             break;
         case world::shape_kind::mesh:
-            glCallList(mesh_list(*s.mesh));
+            glCallList(mesh_list(s.mesh));
             break;
     }
     if (v.emissive) glEnable(GL_LIGHTING);

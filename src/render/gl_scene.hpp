@@ -2,6 +2,7 @@
 // Everything that touches OpenGL, used only on the renderer's thread: display lists for the unit
 // primitives and each mesh, textures, lights, drawn into frame buffers of OSMesa's or EGL's.
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -32,12 +33,14 @@ private:
     /// Sets the projection, the view and the light; returns the frustum it set.
     view_frustum set_camera(const camera_view& view);
     void draw_visual(const world::visual& v, const view_frustum& frustum);
-    unsigned mesh_list(const world::triangle_mesh& m);
+    unsigned mesh_list(const std::shared_ptr<const world::triangle_mesh>& m);
     unsigned texture(const std::string& file);
 
     std::unique_ptr<frame_buffers> buffers_;
     unsigned box_ = 0, cylinder_ = 0, sphere_ = 0, floor_ = 0, floor_texture_ = 0;
-    std::map<const world::triangle_mesh*, unsigned> meshes_;
+    /// keyed by the meshes themselves, kept alive: a mesh freed with its trial could leave its
+    /// address to another one, which would be drawn with the old one's list
+    std::map<std::shared_ptr<const world::triangle_mesh>, unsigned> meshes_;
     std::map<std::string, unsigned> textures_;
     visual_bounds bounds_;
     bool culling_ = true;

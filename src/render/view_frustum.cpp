@@ -13,7 +13,7 @@ bounding_sphere visual_bounds::of(const world::shape& s) {
         case world::shape_kind::sphere: return {Eigen::Vector3d::Zero(), s.size.x()};
         case world::shape_kind::mesh: break;
     }
-    auto [it, fresh] = meshes_.try_emplace(s.mesh.get());
+    auto [it, fresh] = meshes_.try_emplace(s.mesh);
     if (fresh && !s.mesh->positions.empty()) {
         Eigen::Vector3f lo = s.mesh->positions.front(), hi = lo;
         for (const auto& p : s.mesh->positions) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);

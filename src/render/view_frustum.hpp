@@ -5,6 +5,7 @@
 // otherwise transform and light all of their vertices in every frame only to clip them. A
 // visual wholly outside the frustum draws no pixel, so skipping it changes none.
 #include <map>
+#include <memory>
 
 #include "neuroloop/world/robot_model.hpp"
 #include "neuroloop/world/visual.hpp"
@@ -23,7 +24,7 @@ public:
     bounding_sphere of(const world::shape& s);
 
 private:
-    std::map<const world::triangle_mesh*, bounding_sphere> meshes_;
+    std::map<std::shared_ptr<const world::triangle_mesh>, bounding_sphere> meshes_;  ///< kept alive, as gl_scene's lists
 };
 
 /// glFrustum(−right, right, −top, top, near, far) seen from `eye_from_world` (OpenGL's eye

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 
+#include <memory>
+
 #include "neuroloop/render/renderer.hpp"
 
 namespace neuroloop::render {
@@ -54,6 +56,37 @@ TEST(Renderer, a_box_appears_where_its_projection_says) {
         EXPECT_NEAR(c.x, expected.x(), 2.0) << p.transpose();
         EXPECT_NEAR(c.y, expected.y(), 2.0) << p.transpose();
     }
+}
+
+// a renderer outlives the meshes it drew (a trial's, then the next one's): a new mesh that takes
+// a freed one's address must be drawn as itself, not with the list made for the old one
+TEST(Renderer, a_mesh_made_after_another_was_freed_is_drawn_as_itself) {
+    const auto mesh_box = [](float half) {
+        auto m = std::make_shared<world::triangle_mesh>();
+        for (int k = 0; k < 8; ++k) m->positions.emplace_back(k & 1 ? half : -half, k & 2 ? half : -half, k & 4 ? half : -half), m->normals.emplace_back(-1, 0, 0);
+        // the face toward the camera (−x), two triangles
+        m->triangles = {{0, 2, 6}, {0, 6, 4}};
+        return m;
+    };
+    camera_view view;
+    view.width = 160, view.height = 120, view.floor = false;
+    view.pose = at(0, 0, 1);
+    const auto pixels = [&](renderer& r, float half) {
+        world::shape s;
+        s.kind = world::shape_kind::mesh, s.mesh = mesh_box(half);
+        const std::vector<world::visual> scene{{&s, at(2, 0, 1), {1, 0, 0, 1}, true, nullptr}};
+        cv::Mat img;
+        r.render(scene, view, img);
+        int n = 0;
+        centroid(img, {0, 0, 255}, &n);
+        return n;
+    };
+    renderer kept;
+    const int small = pixels(kept, 0.05f), large = pixels(kept, 0.3f);  // the first mesh is freed before the second is made
+    renderer fresh;
+    EXPECT_GT(small, 20);
+    EXPECT_EQ(large, pixels(fresh, 0.3f));
+    EXPECT_GT(large, 10 * small);
 }
 
 TEST(Renderer, nearer_objects_hide_farther_ones) {
