@@ -222,10 +222,21 @@ void camera_rig::warm_up(const world::world& w) {
     NEUROLOOP_ASSERT(idle());
     std::vector<world::visual> visuals;
     w.visuals(visuals);
-    cv::Mat scratch;
-    for (auto& c : cams_) {
+    std::vector<render::camera_view> views[lane_count];
+    std::vector<cv::Mat> scratch(cams_.size());
+    std::vector<cv::Mat*> outs[lane_count];
+    for (std::size_t i = 0; i < cams_.size(); ++i) {
+        const auto& c = cams_[i];
         if (c.live || c.clock || c.lane == lane_count) continue;
-        renderer_of(c.lane).render(visuals, c.view, scratch);
+        views[c.lane].push_back(c.view), outs[c.lane].push_back(&scratch[i]);
+    }
+    // both lanes at once: each renderer starts its context and draws on a core of its own
+    for (std::size_t l = 0; l < lane_count; ++l)
+        if (!views[l].empty()) renderer_of(l).begin(visuals, views[l], outs[l]);
+    for (std::size_t l = 0; l < lane_count; ++l) {
+        if (views[l].empty()) continue;
+        lanes_[l].renderer->finish();
+        lanes_[l].warm_up_s = lanes_[l].renderer->drawing_seconds();
     }
 }
 

@@ -68,9 +68,10 @@ public:
     void finish_render(core::tick t);
     /// Waits for every frame begun and delivers it: the end of a trial.
     void finish_all();
-    /// Renders every camera once and throws the images away, so that the renderer's one-time
-    /// costs (uploading meshes and textures, compiling shaders; tens of ms) are paid while the
-    /// trial is set up, not by the first steps, which would wait for them.
+    /// Renders every camera once and throws the images away, so that the renderers' one-time
+    /// costs (starting a context, uploading meshes and textures, compiling shaders; tens of ms)
+    /// are paid while the trial is set up, not by the first steps, which would wait for them.
+    /// Not counted in render_seconds().
     void warm_up(const world::world& w);
     std::optional<std::size_t> find(const std::string& name) const;
     const render::camera_spec& spec(std::size_t i) const { return cams_[i].spec; }
@@ -92,7 +93,7 @@ public:
     /// The renderer thread's own drawing time: what rendering costs, whatever overlaps it.
     double render_seconds() const { return render_seconds(0) + render_seconds(1); }
     /// The same, for the frames sensors read (0) or only filmed (1).
-    double render_seconds(std::size_t lane) const { return lanes_[lane].renderer ? lanes_[lane].renderer->drawing_seconds() : 0; }
+    double render_seconds(std::size_t lane) const { return lanes_[lane].renderer ? lanes_[lane].renderer->drawing_seconds() - lanes_[lane].warm_up_s : 0; }
     /// What the sensors' read() took, on whichever thread; once every frame is delivered (finish_all).
     double reading_seconds() const { return lanes_[0].reading_s + lanes_[1].reading_s + live_reading_s_; }
 
@@ -134,6 +135,7 @@ private:
         core::tick taken_t = 0, due_t = 0;  ///< due_t: when its frames are delivered (the sensors' lane)
         frame_reading reading;
         double reading_s = 0;  ///< written by whichever thread reads its frames, read once they are delivered
+        double warm_up_s = 0;  ///< the renderer's drawing time in warm_up(), which is not the run's
         /// last, so it is destroyed first: it waits for a job in flight, which reads the above
         std::unique_ptr<render::renderer> renderer;
     };
