@@ -2,9 +2,10 @@
 // The scene's cameras: each renders (or reads its live source) when its rate is due, from the
 // world as it is at the end of the step. The robots' eyes feed the sensors; the observer films.
 // take() copies what the due cameras will draw, so the frames can be rendered on the renderer's
-// thread while the world already advances: take, begin_render, (physics), finish_render. Frames
-// a sensor reads are delivered after their camera's latency; frames only filmed (the observer's) render over as
-// many steps as their camera's frame period and are delivered when its next frame is taken.
+// thread while the world already advances: take, begin_render, (physics), finish_render; the
+// sensors read each frame there too, as soon as it is drawn (read_by). Frames a sensor reads
+// are delivered after their camera's latency; frames only filmed (the observer's) render over
+// as many steps as their camera's frame period and are delivered when its next frame is taken.
 #include <memory>
 #include <optional>
 #include <string>
