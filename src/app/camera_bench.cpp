@@ -35,10 +35,14 @@ camera_figure measure_scene(const std::string& file, double simulated_s, int rep
     const auto steps = static_cast<core::tick>(simulated_s * core::ticks_per_s) / spec.step;
     // the frames the rig renders in one pass, in its order, for the bare reference
     std::vector<render::camera_view> views;
+    // the scene's sensors read the frames as in a trial, on the renderer's thread, so time moves
+    // on from pass to pass (a DVS refuses a frame older than its last); their reading is not the
+    // cameras' cost and is taken out of the hand-over time
+    core::tick t = 0;
     const auto pass = [&](bool record) {
-        for (core::tick k = 0; k < steps; ++k) {
+        for (core::tick k = 0; k < steps; ++k, t += spec.step) {
             // as the loop does it, less the physics that would run between begin and finish
-            rig.take(k * spec.step, w);
+            rig.take(t, w);
             rig.begin_render();
             rig.finish_all();
             if (record)
@@ -54,10 +58,10 @@ camera_figure measure_scene(const std::string& file, double simulated_s, int rep
     render::renderer bare;
     std::vector<double> path, handed, reference;
     for (int r = 0; r < repeats; ++r) {
-        const double drawn = rig.render_seconds();
+        const double drawn = rig.render_seconds(), read = rig.reading_seconds();
         const auto t0 = clock_type::now();
         pass(false);
-        handed.push_back(std::chrono::duration<double>(clock_type::now() - t0).count());
+        handed.push_back(std::chrono::duration<double>(clock_type::now() - t0).count() - (rig.reading_seconds() - read));
         path.push_back(rig.render_seconds() - drawn);
         reference.push_back(bare.bare_seconds(visuals, views));
     }

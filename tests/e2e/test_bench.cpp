@@ -1,6 +1,7 @@
 // `neuroloop bench` on a tiny COBA entry: the ratio fields, the per-machine record, and a
 // verdict that flags a cost ratio above its baseline and names the entry.
 #include <filesystem>
+#include <set>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -134,4 +135,26 @@ TEST(bench, the_pipeline_table_reports_the_cpu_each_thread_count_used) {
     EXPECT_GT(p["floor_s"].get<double>(), 0.0);
     EXPECT_LE(p["floor_s"].get<double>(), 1.02 * wall_2);
     EXPECT_NEAR(p["work_floor_s"].get<double>(), cpu_2 / static_cast<double>(std::min<std::size_t>(2, neuroloop::core::usable_cores())), 1e-9);
+}
+
+// the camera table drives each seed scene's cameras through the rig twice or more, their sensors
+// reading the frames as in a trial (a DVS among them, which refuses time going backwards)
+TEST(bench, the_camera_table_measures_every_seed_scenes_cameras_beside_bare_osmesa) {
+    temp_dir d;
+    // the project's baseline: the camera table finds the seed scenes beside it
+    const auto r = run_neuroloop("bench --baseline " + source("bench/baseline.json") + " --no-scenes --no-pipeline --repeats 1 --json " + d / "out.json");
+    ASSERT_EQ(r.status, 0) << r.output;
+    const json cameras = json::parse(read_file(d / "out.json"))["cameras"];
+    std::set<std::string> seen;
+    for (const auto& c : cameras) {
+        seen.insert(c["scene"].get<std::string>());
+        EXPECT_GT(c["frames"].get<int>(), 0) << c;
+        const double path = c["path_s"].get<double>(), bare = c["bare_s"].get<double>();
+        EXPECT_GT(bare, 0) << c;
+        // the same frames drawn both ways: the rig's path costs about what bare OSMesa does (wide
+        // bounds: tests beside this one share the cores)
+        EXPECT_GT(path, 0.3 * bare) << c;
+        EXPECT_LT(path, 4 * bare) << c;
+    }
+    for (const char* s : {"vnr_dog", "snake_pursuit", "snake_headturn", "snake_slither", "snake_pole", "dog_motions"}) EXPECT_TRUE(seen.count(s)) << s << " missing: " << cameras;
 }
