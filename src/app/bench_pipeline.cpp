@@ -3,8 +3,8 @@
 //                              the second thread buys
 //   floor_s                    the busiest thread's time at 2 threads, filmed: the loop thread
 //                              (the world and every serial stage after it), the brain's, either
-//                              renderer's (the sensors' with their reading) or the encoder's — a pipeline cannot beat it; wall /
-//                              floor is its overhead
+//                              renderer's (the sensors' with their reading) or the encoder's — a
+//                              pipeline cannot beat it; wall / floor is its overhead
 //   wall_over_physics          unfilmed at 2 threads, wall time over the world stage's own time:
 //                              physics is then the floor
 //   cpu_1, cpu_2               the CPU seconds all threads used, filmed, at 1 and 2 threads: what

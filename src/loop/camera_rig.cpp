@@ -66,10 +66,13 @@ void camera_rig::read_by(std::size_t i, sensor& s) {
 
 void camera_rig::read_frames(std::size_t l) {
     auto& lane = lanes_[l];
+    for (const auto i : lane.members) read_frame(cams_[i], lane.taken_t, lane.reading_s);
+}
+
+void camera_rig::read_frame(const camera& c, core::tick t, double& seconds) {
     const auto t0 = std::chrono::steady_clock::now();
-    for (const auto i : lane.members)
-        for (auto* s : cams_[i].readers) s->read(lane.taken_t, cams_[i].image);
-    lane.reading_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    for (auto* s : c.readers) s->read(t, c.image);
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 void camera_rig::track(std::size_t i, const std::string& robot, const world::world& w) {
@@ -119,9 +122,7 @@ bool camera_rig::take(core::tick t, const world::world& w) {
             // the end of a file the last frame stays
             c.live->read_at(core::to_s(t), c.image);
             c.ready = true, c.taken_t = t;
-            const auto t0 = std::chrono::steady_clock::now();
-            for (auto* s : c.readers) s->read(t, c.image);
-            live_reading_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            read_frame(c, t, live_reading_s_);
             continue;
         }
         due[c.lane] = true;

@@ -143,6 +143,8 @@ private:
     batch lanes_[lane_count];
     void deliver(std::size_t lane, bool next_step = false);
     void read_frames(std::size_t lane);
+    /// Camera c's readers read its frame taken at t, adding their time to `seconds`.
+    static void read_frame(const camera& c, core::tick t, double& seconds);
     render::renderer& renderer_of(std::size_t lane);
     /// Moves a following camera after its robot and notes where the robot falls in its frame.
     static void frame_robot(camera& c, core::tick t, const world::world& w);

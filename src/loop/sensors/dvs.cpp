@@ -43,15 +43,15 @@ public:
     void read(core::tick t, const cv::Mat& frame) override {
         buffer_.clear();
         if (replay_) {
-            n_ = replay_->read_until(t, buffer_);
+            replay_->read_until(t, buffer_);
             emulator_.count(buffer_, t);
         } else {
-            n_ = emulator_.process(frame, t, buffer_);
+            emulator_.process(frame, t, buffer_);
         }
     }
     void deliver(core::tick, const cv::Mat&, core::signal_bus& bus) override {
         const auto r = emulator_.ratios();
-        bus.write(events_, static_cast<double>(n_));
+        bus.write(events_, static_cast<double>(buffer_.size()));
         bus.write(left_, r.alpha_left);
         bus.write(right_, r.alpha_right);
         bus.write(centroid_, r.centroid_x);
@@ -147,7 +147,6 @@ private:
     std::vector<std::vector<sense::dvs_event>*> logs_;  ///< the readers' (the video's, a test's, the live view's)
     sense::dvs_emulator emulator_;
     std::vector<sense::dvs_event> buffer_;  ///< the events of the frame read last
-    std::size_t n_ = 0;                     ///< how many it emitted
     std::unique_ptr<io::output_file> out_;
     std::size_t events_, left_, right_, centroid_, spread_, window_events_;
 };
