@@ -239,13 +239,10 @@ run_result trial::impl::finish() {
     auto& p = state.engine();
     const auto& m = *p.model;
     if (failure.empty()) finish_frames(state);
-    prof.run_s = seconds_since(t_run);
-    prof.run_cpu_s = process_cpu_s() - cpu_at_run;
     if (live) {
         live->finish();
         prof.live = live->stats();
         prof.live->stopped = stopped && p.steps_done < m.n_steps;
-        prof.run_s -= prof.live->paused_s;  // the loop's own time: a held loop does no work
     }
     progress->done();
     const double sim_ms = core::to_ms(state.now());
@@ -264,6 +261,10 @@ run_result trial::impl::finish() {
         prof.video = {w.path(), w.codec(), w.error(), w.frames(), w.dropped(), w.lost(), video->start_s(), video->has_sound(), video->sound_seconds()};
         if (!prof.video.error.empty()) throw io::write_error(fmt::format("cannot write {}: {}", prof.video.path, prof.video.error));
     }
+    // the run ends when its video is written: the encoder's backlog is the run's work too
+    prof.run_s = seconds_since(t_run);
+    prof.run_cpu_s = process_cpu_s() - cpu_at_run;
+    if (prof.live) prof.run_s -= prof.live->paused_s;  // the loop's own time: a held loop does no work
     rec->finish(sim_ms);
     for (auto& [camera, sensor] : p.sensors) sensor->finish();
     fill_profile();
