@@ -19,9 +19,10 @@ namespace neuroloop::loop {
 namespace fs = std::filesystem;
 
 namespace {
-// the meshes a robot model names, as the world resolved them (package:// paths included)
-void add_meshes(const world::robot_spec& r, const std::vector<std::string>& package_path, std::vector<std::pair<std::string, std::string>>& out) {
+// the robot's model file and the meshes it names, as the world resolved them (URIs included)
+void add_model_files(const world::robot_spec& r, const std::vector<std::string>& package_path, std::vector<std::pair<std::string, std::string>>& out) {
     const auto model = world::load_robot_model(r.urdf, r.urdf_loc, package_path);
+    out.emplace_back(fs::path(model.file).extension() == ".sdf" ? "sdf" : "urdf", model.file);
     for (const auto& link : model.links)
         for (const auto* shapes : {&link.visuals, &link.collisions})
             for (const auto& s : *shapes)
@@ -35,10 +36,7 @@ std::vector<std::pair<std::string, std::string>> input_files(const scenario::sce
     std::vector<std::pair<std::string, std::string>> out{{"scene", spec.file}};
     for (const auto& f : spec.brain_files) out.emplace_back("brain", f);
     for (const auto& f : spec.brain.channel_files) out.emplace_back("channel_file", f);
-    for (const auto& r : spec.world.robots) {
-        out.emplace_back(fs::path(r.urdf).extension() == ".sdf" ? "sdf" : "urdf", r.urdf);
-        add_meshes(r, spec.world.package_path, out);
-    }
+    for (const auto& r : spec.world.robots) add_model_files(r, spec.world.package_path, out);
     for (const auto& m : spec.motor)
         if (!m.motions_file.empty()) out.emplace_back("motor_file", m.motions_file);
     for (const auto& o : spec.world.objects)

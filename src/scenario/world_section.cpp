@@ -26,12 +26,13 @@ world::physics_spec read_physics(const yaml_value& v) {
 
 world::joint_control read_control(const yaml_value& v, world::joint_control c) {
     if (auto type = v.get("type")) {
-        constexpr world::control_kind kinds[] = {world::control_kind::position, world::control_kind::velocity};
-        c.kind = kinds[type->as_choice({"position", "velocity"}, "control type")];
+        constexpr world::control_kind kinds[] = {world::control_kind::position, world::control_kind::velocity, world::control_kind::passive};
+        c.kind = kinds[type->as_choice({"position", "velocity", "passive"}, "control type")];
     }
     c.kp = v.number("kp", c.kp, 0, 1e6);
     c.ki = v.number("ki", c.ki, 0, 1e6);
     c.kd = v.number("kd", c.kd, 0, 1e6);
+    c.max_effort = v.number("max_effort", c.max_effort, 0, 1e9);
     v.finish();
     return c;
 }
@@ -40,12 +41,19 @@ world::robot_spec read_robot(const yaml_value& v, const std::string& file) {
     world::robot_spec r;
     r.loc = v.loc();
     r.name = v.at("name").as_string();
-    // model: takes a URDF or an SDF file by its extension; urdf: is the older spelling
-    const auto urdf = v.get("urdf");
-    if (urdf && v.has("model")) v.at("model").fail("both model and urdf", "one of them: model takes a .urdf or a .sdf file");
-    const auto model = urdf ? *urdf : v.at("model");
-    r.urdf = resolve_path(model.as_string(), file);
-    r.urdf_loc = model.loc();
+    // model: takes a URDF or an SDF file by its extension, or a URI; urdf: and sdf: are other
+    // spellings of it
+    std::optional<yaml_value> model;
+    for (const char* key : {"model", "urdf", "sdf"})
+        if (auto k = v.get(key)) {
+            if (model) k->fail(fmt::format("a second model file ({})", key), "one of model, urdf or sdf: each takes a .urdf or .sdf file, a Gazebo model folder or a URI");
+            model = k;
+        }
+    if (!model) model = v.at("model");
+    const std::string named = model->as_string();
+    // model://, package:// and file:// are resolved where the model is read, as ROS and Gazebo do
+    r.urdf = named.find("://") != std::string::npos ? named : resolve_path(named, file);
+    r.urdf_loc = model->loc();
     if (auto xyz = v.get("xyz_m")) r.xyz_m = xyz->as_triple();
     if (auto rpy = v.get("rpy_deg")) {
         r.rpy_rad = rpy->as_triple();

@@ -2,6 +2,7 @@
 // What the URDF and SDF loaders share: mesh files read once per path and scale, and the checks
 // every robot_model passes whichever format described it.
 #include <map>
+#include <optional>
 #include <string>
 
 #include "neuroloop/world/robot_model.hpp"
@@ -18,9 +19,27 @@ private:
     std::map<std::string, std::shared_ptr<const triangle_mesh>> meshes_;
 };
 
-/// A movable joint needs a non-zero axis (normalised here), positive effort and velocity limits,
-/// and lower < upper where it has position limits; errors are at `at`, naming `file`.
-void check_joint(joint_model& j, const core::source_loc& at, const std::string& file);
+/// A movable joint needs a non-zero axis (normalised here), effort and velocity limits that are
+/// not negative, and lower <= upper where it has position limits; errors are at the joint's
+/// element.
+void check_joint(joint_model& j);
+
+/// Where package://, model:// and file:// URIs lead (resolve_model_path): the folders searched
+/// are read from the environment once, and packages are indexed by their package.xml names the
+/// first time one is asked for.
+class uri_resolver {
+public:
+    explicit uri_resolver(std::vector<std::string> search_path);
+    /// The path `uri` names, relative to `model_file`'s folder where it is relative; nullopt
+    /// where the package or model is found nowhere.
+    std::optional<std::string> find(const std::string& uri, const std::string& model_file);
+    /// find(), or an input_error at `at` listing what was searched.
+    std::string resolve(const std::string& uri, const std::string& model_file, const core::source_loc& at);
+
+private:
+    std::vector<std::string> search_, package_roots_, model_roots_;
+    std::optional<std::map<std::string, std::string>> packages_;  ///< package.xml name → folder
+};
 
 /// A mass, inertia, origin, size or scaled mesh that is not finite (a finite number that
 /// overflows once scaled or combined) would reach ODE, which aborts on it or diverges.

@@ -1,6 +1,8 @@
 #include "physics.hpp"
 
 #include <algorithm>
+#include <cstdarg>
+#include <cstdio>
 #include <chrono>
 #include <memory>
 #include <mutex>
@@ -11,9 +13,21 @@ namespace {
 constexpr int max_contacts_per_pair = 8;
 constexpr std::size_t max_sensed_contacts = 4096;
 
+// ODE aborts the process on an internal error (a body's quaternion that a blow-up made zero or
+// not a number): thrown instead, through ODE's C++ frames, to end the step as a numerical failure
+[[noreturn]] void throw_ode_message(int, const char* format, va_list args) {
+    char text[512];
+    std::vsnprintf(text, sizeof text, format, args);
+    throw ode_failure(text);
+}
+
 void init_ode_once() {
     static std::once_flag once;
-    std::call_once(once, [] { dInitODE2(0); });
+    std::call_once(once, [] {
+        dInitODE2(0);
+        dSetErrorHandler(throw_ode_message);
+        dSetDebugHandler(throw_ode_message);
+    });
 }
 }  // namespace
 
@@ -101,7 +115,12 @@ void physics::step() {
     feedback_n_ = 0;
     const auto t0 = std::chrono::steady_clock::now();
     dSpaceCollide(space_, this, &near_callback);
-    dWorldQuickStep(world_, dt_);
+    try {
+        dWorldQuickStep(world_, dt_);
+    } catch (const ode_failure&) {
+        dJointGroupEmpty(contacts_);
+        throw;
+    }
     dJointGroupEmpty(contacts_);  // the feedback records are ours and stay readable
     ode_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     for (auto& t : touch_) t = 0;

@@ -4,6 +4,7 @@
 // credit contact forces to the links that report touch.
 #include <cstdint>
 #include <memory>
+#include <stdexcept>
 #include <vector>
 
 #include <ode/ode.h>
@@ -11,6 +12,11 @@
 #include "neuroloop/world/world_spec.hpp"
 
 namespace neuroloop::world {
+
+/// ODE's own report of an internal error, which it would otherwise abort on.
+struct ode_failure : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
 
 /// Stored as a geom's data: who owns it, and where its contact force is summed (or -1).
 struct geom_tag {
@@ -38,6 +44,7 @@ public:
     double touch(int slot) const { return touch_[slot]; }
 
     /// One substep: collide, solve, clear contacts. Performs no allocation.
+    /// Throws ode_failure where ODE meets a state it cannot step (after a blow-up).
     void step();
     /// Wall seconds spent inside ODE's collide and solve, so the cost of the layer around it is known.
     double ode_seconds() const { return ode_s_; }

@@ -46,14 +46,52 @@ transform from_xyz_rpy(const std::array<double, 3>& xyz, const std::array<double
     return t;
 }
 
-/// The joint's motion at angle q (rotation about, or translation along, its axis).
+/// The child's motion at angle q: a rotation about the axis through the joint's anchor, or a
+/// translation along it; the passive joints start where the file puts them.
 transform joint_motion(const joint_model& j, double q) {
     transform t = transform::Identity();
-    if (j.kind == joint_kind::prismatic)
+    if (j.kind == joint_kind::prismatic) {
         t.translation() = j.axis * q;
-    else if (j.actuated())
+    } else if (j.actuated()) {
         t.linear() = Eigen::AngleAxisd(q, j.axis).toRotationMatrix();
+        t.translation() = j.anchor - t.linear() * j.anchor;
+    }
     return t;
+}
+
+void set_motor(dJointID id, bool hinge, double velocity, double fmax) {
+    if (hinge) {
+        dJointSetHingeParam(id, dParamVel, velocity);
+        dJointSetHingeParam(id, dParamFMax, fmax);
+    } else {
+        dJointSetSliderParam(id, dParamVel, velocity);
+        dJointSetSliderParam(id, dParamFMax, fmax);
+    }
+}
+
+double shape_volume(const shape& s) {
+    switch (s.kind) {
+        case shape_kind::box:
+        case shape_kind::mesh: return s.size.prod();  // a mesh: its bounding box's
+        case shape_kind::cylinder: return M_PI * s.size.x() * s.size.x() * s.size.y();
+        case shape_kind::sphere: return 4.0 / 3 * M_PI * std::pow(s.size.x(), 3);
+    }
+    return 0;
+}
+
+// the corners of a shape's bounds, placed at `pose`, added to `box`
+void add_bounds(Eigen::AlignedBox3d& box, const transform& pose, const shape& s) {
+    Eigen::Vector3d lo, hi;
+    if (s.kind == shape_kind::mesh) {
+        lo = hi = s.mesh->positions.front().cast<double>();
+        for (const auto& p : s.mesh->positions) lo = lo.cwiseMin(p.cast<double>()), hi = hi.cwiseMax(p.cast<double>());
+    } else {
+        const Eigen::Vector3d half = s.kind == shape_kind::box ? Eigen::Vector3d(s.size / 2)
+                                     : s.kind == shape_kind::cylinder ? Eigen::Vector3d(s.size.x(), s.size.x(), s.size.y() / 2)
+                                                                       : Eigen::Vector3d::Constant(s.size.x());
+        lo = -half, hi = half;
+    }
+    for (int k = 0; k < 8; ++k) box.extend(pose * Eigen::Vector3d(k & 1 ? hi.x() : lo.x(), k & 2 ? hi.y() : lo.y(), k & 4 ? hi.z() : lo.z()));
 }
 
 }  // namespace
@@ -64,17 +102,19 @@ robot::robot(const robot_spec& spec, robot_model model, int index, physics& ph, 
     std::vector<double> q0(model_.joints.size(), 0.0);
     for (const auto& [name, value] : spec_.initial_rad) {
         const int j = model_.joint_index(name);
-        if (j < 0 || !model_.joints[j].actuated())
+        if (j < 0 || !model_.joints[j].commanded())
             throw core::input_error(spec_.initial_loc, fmt::format("robot '{}': no movable joint '{}'{}", spec_.name, name, core::did_you_mean(name, joint_names())),
                                     "a joint of " + model_.file);
         q0[j] = value;
     }
+    for (std::size_t j = 0; j < model_.joints.size(); ++j)
+        if (const auto& m = model_.joints[j].mimic; m.leader >= 0) q0[j] = m.multiplier * q0[static_cast<std::size_t>(m.leader)] + m.offset;
     // link frames in the world at the initial joint angles
     std::vector<transform> link_world(model_.links.size(), transform::Identity());
     link_world[model_.root] = from_xyz_rpy(spec_.xyz_m, spec_.rpy_rad);
     for (std::size_t j = 0; j < model_.joints.size(); ++j) {
         const auto& jm = model_.joints[j];
-        link_world[jm.child] = link_world[jm.parent] * jm.origin * joint_motion(jm, q0[j]);
+        if (!jm.closes_loop) link_world[jm.child] = link_world[jm.parent] * jm.origin * joint_motion(jm, q0[j]);
     }
     // sense() runs at the end of loop steps that fall on its period
     const auto sensed_every = std::lcm(sense_period_, loop_step);
@@ -93,7 +133,7 @@ robot::~robot() {
 std::vector<std::string> robot::joint_names() const {
     std::vector<std::string> out;
     for (const auto& j : model_.joints)
-        if (j.actuated()) out.push_back(j.name);
+        if (j.commanded()) out.push_back(j.name);
     return out;
 }
 
@@ -101,7 +141,8 @@ void robot::build_bodies(physics& ph, const std::vector<transform>& link_world, 
     const auto n = model_.links.size();
     std::vector<int> group(n, -1);  // the link that carries each link's body
     group[model_.root] = model_.root;
-    for (const auto& j : model_.joints) group[j.child] = j.actuated() ? j.child : group[j.parent];
+    for (const auto& j : model_.joints)
+        if (!j.closes_loop) group[j.child] = j.kind == joint_kind::fixed ? group[j.parent] : j.child;
     body_of_link_.assign(n, -1);
     body_to_link_.assign(n, transform::Identity());
     for (std::size_t g = 0; g < n; ++g) {
@@ -128,9 +169,28 @@ void robot::build_bodies(physics& ph, const std::vector<transform>& link_world, 
             }
         const bool fixed_to_world = model_.links[g].name == "world";
         if (m <= 0 && !fixed_to_world) {
-            // a massless moving link (a sensor mount on a joint) still needs a body: a 1 g, 1 cm sphere
-            m = 1e-3;
-            inertia = Eigen::Matrix3d::Identity() * (0.4 * m * 1e-4);
+            // a moving body without <inertial> (a file written for drawing, not simulation) weighs
+            // what its shapes would in water; one without shapes (a sensor mount) is a 1 g, 1 cm sphere
+            Eigen::AlignedBox3d box;
+            double volume = 0;
+            for (std::size_t l = 0; l < n; ++l)
+                if (group[l] == static_cast<int>(g)) {
+                    const auto& lm = model_.links[l];
+                    for (const auto& s : lm.collisions.empty() ? lm.visuals : lm.collisions) {
+                        volume += shape_volume(s);
+                        add_bounds(box, world_from_group.inverse() * link_world[l] * s.origin, s);
+                    }
+                }
+            if (volume > 0) {
+                m = 1000 * volume;
+                c = box.center();
+                const Eigen::Vector3d e = box.sizes();
+                inertia = (m / 12 * Eigen::Vector3d(e.y() * e.y() + e.z() * e.z(), e.x() * e.x() + e.z() * e.z(), e.x() * e.x() + e.y() * e.y())).asDiagonal();
+                fmt::print(stderr, "neuroloop: warning: {}: link '{}' has no <inertial>: given the mass of its shapes in water, {:.3g} kg\n", model_.file, model_.links[g].name, m);
+            } else {
+                m = 1e-3;
+                inertia = Eigen::Matrix3d::Identity() * (0.4 * m * 1e-4);
+            }
         }
         dMass mass;
         dMassSetZero(&mass);
@@ -201,12 +261,40 @@ void robot::build_joints(physics& ph, const std::vector<transform>& link_world, 
             dJointSetFixed(weld);
         }
     }
+    std::vector<std::size_t> actuator_of(model_.joints.size(), 0);
     for (std::size_t j = 0; j < model_.joints.size(); ++j) {
         const auto& jm = model_.joints[j];
-        if (!jm.actuated()) continue;
         const dBodyID parent = bodies_[body_of_link_[jm.parent]].body, child = bodies_[body_of_link_[jm.child]].body;
-        const Eigen::Vector3d anchor = link_world[jm.child].translation();
-        const Eigen::Vector3d axis = link_world[jm.child].linear() * jm.axis;
+        if (jm.kind == joint_kind::fixed && jm.closes_loop && parent != child) {
+            const dJointID weld = dJointCreateFixed(ph.world(), nullptr);
+            dJointAttach(weld, child, parent);
+            dJointSetFixed(weld);
+        }
+        if (jm.kind == joint_kind::fixed || jm.kind == joint_kind::floating) continue;
+        const Eigen::Vector3d anchor = link_world[jm.child] * jm.anchor;
+        const Eigen::Vector3d axis = link_world[jm.child].linear() * jm.axis, axis2 = link_world[jm.child].linear() * jm.axis2;
+        if (!jm.actuated()) {
+            // passive: a ball, a universal (a cross of two hinges) or ODE's hinge-2
+            dJointID id;
+            if (jm.kind == joint_kind::ball) {
+                id = dJointCreateBall(ph.world(), nullptr);
+                dJointAttach(id, child, parent);
+                dJointSetBallAnchor(id, anchor.x(), anchor.y(), anchor.z());
+            } else if (jm.kind == joint_kind::universal) {
+                id = dJointCreateUniversal(ph.world(), nullptr);
+                dJointAttach(id, child, parent);
+                dJointSetUniversalAnchor(id, anchor.x(), anchor.y(), anchor.z());
+                dJointSetUniversalAxis1(id, axis.x(), axis.y(), axis.z());
+                dJointSetUniversalAxis2(id, axis2.x(), axis2.y(), axis2.z());
+            } else {
+                id = dJointCreateHinge2(ph.world(), nullptr);
+                dJointAttach(id, parent, child);  // hinge-2's first axis turns with body 1
+                dJointSetHinge2Anchor(id, anchor.x(), anchor.y(), anchor.z());
+                const dReal a1[3] = {axis.x(), axis.y(), axis.z()}, a2[3] = {axis2.x(), axis2.y(), axis2.z()};
+                dJointSetHinge2Axes(id, a1, a2);
+            }
+            continue;
+        }
         const bool hinge = jm.kind != joint_kind::prismatic;
         dJointID id;
         if (hinge) {
@@ -220,28 +308,33 @@ void robot::build_joints(physics& ph, const std::vector<transform>& link_world, 
             dJointSetSliderAxis(id, axis.x(), axis.y(), axis.z());
         }
         if (jm.kind != joint_kind::continuous) {
-            // ODE measures from the attach pose, and hinge stops must lie within ±π of it
+            // ODE measures from the attach pose, and hinge stops must lie within ±π of it; a
+            // side the file leaves open has no stop
             const double lo = jm.lower - q0[j], hi = jm.upper - q0[j];
-            const int lo_param = dParamLoStop, hi_param = dParamHiStop;
             if (hinge) {
-                dJointSetHingeParam(id, lo_param, std::max(lo, -M_PI));
-                dJointSetHingeParam(id, hi_param, std::min(hi, M_PI));
+                if (std::isfinite(lo)) dJointSetHingeParam(id, dParamLoStop, std::max(lo, -M_PI));
+                if (std::isfinite(hi)) dJointSetHingeParam(id, dParamHiStop, std::min(hi, M_PI));
             } else {
-                dJointSetSliderParam(id, lo_param, lo);
-                dJointSetSliderParam(id, hi_param, hi);
+                if (std::isfinite(lo)) dJointSetSliderParam(id, dParamLoStop, lo);
+                if (std::isfinite(hi)) dJointSetSliderParam(id, dParamHiStop, hi);
             }
         }
         joint_control ctl = spec_.default_control;
         for (const auto& [name, c] : spec_.joint_controls)
             if (name == jm.name) ctl = c;
         const std::string base = fmt::format("world.{}.{}", spec_.name, jm.name);
-        // commands start at the initial angles, so a robot with no motor program holds its pose
-        actuators_.push_back({j, id, hinge, q0[j], ctl, bus.declare_input(fmt::format("cmd.{}.{}", spec_.name, jm.name), me_, q0[j]),
-                              bus.declare_output(base + ".angle", me_, q0[j]), bus.declare_output(base + ".velocity", me_), 0, 0, {}});
+        // commands start at the initial angles, so a robot with no motor program holds its pose;
+        // a mimic joint has no command of its own
+        const std::size_t command = jm.commanded() ? bus.declare_input(fmt::format("cmd.{}.{}", spec_.name, jm.name), me_, q0[j]) : no_command;
+        actuator_of[j] = actuators_.size();
+        actuators_.push_back({j, id, hinge, q0[j], ctl, command, bus.declare_output(base + ".angle", me_, q0[j]), bus.declare_output(base + ".velocity", me_), 0, 0, {}, no_command});
     }
+    // a leader may come after its follower in the tree
+    for (auto& a : actuators_)
+        if (const int leader = model_.joints[a.joint].mimic.leader; leader >= 0) a.leader = actuator_of[static_cast<std::size_t>(leader)];
     for (const auto& [name, c] : spec_.joint_controls) {
         const int j = model_.joint_index(name);
-        if (j < 0 || !model_.joints[j].actuated())
+        if (j < 0 || !model_.joints[j].commanded())
             throw core::input_error(spec_.controls_loc, fmt::format("robot '{}': no movable joint '{}'{}", spec_.name, name, core::did_you_mean(name, joint_names())),
                                     "a joint of " + model_.file);
     }
@@ -325,10 +418,21 @@ void robot::control(core::signal_bus& bus, double dt, double t_ms) {
     for (std::size_t i = 0; i < actuators_.size(); ++i) {
         auto& a = actuators_[i];
         const auto& jm = model_.joints[a.joint];
-        double target = command(a.command);
-        if (!a.composed.empty()) {
+        if (a.control.kind == control_kind::passive) {
+            // no motor: the joint's own friction holds it, its damping slows it
+            set_motor(a.id, a.hinge, 0, jm.friction);
+            const double damping = -jm.damping * joint_velocity(i);
+            if (damping != 0) a.hinge ? dJointAddHingeTorque(a.id, damping) : dJointAddSliderForce(a.id, damping);
+            continue;
+        }
+        double target;
+        if (a.leader != no_command) {
+            target = jm.mimic.multiplier * joint_angle(a.leader) + jm.mimic.offset;
+        } else if (!a.composed.empty()) {
             target = 0;
             for (const auto& [cmd, c] : a.composed) target += c * command(cmd);
+        } else {
+            target = command(a.command);
         }
         double v;
         if (!std::isfinite(target)) {
@@ -343,14 +447,9 @@ void robot::control(core::signal_bus& bus, double dt, double t_ms) {
             v = a.control.kp * e + a.control.ki * a.integral + a.control.kd * (e - a.previous_error) / dt;
             a.previous_error = e;
         }
-        v = std::clamp(v, -jm.velocity, jm.velocity);
-        if (a.hinge) {
-            dJointSetHingeParam(a.id, dParamVel, v);
-            dJointSetHingeParam(a.id, dParamFMax, jm.effort);
-        } else {
-            dJointSetSliderParam(a.id, dParamVel, v);
-            dJointSetSliderParam(a.id, dParamFMax, jm.effort);
-        }
+        // an effort the file leaves unlimited is the controller's own (ODE cannot solve a motor of
+        // unbounded force against a joint stop or a contact)
+        set_motor(a.id, a.hinge, std::clamp(v, -jm.velocity, jm.velocity), std::isfinite(jm.effort) ? jm.effort : a.control.max_effort);
     }
 }
 

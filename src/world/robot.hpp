@@ -54,7 +54,9 @@ private:
         std::size_t command, angle_out, velocity_out;
         double integral = 0, previous_error = 0;
         std::vector<std::pair<std::size_t, double>> composed;  ///< virtual commands and coefficients, if any
+        std::size_t leader;  ///< the actuator a mimic joint follows, or no_command
     };
+    static constexpr std::size_t no_command = static_cast<std::size_t>(-1);
     struct virtual_readout {
         std::size_t out;
         std::vector<std::pair<std::size_t, double>> weights;  ///< actuator → weight (the pseudo-inverse)

@@ -1,10 +1,15 @@
 // SDF (libsdformat) → robot_model, the same description a URDF gives, so bodies, controllers and
 // sensors are built alike. libsdformat resolves SDF's frames (poses relative_to any frame, axes
 // expressed_in one); here every link is placed in its parent link's frame and every axis in the
-// child link's, as URDF has them. Warnings are errors: an element libsdformat does not know
-// would otherwise be dropped with a line on the console.
+// child link's, as URDF has them; a joint may sit anywhere in its child (its anchor). Nested
+// models are flattened into scoped names (`inner::link`), as Gazebo names them; a joint to
+// `world` hangs the robot from a static "world" link, as a URDF does. Warnings are errors: an
+// element libsdformat does not know would otherwise be dropped with a line on the console.
 #include <algorithm>
+#include <cmath>
 #include <deque>
+#include <map>
+#include <optional>
 #include <filesystem>
 #include <regex>
 
@@ -27,10 +32,38 @@ transform to_transform(const ignition::math::Pose3d& p) {
     return t;
 }
 
+// a link of the model or of a nested one, under its scoped name, placed in the top model's frame
+struct flat_link {
+    const sdf::Link* link;
+    std::string name;
+    transform in_model;
+};
+
+struct flat_joint {
+    const sdf::Joint* joint;
+    std::string name, parent, child;  ///< scoped; parent may be "world"
+};
+
+// Gazebo's stock materials, which models name by <script><name> alone
+std::optional<std::array<float, 4>> gazebo_material(const std::string& name) {
+    static const std::map<std::string, std::array<float, 4>> colours = {
+        {"Gazebo/White", {1, 1, 1, 1}},          {"Gazebo/Grey", {0.7f, 0.7f, 0.7f, 1}},     {"Gazebo/Gray", {0.7f, 0.7f, 0.7f, 1}},
+        {"Gazebo/DarkGrey", {0.35f, 0.35f, 0.35f, 1}}, {"Gazebo/DarkGray", {0.35f, 0.35f, 0.35f, 1}}, {"Gazebo/Black", {0.05f, 0.05f, 0.05f, 1}},
+        {"Gazebo/FlatBlack", {0.1f, 0.1f, 0.1f, 1}}, {"Gazebo/Red", {1, 0, 0, 1}},             {"Gazebo/RedBright", {0.87f, 0.26f, 0.07f, 1}},
+        {"Gazebo/Green", {0, 1, 0, 1}},          {"Gazebo/Blue", {0, 0, 1, 1}},              {"Gazebo/SkyBlue", {0.53f, 0.81f, 0.92f, 1}},
+        {"Gazebo/Yellow", {1, 1, 0, 1}},         {"Gazebo/Orange", {1, 0.5f, 0.09f, 1}},     {"Gazebo/Purple", {1, 0, 1, 1}},
+        {"Gazebo/Turquoise", {0, 1, 1, 1}},      {"Gazebo/Gold", {0.8f, 0.65f, 0.2f, 1}},    {"Gazebo/Wood", {0.55f, 0.4f, 0.25f, 1}},
+        {"Gazebo/WoodFloor", {0.55f, 0.4f, 0.25f, 1}}, {"Gazebo/Bricks", {0.6f, 0.3f, 0.2f, 1}}, {"Gazebo/ZincYellow", {0.9f, 0.85f, 0.2f, 1}},
+    };
+    const auto c = colours.find(name);
+    if (c == colours.end()) return std::nullopt;
+    return c->second;
+}
+
 struct sdf_reader {
     std::string file, text;
     core::source_loc at;
-    std::vector<std::string> package_path;
+    uri_resolver uris;
     mesh_cache meshes;
 
     // line `line` of this file, at its first character that is not a blank
@@ -53,17 +86,36 @@ struct sdf_reader {
         throw core::input_error(place_of(e), what, expected);
     }
 
-    [[noreturn]] void rejected(const sdf::Errors& errors) const {
-        const sdf::Error& e = errors.front();
+    // an error's place: its line, or for errors that carry none (a name used twice, an invalid
+    // inertia) the element it names, in brackets or after "named"
+    core::source_loc locate(const sdf::Error& e) const {
         const std::string message = e.Message();
         core::source_loc where = place(e.FilePath().value_or(file), e.LineNumber().value_or(0));
-        // some errors (a name used twice, an invalid inertia) carry no line but name the element,
-        // in brackets or after "named"
         static const std::regex named(R"(\[([^\]]+)\]|named ([^\s.]+))");
         for (auto it = std::sregex_iterator(message.begin(), message.end(), named); it != std::sregex_iterator() && where.line == 0; ++it)
             if (const auto pos = text.find(fmt::format("name=\"{}\"", (*it)[1].matched ? (*it)[1].str() : (*it)[2].str())); pos != std::string::npos)
                 where = place(file, static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(pos), '\n')) + 1);
-        throw core::input_error(where, fmt::format("not a valid SDF model: {}", core::echo(message, 240)), "an SDF file libsdformat accepts, with one <model>");
+        return where;
+    }
+
+    [[noreturn]] void rejected(const sdf::Errors& errors) const {
+        throw core::input_error(locate(errors.front()), fmt::format("not a valid SDF model: {}", core::echo(errors.front().Message(), 240)),
+                                "an SDF file libsdformat accepts, with one <model>");
+    }
+
+    // What Gazebo loads despite libsdformat's complaint, a warning here as there: an inertia that
+    // breaks the triangle inequality (ODE checks only that it is positive definite), a <script>
+    // material without a <uri> (a stock material, drawn in its colour). The rest are errors.
+    sdf::Errors tolerate(const sdf::Errors& errors) const {
+        sdf::Errors fatal;
+        for (const auto& e : errors) {
+            const std::string m = e.Message();
+            if (e.Code() == sdf::ErrorCode::LINK_INERTIA_INVALID || m.find("<script> element is missing a child <uri>") != std::string::npos)
+                fmt::print(stderr, "neuroloop: warning: {}: {}\n", locate(e).str(), m);
+            else
+                fatal.push_back(e);
+        }
+        return fatal;
     }
 
     shape read_geometry(const sdf::Geometry& g, const std::string& where) {
@@ -88,7 +140,7 @@ struct sdf_reader {
                 const auto uri = m.Element() ? m.Element()->FindElement("uri") : nullptr;
                 const core::source_loc loc = place_of(uri ? uri : m.Element());
                 const std::string from = m.FilePath().empty() ? file : m.FilePath();
-                s = meshes.mesh_shape(resolve_model_path(m.Uri(), from, package_path, loc), {m.Scale().X(), m.Scale().Y(), m.Scale().Z()}, loc);
+                s = meshes.mesh_shape(uris.resolve(m.Uri(), from, loc), {m.Scale().X(), m.Scale().Y(), m.Scale().Z()}, loc);
                 break;
             }
             default:
@@ -97,11 +149,12 @@ struct sdf_reader {
         return s;
     }
 
-    link_model read_link(const sdf::Link& l) {
+    link_model read_link(const sdf::Link& l, const std::string& scoped_name) {
         link_model out;
-        out.name = l.Name();
+        out.name = scoped_name;
         const auto& inertial = l.Inertial();
         out.mass = inertial.MassMatrix().Mass();
+        if (out.mass < 0) fail(l.Element(), fmt::format("link '{}': negative mass {}", scoped_name, out.mass), "<mass> of at least 0");
         out.inertial = to_transform(inertial.Pose());
         const auto moi = inertial.MassMatrix().Moi();  // about the centre of mass, in the inertial frame
         for (int r = 0; r < 3; ++r)
@@ -117,9 +170,17 @@ struct sdf_reader {
         for (uint64_t k = 0; k < l.VisualCount(); ++k) {
             const sdf::Visual& v = *l.VisualByIndex(k);
             shape s = placed(v, "visual");
-            if (const sdf::Material* m = v.Material()) {
+            // a <diffuse> colour, else the colour of a stock Gazebo material named in <script>,
+            // else the mesh's own
+            const sdf::Material* m = v.Material();
+            const bool diffuse = m && m->Element() && m->Element()->HasElement("diffuse");
+            if (diffuse) {
                 const auto c = m->Diffuse();
                 s.rgba = {c.R(), c.G(), c.B(), c.A()};
+            } else if (const auto stock = m ? gazebo_material(m->ScriptName()) : std::nullopt) {
+                s.rgba = *stock;
+            } else if (s.mesh && s.mesh->rgba) {
+                s.rgba = *s.mesh->rgba;
             }
             out.visuals.push_back(s);
         }
@@ -127,85 +188,171 @@ struct sdf_reader {
         return out;
     }
 
-    joint_model read_joint(const sdf::Joint& j, const sdf::Model& model, const robot_model& r) {
+    joint_model read_joint(const flat_joint& fj, const std::vector<flat_link>& links, const robot_model& r) {
+        const sdf::Joint& j = *fj.joint;
         joint_model out;
-        out.name = j.Name();
+        out.name = fj.name;
+        out.loc = place_of(j.Element());
+        const auto refused = [&](const std::string& why) {
+            return core::input_error(out.loc, fmt::format("joint '{}': {}", fj.name, why), "revolute, continuous, prismatic, fixed, ball, universal or revolute2");
+        };
         switch (j.Type()) {
             case sdf::JointType::REVOLUTE: out.kind = joint_kind::revolute; break;
             case sdf::JointType::CONTINUOUS: out.kind = joint_kind::continuous; break;
             case sdf::JointType::PRISMATIC: out.kind = joint_kind::prismatic; break;
             case sdf::JointType::FIXED: out.kind = joint_kind::fixed; break;
-            default:
-                fail(j.Element(), fmt::format("joint '{}': its type is not supported", j.Name()), "revolute, continuous, prismatic or fixed");
+            case sdf::JointType::BALL: out.kind = joint_kind::ball; break;
+            case sdf::JointType::UNIVERSAL: out.kind = joint_kind::universal; break;
+            case sdf::JointType::REVOLUTE2: out.kind = joint_kind::revolute2; break;
+            case sdf::JointType::SCREW: throw refused("ODE has no screw joint (a rotation coupled to a slide by its thread pitch)");
+            case sdf::JointType::GEARBOX: throw refused("ODE has no gearbox joint (two hinges coupled through a reference body)");
+            default: throw refused("its type is not known");
         }
-        out.parent = r.link_index(j.ParentLinkName());
-        out.child = r.link_index(j.ChildLinkName());
-        // URDF's joint sits at its child link's origin; an SDF joint placed elsewhere in its
-        // child would move the hinge, which robot_model cannot say
+        out.parent = r.link_index(fj.parent);
+        out.child = r.link_index(fj.child);
+        const auto in_model = [&](const std::string& name) {
+            for (const auto& l : links)
+                if (l.name == name) return l.in_model;
+            return transform::Identity();  // "world": the model's frame
+        };
+        out.origin = in_model(fj.parent).inverse() * in_model(fj.child);
+        // the joint's place in its child link: the hinge's point, wherever the file puts it
+        const std::string child_in_scope = j.ChildLinkName();
         ignition::math::Pose3d in_child;
-        if (const auto e = j.SemanticPose().Resolve(in_child, j.ChildLinkName()); !e.empty()) rejected(e);
-        if (in_child.Pos().Length() > 1e-12)
-            fail(j.Element(), fmt::format("joint '{}' is {} m from its child link's origin", j.Name(), in_child.Pos().Length()),
-                 fmt::format("the joint at the origin of link '{}' (its <pose> relative_to the joint, as tools/make_sdf.py writes)", j.ChildLinkName()));
-        ignition::math::Pose3d child;
-        if (const auto e = model.LinkByName(j.ChildLinkName())->SemanticPose().Resolve(child, j.ParentLinkName()); !e.empty()) rejected(e);
-        out.origin = to_transform(child);
-        if (const sdf::JointAxis* a = j.Axis(0)) {
-            ignition::math::Vector3d xyz;
-            if (const auto e = a->ResolveXyz(xyz, j.ChildLinkName()); !e.empty()) rejected(e);
-            out.axis = {xyz.X(), xyz.Y(), xyz.Z()};
-            if (out.kind != joint_kind::continuous) out.lower = a->Lower(), out.upper = a->Upper();
-            out.effort = a->Effort();
-            out.velocity = a->MaxVelocity();
+        if (const auto e = j.SemanticPose().Resolve(in_child, child_in_scope); !e.empty()) rejected(e);
+        out.anchor = {in_child.Pos().X(), in_child.Pos().Y(), in_child.Pos().Z()};
+        const auto axis = [&](unsigned k, Eigen::Vector3d& xyz) {
+            const sdf::JointAxis* a = j.Axis(k);
+            if (!a) return a;
+            ignition::math::Vector3d v;
+            if (const auto e = a->ResolveXyz(v, child_in_scope); !e.empty()) rejected(e);
+            xyz = {v.X(), v.Y(), v.Z()};
+            return a;
+        };
+        if (const sdf::JointAxis* a = axis(0, out.axis)) {
+            // SDF's defaults mean "no limit": ±1e16 for positions, -1 (or inf) for effort and velocity
+            if (out.kind == joint_kind::revolute || out.kind == joint_kind::prismatic) {
+                if (a->Lower() > -1e16) out.lower = a->Lower();
+                if (a->Upper() < 1e16) out.upper = a->Upper();
+            }
+            if (a->Effort() >= 0 && std::isfinite(a->Effort())) out.effort = a->Effort();
+            if (a->MaxVelocity() >= 0 && std::isfinite(a->MaxVelocity())) out.velocity = a->MaxVelocity();
+            out.damping = a->Damping(), out.friction = a->Friction();
         }
-        check_joint(out, place_of(j.Element()), file);
+        axis(1, out.axis2);
+        check_joint(out);
         return out;
+    }
+
+    // the links and joints of `m` and of the models nested in it, scoped as `prefix…`, with
+    // every link placed in the top model's frame (`m` is at `model_in_top` in it)
+    void flatten(const sdf::Model& m, const std::string& prefix, const transform& model_in_top, std::vector<flat_link>& links, std::vector<flat_joint>& joints) {
+        for (uint64_t k = 0; k < m.LinkCount(); ++k) {
+            const sdf::Link* l = m.LinkByIndex(k);
+            ignition::math::Pose3d pose;
+            if (const auto e = l->SemanticPose().Resolve(pose); !e.empty()) rejected(e);
+            links.push_back({l, prefix + l->Name(), model_in_top * to_transform(pose)});
+        }
+        for (uint64_t k = 0; k < m.JointCount(); ++k) {
+            const sdf::Joint* j = m.JointByIndex(k);
+            std::string parent, child;
+            if (const auto e = j->ResolveParentLink(parent); !e.empty()) rejected(e);
+            if (const auto e = j->ResolveChildLink(child); !e.empty()) rejected(e);
+            joints.push_back({j, prefix + j->Name(), parent == "world" ? parent : prefix + parent, prefix + child});
+        }
+        for (uint64_t k = 0; k < m.ModelCount(); ++k) {
+            const sdf::Model* nested = m.ModelByIndex(k);
+            ignition::math::Pose3d pose;
+            if (const auto e = nested->SemanticPose().Resolve(pose); !e.empty()) rejected(e);
+            flatten(*nested, prefix + nested->Name() + "::", model_in_top * to_transform(pose), links, joints);
+        }
     }
 };
 
 }  // namespace
 
-robot_model load_sdf(const std::string& file, const core::source_loc& referenced_at, const std::vector<std::string>& package_path) {
-    sdf_reader rd{file, core::read_input_file(file, referenced_at, "SDF file"), referenced_at, package_path, {}};
+robot_model load_sdf(const std::string& file, const core::source_loc& referenced_at, const std::vector<std::string>& search_path) {
+    sdf_reader rd{file, core::read_input_file(file, referenced_at, "SDF file"), referenced_at, uri_resolver(search_path), {}};
     sdf::ParserConfig config;
     config.SetWarningsPolicy(sdf::EnforcementPolicy::ERR);
     config.SetUnrecognizedElementsPolicy(sdf::EnforcementPolicy::ERR);
+    // <include><uri>model://…</uri> found as meshes are; "" tells libsdformat it was not
+    config.SetFindCallback([&](const std::string& uri) { return rd.uris.find(uri, file).value_or(""); });
     sdf::Root root;
     sdf::Console::Instance()->SetQuiet(true);  // its errors come back to us, to be placed in the file
-    if (const sdf::Errors errors = root.Load(file, config); !errors.empty()) rd.rejected(errors);
+    if (const sdf::Errors errors = rd.tolerate(root.Load(file, config)); !errors.empty()) rd.rejected(errors);
     const sdf::Model* model = root.Model();
     if (!model) throw core::input_error({file}, "no <model> in the SDF file", "an SDF file with one <model> (a <world> is a scene's business)");
-    if (model->ModelCount() > 0) rd.fail(model->ModelByIndex(0)->Element(), "a nested <model>", "one <model> of links and joints");
     robot_model r;
     r.name = model->Name();
     r.file = file;
-    // the root is the link no joint has as its child; links and joints breadth-first from it,
-    // so parents are built first, as from a URDF
-    std::vector<const sdf::Joint*> joints;
-    for (uint64_t k = 0; k < model->JointCount(); ++k) {
-        joints.push_back(model->JointByIndex(k));
-        if (joints.back()->ParentLinkName() == "world")
-            rd.fail(joints.back()->Element(), fmt::format("joint '{}' is attached to the world", joints.back()->Name()), "a free model (a scene's fixed_base welds it where it starts)");
+    std::vector<flat_link> links;
+    std::vector<flat_joint> joints;
+    rd.flatten(*model, "", transform::Identity(), links, joints);
+    const auto link_named = [&](const std::string& name) {
+        return std::find_if(links.begin(), links.end(), [&](const flat_link& l) { return l.name == name; });
+    };
+    // the root: "world" where a joint holds the model to it (a static link at the model's frame,
+    // as in a URDF), else the first link no joint has as its child; every other link that is no
+    // joint's child floats free of it, as in Gazebo
+    const bool to_world = std::any_of(joints.begin(), joints.end(), [](const flat_joint& j) { return j.parent == "world"; });
+    std::vector<std::string> roots;
+    if (to_world) roots.push_back("world");
+    for (const auto& l : links)
+        if (std::none_of(joints.begin(), joints.end(), [&](const flat_joint& j) { return j.child == l.name; })) roots.push_back(l.name);
+    if (roots.empty()) rd.fail(model->Element(), fmt::format("model '{}': every link is some joint's child, none is the root", model->Name()), "a link that is no joint's child");
+    if (to_world) r.links.push_back({"world", 0, transform::Identity(), Eigen::Matrix3d::Zero(), {}, {}});
+    std::deque<std::string> todo;
+    const auto visit = [&](const std::string& name) {
+        if (name != "world") r.links.push_back(rd.read_link(*link_named(name)->link, name));
+        todo.push_back(name);
+    };
+    visit(roots.front());
+    // links and joints breadth-first from the root, so parents are built first, as from a URDF
+    std::vector<const flat_joint*> order, loops;
+    const auto descend = [&] {
+        while (!todo.empty()) {
+            const std::string l = todo.front();
+            todo.pop_front();
+            for (const auto& j : joints)
+                if (j.parent == l) {
+                    // a second way to a link closes a kinematic loop: its joint joins two bodies
+                    // placed already, as ODE and Gazebo allow
+                    if (r.link_index(j.child) >= 0) {
+                        loops.push_back(&j);
+                        continue;
+                    }
+                    order.push_back(&j);
+                    visit(j.child);
+                }
+        }
+    };
+    descend();
+    for (std::size_t k = 1; k < roots.size(); ++k) {
+        visit(roots[k]);
+        descend();
     }
-    std::vector<const sdf::Link*> roots;
-    for (uint64_t k = 0; k < model->LinkCount(); ++k) {
-        const sdf::Link* l = model->LinkByIndex(k);
-        if (std::none_of(joints.begin(), joints.end(), [&](const sdf::Joint* j) { return j->ChildLinkName() == l->Name(); })) roots.push_back(l);
+    // a free link hangs from the root by a floating joint, which builds no constraint
+    for (std::size_t k = 0; k < r.links.size(); ++k) {
+        const std::string& name = r.links[k].name;
+        const auto incoming = std::find_if(order.begin(), order.end(), [&](const flat_joint* j) { return j->child == name; });
+        if (incoming != order.end()) {
+            r.joints.push_back(rd.read_joint(**incoming, links, r));
+        } else if (k != 0) {
+            joint_model free;
+            free.name = name + "::free";
+            free.kind = joint_kind::floating;
+            free.parent = 0, free.child = static_cast<int>(k);
+            free.origin = (r.links[0].name == "world" ? transform::Identity() : link_named(r.links[0].name)->in_model).inverse() * link_named(name)->in_model;
+            free.loc = rd.place_of(link_named(name)->link->Element());
+            r.joints.push_back(free);
+        }
     }
-    if (roots.size() != 1)
-        rd.fail(model->Element(), fmt::format("model '{}' has {} links that are no joint's child", model->Name(), roots.size()), "one root link, every other link the child of one joint");
-    std::deque<const sdf::Link*> todo{roots.front()};
-    while (!todo.empty()) {
-        const sdf::Link* l = todo.front();
-        todo.pop_front();
-        r.links.push_back(rd.read_link(*l));
-        for (const sdf::Joint* j : joints)
-            if (j->ParentLinkName() == l->Name()) todo.push_back(model->LinkByName(j->ChildLinkName()));
+    for (const flat_joint* j : loops) {
+        r.joints.push_back(rd.read_joint(*j, links, r));
+        r.joints.back().closes_loop = true;
     }
-    for (const auto& l : r.links)
-        for (const sdf::Joint* j : joints)
-            if (j->ParentLinkName() == l.name) r.joints.push_back(rd.read_joint(*j, *model, r));
-    if (r.links.size() != model->LinkCount()) rd.fail(model->Element(), "links that joints do not connect to the root", "a tree of links");
+    if (r.links.size() != links.size() + (to_world ? 1 : 0)) rd.fail(model->Element(), "links that joints do not connect", "a tree of links");
     require_finite(r, referenced_at);
     return r;
 }

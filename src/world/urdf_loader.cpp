@@ -49,7 +49,7 @@ struct urdfdom_messages final : console_bridge::OutputHandler {
 struct loader {
     std::string file;
     core::source_loc at;
-    std::vector<std::string> package_path;
+    uri_resolver uris;
     mesh_cache meshes;
     std::string_view text;  ///< the URDF's text, to give places in it
 
@@ -98,7 +98,7 @@ struct loader {
             case urdf::Geometry::MESH: {
                 const auto& m = static_cast<const urdf::Mesh&>(*g);
                 const core::source_loc at = place_of(m.filename);
-                s = meshes.mesh_shape(resolve_model_path(m.filename, file, package_path, at), {m.scale.x, m.scale.y, m.scale.z}, at);
+                s = meshes.mesh_shape(uris.resolve(m.filename, file, at), {m.scale.x, m.scale.y, m.scale.z}, at);
                 break;
             }
             default:
@@ -148,7 +148,13 @@ struct loader {
             shape s;
             if (!read_geometry(v->geometry, s, fmt::format("link '{}' visual", l.name))) continue;
             s.origin = to_transform(v->origin);
-            if (v->material) s.rgba = {v->material->color.r, v->material->color.g, v->material->color.b, v->material->color.a};
+            // urdfdom gives a <material> with a texture and no <color> black: the mesh's own colour is nearer
+            const auto* mat = v->material.get();
+            const bool textured_only = mat && !mat->texture_filename.empty() && mat->color.r == 0 && mat->color.g == 0 && mat->color.b == 0;
+            if (mat && !textured_only)
+                s.rgba = {mat->color.r, mat->color.g, mat->color.b, mat->color.a};
+            else if (s.mesh && s.mesh->rgba)
+                s.rgba = *s.mesh->rgba;
             out.visuals.push_back(s);
         }
         for (const auto& c : l.collision_array) {
@@ -160,28 +166,58 @@ struct loader {
         return out;
     }
 
+    // file:line:col of the <joint> element named `name`
+    core::source_loc joint_place(const std::string& name) const {
+        const std::regex element(fmt::format(R"(<joint\b[^>]*\bname\s*=\s*["']{}["'])", std::regex_replace(name, std::regex(R"([.^$|()\[\]{{}}*+?\\])"), R"(\$&)")));
+        std::match_results<std::string_view::const_iterator> m;
+        if (!std::regex_search(text.begin(), text.end(), m, element)) return {file};
+        const auto pos = static_cast<std::size_t>(m.position(0));
+        const auto line_start = text.rfind('\n', pos);
+        return {file, static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(pos), '\n')) + 1,
+                static_cast<int>(line_start == std::string_view::npos ? pos + 1 : pos - line_start)};
+    }
+
     joint_model read_joint(const urdf::Joint& j, const robot_model& r) {
         joint_model out;
         out.name = j.name;
+        out.loc = joint_place(j.name);
         switch (j.type) {
             case urdf::Joint::REVOLUTE: out.kind = joint_kind::revolute; break;
             case urdf::Joint::CONTINUOUS: out.kind = joint_kind::continuous; break;
             case urdf::Joint::PRISMATIC: out.kind = joint_kind::prismatic; break;
             case urdf::Joint::FIXED: out.kind = joint_kind::fixed; break;
-            default: fail(fmt::format("joint '{}': floating and planar joints are not supported", j.name), "revolute, continuous, prismatic or fixed");
+            case urdf::Joint::FLOATING: out.kind = joint_kind::floating; break;
+            default:
+                throw core::input_error(out.loc, fmt::format("joint '{}': a planar joint cannot be built in ODE, whose plane joint holds a body to the world's x-y plane", j.name),
+                                        "revolute, continuous, prismatic, fixed or floating");
         }
         out.parent = r.link_index(j.parent_link_name);
         out.child = r.link_index(j.child_link_name);
         out.origin = to_transform(j.parent_to_joint_origin_transform);
         out.axis = Eigen::Vector3d(j.axis.x, j.axis.y, j.axis.z);
+        // URDF: limits only for revolute and prismatic joints, effort and velocity optional for
+        // continuous ones (urdfdom gives 0 where an attribute is missing, read as no limit)
         if (j.limits) {
-            out.lower = j.limits->lower;
-            out.upper = j.limits->upper;
-            out.effort = j.limits->effort;
-            out.velocity = j.limits->velocity;
+            if (out.kind == joint_kind::revolute || out.kind == joint_kind::prismatic) out.lower = j.limits->lower, out.upper = j.limits->upper;
+            if (j.limits->effort != 0) out.effort = j.limits->effort;
+            if (j.limits->velocity != 0) out.velocity = j.limits->velocity;
         }
-        check_joint(out, at, file);
+        if (j.dynamics) out.damping = j.dynamics->damping, out.friction = j.dynamics->friction;
+        check_joint(out);
         return out;
+    }
+
+    // a <mimic> names a joint that may come later in the tree: resolved once all are read
+    void read_mimics(const urdf::ModelInterface& m, robot_model& r) const {
+        for (auto& out : r.joints) {
+            const auto& j = *m.getJoint(out.name);
+            if (!j.mimic) continue;
+            const int leader = r.joint_index(j.mimic->joint_name);
+            if (leader < 0 || !r.joints[static_cast<std::size_t>(leader)].actuated() || !out.actuated() || r.joints[static_cast<std::size_t>(leader)].mimic.leader >= 0)
+                throw core::input_error(out.loc, fmt::format("joint '{}' mimics '{}', which is not a revolute, continuous or prismatic joint of its own", out.name, j.mimic->joint_name),
+                                        "<mimic joint=\"…\"> naming a movable joint that mimics no other, on a movable joint");
+            out.mimic = {leader, j.mimic->multiplier, j.mimic->offset};
+        }
     }
 };
 
@@ -200,13 +236,16 @@ int robot_model::joint_index(const std::string& n) const {
 }
 
 robot_model load_urdf(const std::string& file, const core::source_loc& referenced_at, const std::vector<std::string>& package_path) {
-    loader ld{file, referenced_at, package_path, {}, {}};
+    loader ld{file, referenced_at, uri_resolver(package_path), {}, {}};
     const std::string text = core::read_input_file(file, referenced_at, "URDF file");
     ld.text = text;
     // urdfdom reports broken XML without its line: parse it first where the line is known
     if (TiXmlDocument xml; xml.Parse(text.c_str()), xml.Error())
         throw core::input_error({file, xml.ErrorRow(), xml.ErrorCol()}, fmt::format("not well-formed XML: {}", xml.ErrorDesc()), "a well-formed URDF");
     ld.require_finite_numbers(text);
+    if (text.find("<xacro:") != std::string::npos)
+        throw core::input_error({file}, "a xacro file (it uses xacro: elements), and Debian has no xacro processor",
+                                "a URDF: expand it where ROS is installed (`xacro robot.urdf.xacro > robot.urdf`) and name the .urdf");
     urdfdom_messages messages(file);
     const urdf::ModelInterfaceSharedPtr m = urdf::parseURDF(text);
     if (!m) ld.rejected(messages.first_error);
@@ -229,6 +268,7 @@ robot_model load_urdf(const std::string& file, const core::source_loc& reference
         for (const auto& j : l->child_joints) r.joints.push_back(ld.read_joint(*j, r));
         for (const auto& c : l->child_links) todo.push_back(c);
     }
+    ld.read_mimics(*m, r);
     require_finite(r, referenced_at);
     return r;
 }

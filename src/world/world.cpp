@@ -64,7 +64,15 @@ void world::advance(core::tick t, core::signal_bus& bus) {
         const core::tick sub = w.physics_settings.step;
         for (; w.now + sub <= t; w.now += sub) {
             for (auto& r : w.robots) r->control(bus, w.ph.dt(), core::to_ms(w.now));
-            w.ph.step();
+            try {
+                w.ph.step();
+            } catch (const ode_failure& e) {
+                // the body that blew up, where one is not finite yet; else what ODE said
+                for (const auto& r : w.robots)
+                    if (auto f = r->check(w.physics_settings.max_speed_mps); !f.empty() && w.failure.empty()) w.failure = f;
+                if (w.failure.empty()) w.failure = fmt::format("world: ODE could not step: {}", e.what());
+                return;
+            }
         }
         for (const auto& r : w.robots)
             if (auto f = r->check(w.physics_settings.max_speed_mps); !f.empty()) {

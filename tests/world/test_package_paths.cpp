@@ -95,7 +95,9 @@ TEST(PackagePaths, a_missing_package_is_an_error_at_the_mesh_naming_what_was_sea
                             d / "more" + ", " + d / "ros_ws"),
               std::string::npos)
         << r.output;
-    EXPECT_NE(r.output.find("(expected a folder 'mymodels' in a directory of the scene's world.package_path or of ROS_PACKAGE_PATH)"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("(expected a package whose package.xml is named 'mymodels' in a folder of the scene's world.package_path, ROS_PACKAGE_PATH, AMENT_PREFIX_PATH)"),
+              std::string::npos)
+        << r.output;
 }
 
 TEST(PackagePaths, a_bad_sdf_is_an_error_at_its_line) {
@@ -122,7 +124,8 @@ TEST(PackagePaths, a_bad_sdf_is_an_error_at_its_line) {
     EXPECT_NE(r.output.find(unknown + ":6:7: not a valid SDF model: "), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("massive"), std::string::npos) << r.output;
 
-    // libsdformat's own check of the inertia names the link but not its line
+    // libsdformat's own check of the inertia names the link but not its line; Gazebo loads an
+    // inertia that only breaks the triangle inequality, but not a negative mass
     const std::string massless = d.file("massless.sdf", R"(<?xml version="1.0"?>
 <sdf version="1.8">
   <model name="m">
@@ -132,25 +135,24 @@ TEST(PackagePaths, a_bad_sdf_is_an_error_at_its_line) {
 )");
     r = run_neuroloop("run " + scene(d, "", massless) + " --out " + d / "run4");
     EXPECT_EQ(r.status, 2) << r.output;
-    EXPECT_NE(r.output.find(massless + ":4:5: not a valid SDF model: A link named a has invalid inertia"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(massless + ":4:5: link 'a': negative mass -1"), std::string::npos) << r.output;
 
-    // a joint away from its child link's origin moves the hinge, which URDF's description cannot say
-    const std::string offset = d.file("offset.sdf", R"(<?xml version="1.0"?>
+    // ODE has no screw joint: refused at the joint's line in the SDF, not at the scene's
+    const std::string screw = d.file("screw.sdf", R"(<?xml version="1.0"?>
 <sdf version="1.8">
   <model name="m">
     <link name="a"><inertial><mass>1</mass></inertial></link>
     <link name="b"><inertial><mass>1</mass></inertial></link>
-    <joint name="j" type="revolute">
-      <pose>0 0 0.1 0 0 0</pose>
+    <joint name="j" type="screw">
       <parent>a</parent><child>b</child>
-      <axis><xyz>0 1 0</xyz><limit><lower>-1</lower><upper>1</upper><effort>1</effort><velocity>1</velocity></limit></axis>
+      <axis><xyz>0 1 0</xyz></axis>
     </joint>
   </model>
 </sdf>
 )");
-    r = run_neuroloop("run " + scene(d, "", offset) + " --out " + d / "run3");
+    r = run_neuroloop("run " + scene(d, "", screw) + " --out " + d / "run3");
     EXPECT_EQ(r.status, 2) << r.output;
-    EXPECT_NE(r.output.find(offset + ":6:5: joint 'j' is 0.1 m from its child link's origin"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(screw + ":6:5: joint 'j': ODE has no screw joint"), std::string::npos) << r.output;
 }
 
 }  // namespace neuroloop::test

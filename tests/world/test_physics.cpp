@@ -116,15 +116,15 @@ TEST(Physics, urdf_models_keep_their_mass_and_joints) {
     EXPECT_EQ(dorsal, 6);
 }
 
-TEST(Physics, bad_urdf_is_an_input_error_naming_the_file) {
+TEST(Physics, a_joint_ode_cannot_build_is_an_input_error_at_its_line_in_the_urdf) {
     test::temp_dir d;
-    const std::string f = d.file("bad.urdf", "<robot name='x'><link name='a'/><joint name='j' type='floating'><parent link='a'/><child link='b'/></joint><link name='b'/></robot>");
+    const std::string f = d.file("bad.urdf", "<robot name='x'><link name='a'/>\n  <joint name='j' type='planar'><parent link='a'/><child link='b'/></joint><link name='b'/></robot>");
     try {
         load_urdf(f, {"scene.yaml", 3, 7});
         FAIL() << "no error";
     } catch (const core::input_error& e) {
-        EXPECT_NE(std::string(e.what()).find("scene.yaml:3:7"), std::string::npos) << e.what();
-        EXPECT_NE(std::string(e.what()).find("floating"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find(f + ":2:3: "), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("planar"), std::string::npos) << e.what();
     }
 }
 

@@ -22,13 +22,15 @@ struct physics_spec {
     double max_speed_mps = 50;                  ///< a body faster than this is a blow-up (exit 3)
 };
 
-enum class control_kind { position, velocity };
+enum class control_kind { position, velocity, passive };
 
 /// A joint controller: position → PID → velocity command, or a velocity command directly; the
-/// command drives ODE's joint motor with the URDF effort as its force limit.
+/// command drives ODE's joint motor with the URDF effort as its force limit. A passive joint has
+/// no motor: only its file's <dynamics> friction and damping act on it.
 struct joint_control {
     control_kind kind = control_kind::position;
     double kp = 20, ki = 0, kd = 0;  ///< position gains: (rad/s) per rad, per rad·s, per rad/s
+    double max_effort = 1000;        ///< N·m or N, where the model file gives no effort limit
 };
 
 /// A joint the robot does not have, commanded as a linear combination of real ones (the
