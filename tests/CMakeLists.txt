@@ -4,7 +4,7 @@ list(FILTER test_sources EXCLUDE REGEX "/fuzz/")  # libFuzzer targets, built by 
 add_executable(neuroloop_tests ${test_sources})
 target_include_directories(neuroloop_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(neuroloop_tests PRIVATE neuroloop_engine GTest::gtest GTest::gtest_main
-  nlohmann_json::nlohmann_json)
+  nlohmann_json::nlohmann_json PkgConfig::URDFDOM sdformat12::sdformat12)  # the references the robot-file tests compare with
 # the end-to-end tests drive the real executable and read the real scenes
 target_compile_definitions(neuroloop_tests PRIVATE
   NEUROLOOP_BINARY="$<TARGET_FILE:neuroloop>"

@@ -9,6 +9,8 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <cstdlib>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -18,6 +20,21 @@
 namespace neuroloop::test {
 
 /// A fresh directory under the system temp folder, removed at scope exit.
+/// An environment variable set for a scope, then restored.
+struct scoped_env {
+    scoped_env(std::string name, const std::string& value) : name_(std::move(name)) {
+        if (const char* v = std::getenv(name_.c_str())) old_ = v;
+        ::setenv(name_.c_str(), value.c_str(), 1);
+    }
+    ~scoped_env() { old_ ? ::setenv(name_.c_str(), old_->c_str(), 1) : ::unsetenv(name_.c_str()); }
+    scoped_env(const scoped_env&) = delete;
+    scoped_env& operator=(const scoped_env&) = delete;
+
+private:
+    std::string name_;
+    std::optional<std::string> old_;
+};
+
 struct temp_dir {
     std::filesystem::path path;
     temp_dir() {

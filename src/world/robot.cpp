@@ -111,7 +111,7 @@ robot::robot(const robot_spec& spec, robot_model model, int index, physics& ph, 
         if (const auto& m = model_.joints[j].mimic; m.leader >= 0) q0[j] = m.multiplier * q0[static_cast<std::size_t>(m.leader)] + m.offset;
     // link frames in the world at the initial joint angles
     std::vector<transform> link_world(model_.links.size(), transform::Identity());
-    link_world[model_.root] = from_xyz_rpy(spec_.xyz_m, spec_.rpy_rad);
+    link_world[model_.root] = from_xyz_rpy(spec_.xyz_m, spec_.rpy_rad) * model_.root_in_model;
     for (std::size_t j = 0; j < model_.joints.size(); ++j) {
         const auto& jm = model_.joints[j];
         if (!jm.closes_loop) link_world[jm.child] = link_world[jm.parent] * jm.origin * joint_motion(jm, q0[j]);

@@ -308,6 +308,7 @@ robot_model load_sdf(const std::string& file, const core::source_loc& referenced
         todo.push_back(name);
     };
     visit(roots.front());
+    if (!to_world) r.root_in_model = link_named(roots.front())->in_model;
     // links and joints breadth-first from the root, so parents are built first, as from a URDF
     std::vector<const flat_joint*> order, loops;
     const auto descend = [&] {
@@ -343,7 +344,7 @@ robot_model load_sdf(const std::string& file, const core::source_loc& referenced
             free.name = name + "::free";
             free.kind = joint_kind::floating;
             free.parent = 0, free.child = static_cast<int>(k);
-            free.origin = (r.links[0].name == "world" ? transform::Identity() : link_named(r.links[0].name)->in_model).inverse() * link_named(name)->in_model;
+            free.origin = r.root_in_model.inverse() * link_named(name)->in_model;
             free.loc = rd.place_of(link_named(name)->link->Element());
             r.joints.push_back(free);
         }

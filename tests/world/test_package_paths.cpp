@@ -41,11 +41,8 @@ std::string robot_urdf(const temp_dir& d) {
 )");
 }
 
-struct ros_package_path {
-    explicit ros_package_path(const std::string& value) { ::setenv("ROS_PACKAGE_PATH", value.c_str(), 1); }
-    ~ros_package_path() { ::unsetenv("ROS_PACKAGE_PATH"); }
-    ros_package_path(const ros_package_path&) = delete;
-    ros_package_path& operator=(const ros_package_path&) = delete;
+struct ros_package_path : scoped_env {
+    explicit ros_package_path(const std::string& value) : scoped_env("ROS_PACKAGE_PATH", value) {}
 };
 
 std::string scene(const temp_dir& d, const std::string& world_lines, const std::string& model) {

@@ -79,6 +79,9 @@ struct robot_model {
     std::vector<link_model> links;
     std::vector<joint_model> joints;  ///< parent before child, then the joints that close loops
     int root = 0;
+    /// The root link in the model's frame, which a scene places: the identity in URDF; an SDF
+    /// model's links have poses of their own in it.
+    transform root_in_model = transform::Identity();
     int link_index(const std::string& name) const;
     int joint_index(const std::string& name) const;
 };
