@@ -171,7 +171,12 @@ robot_model load_robot_model(const std::string& file, const core::source_loc& re
     const bool uri = file.find("://") != std::string::npos;
     std::string path = uri ? uri_resolver(search_path).resolve(file, referenced_at.file, referenced_at) : file;
     std::error_code ec;
-    if (fs::is_directory(path, ec)) path = model_folder_sdf(path, referenced_at);
+    if (fs::is_directory(path, ec)) {
+        if (!fs::exists(fs::path(path) / "model.config", ec))
+            throw core::input_error(referenced_at, fmt::format("robot file '{}' is a directory with no model.config", core::echo(path, 240)),
+                                    "a URDF or SDF file, or a Gazebo model folder");
+        path = model_folder_sdf(path, referenced_at);
+    }
     const auto extension = fs::path(path).extension();
     if (extension == ".sdf") return load_sdf(path, referenced_at, search_path);
     if (extension == ".xacro")

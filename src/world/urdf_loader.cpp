@@ -166,15 +166,30 @@ struct loader {
         return out;
     }
 
-    // file:line:col of the <joint> element named `name`
+    // file:line:col of the <joint> element named `name` (scanned by hand: std::regex recurses
+    // per character, and a long tag would overflow the stack)
     core::source_loc joint_place(const std::string& name) const {
-        const std::regex element(fmt::format(R"(<joint\b[^>]*\bname\s*=\s*["']{}["'])", std::regex_replace(name, std::regex(R"([.^$|()\[\]{{}}*+?\\])"), R"(\$&)")));
-        std::match_results<std::string_view::const_iterator> m;
-        if (!std::regex_search(text.begin(), text.end(), m, element)) return {file};
-        const auto pos = static_cast<std::size_t>(m.position(0));
-        const auto line_start = text.rfind('\n', pos);
-        return {file, static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(pos), '\n')) + 1,
-                static_cast<int>(line_start == std::string_view::npos ? pos + 1 : pos - line_start)};
+        const auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
+        const auto names = [&](std::string_view tag) {
+            for (auto at = tag.find("name"); at != std::string_view::npos; at = tag.find("name", at + 1)) {
+                if (at == 0 || !blank(tag[at - 1])) continue;
+                auto k = at + 4;
+                while (k < tag.size() && blank(tag[k])) ++k;
+                if (k >= tag.size() || tag[k++] != '=') continue;
+                while (k < tag.size() && blank(tag[k])) ++k;
+                if (k >= tag.size() || (tag[k] != '"' && tag[k] != '\'')) continue;
+                const char quote = tag[k++];
+                if (tag.substr(k, name.size()) == name && k + name.size() < tag.size() && tag[k + name.size()] == quote) return true;
+            }
+            return false;
+        };
+        for (auto pos = text.find("<joint"); pos != std::string_view::npos; pos = text.find("<joint", pos + 1))
+            if (names(text.substr(pos, text.find('>', pos) - pos))) {
+                const auto line_start = text.rfind('\n', pos);
+                return {file, static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(pos), '\n')) + 1,
+                        static_cast<int>(line_start == std::string_view::npos ? pos + 1 : pos - line_start)};
+            }
+        return {file};
     }
 
     joint_model read_joint(const urdf::Joint& j, const robot_model& r) {

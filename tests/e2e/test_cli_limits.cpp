@@ -58,7 +58,7 @@ TEST(cli_limits, directories_where_motor_channel_and_urdf_files_belong) {
     d.file("b.yaml", "dt_ms: 0.1\nchannel_files: [dir]\npopulations:\n  - {name: a, size: 2, model: lif_cond}\n");
     expect_error(check(d / "brain_scene.yaml"), "b.yaml:2:17: channel_files[0]: channel library '" + d / "dir" + "' is a directory");
     expect_error(check(d.file("urdf.yaml", "world:\n  robots:\n    - {name: r, urdf: dir}\n")),
-                 "urdf.yaml:3:23: URDF file '" + d / "dir" + "' is a directory");
+                 "urdf.yaml:3:23: robot file '" + d / "dir" + "' is a directory with no model.config");
     const std::string snake = source("models/neurosnake/neurosnake.urdf");
     expect_error(check(d.file("motor.yaml", "world:\n  robots:\n    - {name: snake, urdf: " + snake + "}\nmotor:\n  - {name: m, kind: motion, robot: snake, file: dir}\n")),
                  "motor.yaml:5:49: motor[0].file: motor file '" + d / "dir" + "' is a directory");
