@@ -55,7 +55,7 @@ def main():
         trial.step()
     summary = trial.close()
     print(f"{summary['status']}: {out}/video.mp4")
-    return 0 if summary["status"] in ("done", "completed", "ok") else 1
+    return 0 if summary["status"] == "completed" else 1
 
 
 if __name__ == "__main__":

@@ -70,11 +70,9 @@ std::pair<std::string, std::string> split_uri(const std::string& uri, std::size_
 
 }  // namespace
 
-uri_resolver::uri_resolver(std::vector<std::string> search_path) : search_(std::move(search_path)) {
-    package_roots_ = search_;
+uri_resolver::uri_resolver(std::vector<std::string> search_path) : package_roots_(search_path), model_roots_(std::move(search_path)) {
     for (const auto& d : env_path("ROS_PACKAGE_PATH")) package_roots_.push_back(d);
     for (const auto& d : env_path("AMENT_PREFIX_PATH")) package_roots_.push_back((fs::path(d) / "share").string());
-    model_roots_ = search_;
     for (const char* v : {"GZ_SIM_RESOURCE_PATH", "IGN_GAZEBO_RESOURCE_PATH", "GAZEBO_MODEL_PATH", "SDF_PATH"})
         for (const auto& d : env_path(v)) model_roots_.push_back(d);
 }

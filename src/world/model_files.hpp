@@ -37,7 +37,7 @@ public:
     std::string resolve(const std::string& uri, const std::string& model_file, const core::source_loc& at);
 
 private:
-    std::vector<std::string> search_, package_roots_, model_roots_;
+    std::vector<std::string> package_roots_, model_roots_;
     std::optional<std::map<std::string, std::string>> packages_;  ///< package.xml name → folder
 };
 

@@ -39,6 +39,17 @@ struct flat_link {
     transform in_model;
 };
 
+const flat_link* find_link(const std::vector<flat_link>& links, const std::string& name) {
+    const auto l = std::find_if(links.begin(), links.end(), [&](const flat_link& f) { return f.name == name; });
+    return l == links.end() ? nullptr : &*l;
+}
+
+// a link's pose in the top model's frame; "world" is the model's frame itself
+transform pose_in_model(const std::vector<flat_link>& links, const std::string& name) {
+    const flat_link* l = find_link(links, name);
+    return l ? l->in_model : transform::Identity();
+}
+
 struct flat_joint {
     const sdf::Joint* joint;
     std::string name, parent, child;  ///< scoped; parent may be "world"
@@ -210,12 +221,7 @@ struct sdf_reader {
         }
         out.parent = r.link_index(fj.parent);
         out.child = r.link_index(fj.child);
-        const auto in_model = [&](const std::string& name) {
-            for (const auto& l : links)
-                if (l.name == name) return l.in_model;
-            return transform::Identity();  // "world": the model's frame
-        };
-        out.origin = in_model(fj.parent).inverse() * in_model(fj.child);
+        out.origin = pose_in_model(links, fj.parent).inverse() * pose_in_model(links, fj.child);
         // the joint's place in its child link: the hinge's point, wherever the file puts it
         const std::string child_in_scope = j.ChildLinkName();
         ignition::math::Pose3d in_child;
@@ -289,9 +295,7 @@ robot_model load_sdf(const std::string& file, const core::source_loc& referenced
     std::vector<flat_link> links;
     std::vector<flat_joint> joints;
     rd.flatten(*model, "", transform::Identity(), links, joints);
-    const auto link_named = [&](const std::string& name) {
-        return std::find_if(links.begin(), links.end(), [&](const flat_link& l) { return l.name == name; });
-    };
+    const auto link_named = [&](const std::string& name) { return find_link(links, name); };
     // the root: "world" where a joint holds the model to it (a static link at the model's frame,
     // as in a URDF), else the first link no joint has as its child; every other link that is no
     // joint's child floats free of it, as in Gazebo
