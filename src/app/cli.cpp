@@ -36,6 +36,9 @@ const CLI::Validator duration_check(
     },
     "SECONDS");
 
+// `--out ""` would otherwise fall back to the default folder, as if --out had not been given
+const CLI::Validator folder_check([](std::string& s) -> std::string { return s.empty() ? "an empty path: expected the folder for the run" : std::string(); }, "DIR");
+
 // a seed is a whole number as the scene's seed: key is (0 to 2^53); "-1" would wrap to 2^64 - 1
 const CLI::Validator seed_check(
     [](std::string& s) -> std::string {
@@ -81,7 +84,7 @@ int main(int argc, char** argv) {
     r.argv.assign(argv, argv + argc);
     auto* run = cli.add_subcommand("run", "run a scenario and write its run directory");
     run->add_option("scene", r.scene, "scenario file (YAML)")->required();
-    run->add_option("--out", r.out, "run directory (default runs/<scene>-<UTC time>)");
+    run->add_option("--out", r.out, "run directory (default runs/<scene>-<UTC time>)")->check(folder_check);
     run->add_option("--duration-s", r.duration_s, "simulated seconds (overrides the scenario)")->check(duration_check);
     run->add_option("--seed", r.seed, "random seed (overrides the scenario)")->check(seed_check);
     run->add_option("--set", r.set, "override scene keys, a YAML map: '{brain_scale: 1, world.physics.erp: 0.3}'");
@@ -129,6 +132,9 @@ int main(int argc, char** argv) {
     }
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
+    // a file-size limit (ulimit -f) would kill the process mid-row; ignored, the write fails with
+    // EFBIG and the run ends as on a full disk: exit 1, whole rows, summary.json "failed"
+    std::signal(SIGXFSZ, SIG_IGN);
     auto& ranks = core::ranks::world();
     if (launched_without_mpi(ranks)) return 2;
     r.threads = r.threads ? usable_threads(r.threads) : core::usable_cores();

@@ -192,3 +192,14 @@ TEST(cli_limits, a_huge_value_is_echoed_cut_short) {
         EXPECT_NE(r.output.find(std::string(80, 'x') + "…"), std::string::npos) << r.output.substr(0, 300);
     }
 }
+
+TEST(cli_limits, an_empty_out_is_refused_not_taken_for_the_default_folder) {
+    temp_dir d;
+    d.file("brain.yaml", brain_yaml);
+    const auto scene = d.file("s.yaml", "brain: brain.yaml\nduration_s: 0.01\n");
+    const auto r = run_command("cd " + d.path.string() + " && " + std::string(NEUROLOOP_BINARY) + " run " + scene + " --out ''");
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("--out"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("an empty path"), std::string::npos) << r.output;
+    EXPECT_FALSE(std::filesystem::exists(d / "runs")) << "it ran into the default folder";
+}

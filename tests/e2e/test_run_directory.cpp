@@ -5,9 +5,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <map>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -52,6 +54,28 @@ TEST(run_directory, a_write_error_fails_the_run_and_publishes_nothing_partial) {
     const auto s = summary_of(d / "r");
     EXPECT_EQ(s["status"], "failed");
     EXPECT_NE(s["error"].get<std::string>().find("File too large"), std::string::npos) << s["error"];
+}
+
+TEST(run_directory, a_file_size_limit_ends_the_run_as_a_full_disk_does_not_by_a_signal) {
+    // no `trap '' XFSZ` here: the program itself must not die of SIGXFSZ (exit 153)
+    temp_dir d;
+    const auto r = run_command("ulimit -f 64; exec " + std::string(NEUROLOOP_BINARY) + " run " + coba + " --duration-s 2 --no-video --out " + d / "r");
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_NE(r.output.find("File too large"), std::string::npos) << r.output;
+    const auto s = summary_of(d / "r");
+    EXPECT_EQ(s["status"], "failed");
+    // what reached the disk is whole rows, in every file
+    const std::pair<const char*, long> files[] = {{"spikes.csv", 2}, {"traces.csv", 2}, {"events.csv", 3}};
+    std::size_t written = 0;
+    for (const auto& [name, commas] : files) {
+        const std::string part = read_file(d / "r/" + name + ".part");
+        written += part.size();
+        if (part.empty()) continue;
+        EXPECT_EQ(part.back(), '\n') << name << ": the last row is cut";
+        std::istringstream rows(part);
+        for (std::string row; std::getline(rows, row);) EXPECT_EQ(std::count(row.begin(), row.end(), ','), commas) << name << ": " << row;
+    }
+    EXPECT_GT(written, 0u);
 }
 
 TEST(run_directory, a_killed_run_keeps_whole_rows_up_to_its_last_simulated_second) {
