@@ -51,7 +51,7 @@ channel_spec read_channel(const yaml_value& v) {
     c.name = v.at("name").as_string();
     c.e_rev_mV = v.at("e_rev_mV").as_number();
     c.calcium = v.has("calcium") && v.at("calcium").as_bool();
-    for (const auto& g : v.at("gates").items()) {
+    for (const auto& g : v.at("gates").named_items("gate")) {
         gate_spec gs;
         gs.loc = g.loc();
         gs.name = g.at("name").as_string();
@@ -119,7 +119,7 @@ population_spec read_population(const yaml_value& v) {
     if (auto params = v.get("params"))
         for (const auto& [key, value] : params->entries()) p.params[key] = {value.as_number(), value.loc()};
     if (auto receptors = v.get("receptors"))
-        for (const auto& r : receptors->items()) {
+        for (const auto& r : receptors->named_items("receptor")) {
             receptor_spec rs;
             rs.loc = r.loc();
             rs.name = r.at("name").as_string();
@@ -154,7 +154,7 @@ population_spec read_population(const yaml_value& v) {
             p.channels.push_back(u);
         }
     if (auto compartments = v.get("compartments"))
-        for (const auto& c : compartments->items()) {
+        for (const auto& c : compartments->named_items("compartment")) {
             compartment_spec cs;
             cs.loc = c.loc();
             for (const auto& [key, value] : c.entries()) {
@@ -356,21 +356,21 @@ brain_spec read_brain_file(const std::string& file) {
         for (const auto& f : files->items()) {
             const auto library = yaml_value::load_file(f.as_input_file(file, "channel library", core::max_text_bytes), f.loc(), "channel library");
             b.channel_files.push_back(library.file());
-            for (const auto& c : library.at("channels").items()) b.channels.push_back(read_channel(c));
+            for (const auto& c : library.at("channels").named_items("channel")) b.channels.push_back(read_channel(c));
             library.finish();
         }
     if (auto channels = root.get("channels"))
-        for (const auto& c : channels->items()) b.channels.push_back(read_channel(c));
+        for (const auto& c : channels->named_items("channel")) b.channels.push_back(read_channel(c));
     if (auto ensembles = root.get("ensembles"))
-        for (const auto& e : ensembles->items()) b.ensembles.push_back(read_ensemble(e));
+        for (const auto& e : ensembles->named_items("ensemble")) b.ensembles.push_back(read_ensemble(e));
     if (auto populations = b.ensembles.empty() ? std::optional{root.at("populations")} : root.get("populations"))
-        for (const auto& p : populations->items()) b.populations.push_back(read_population(p));
+        for (const auto& p : populations->named_items("population")) b.populations.push_back(read_population(p));
     if (auto connections = root.get("connections"))
         for (const auto& c : connections->items()) b.connections.push_back(read_connection(c));
     if (auto projections = root.get("projections"))
-        for (const auto& p : projections->items()) b.projections.push_back(read_projection(p, b.dt_ms));
+        for (const auto& p : projections->named_items("projection")) b.projections.push_back(read_projection(p, b.dt_ms));
     if (auto stimuli = root.get("stimuli"))
-        for (const auto& s : stimuli->items()) b.stimuli.push_back(read_stimulus(s, b.stimuli.size()));
+        for (const auto& s : stimuli->named_items("stimulus")) b.stimuli.push_back(read_stimulus(s, b.stimuli.size()));
     b.record.loc = root.loc();
     if (auto record = root.get("record")) b.record = read_record(*record);
     root.finish();

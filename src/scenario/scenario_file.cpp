@@ -113,9 +113,9 @@ scenario_spec read_root(const yaml_value& root, const std::string& file) {
     s.step = core::ticks_from_ms(step ? step->as_number(0.001, 1000) : 1.0, s.step_loc, "step_ms");
     if (auto video = root.get("video")) read_video(*video, s);
     if (auto cameras = root.get("cameras"))
-        for (const auto& c : cameras->items()) s.cameras.push_back(read_camera(c));
+        for (const auto& c : cameras->named_items("camera")) s.cameras.push_back(read_camera(c));
     if (auto sensors = root.get("sensors"))
-        for (const auto& v : sensors->items()) {
+        for (const auto& v : sensors->named_items("sensor")) {
             loop::sensor_spec x;
             x.loc = v.loc();
             x.name = v.at("name").as_string();
@@ -147,9 +147,9 @@ scenario_spec read_root(const yaml_value& root, const std::string& file) {
     else
         s.world.physics.step = s.step;  // an empty world integrates nothing (see read_world)
     if (auto tfs = root.get("transfer_functions"))
-        for (const auto& t : tfs->items()) s.transfer_functions.push_back(read_transfer_function(t));
+        for (const auto& t : tfs->named_items("transfer function")) s.transfer_functions.push_back(read_transfer_function(t));
     if (auto motor = root.get("motor"))
-        for (const auto& m : motor->items()) s.motor.push_back(read_motor_program(m, file));
+        for (const auto& m : motor->named_items("motor program")) s.motor.push_back(read_motor_program(m, file));
     root.finish();
     if (!s.brain_files.empty()) s.brain = read_brain_files(s.brain_files);
     if (brain_scale) {

@@ -141,9 +141,9 @@ world::world_spec read_world(const yaml_value& v, const std::string& file, core:
     if (auto packages = v.get("package_path"))
         for (const auto& dir : packages->items()) w.package_path.push_back(resolve_path(dir.as_string(), file));
     if (auto robots = v.get("robots"))
-        for (const auto& r : robots->items()) w.robots.push_back(read_robot(r, file));
+        for (const auto& r : robots->named_items("robot")) w.robots.push_back(read_robot(r, file));
     if (auto objects = v.get("objects"))
-        for (const auto& o : objects->items()) {
+        for (const auto& o : objects->named_items("object")) {
             world::object_spec os;
             os.loc = o.loc();
             os.name = o.at("name").as_string();

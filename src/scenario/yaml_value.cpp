@@ -158,6 +158,21 @@ std::vector<yaml_value> yaml_value::items() const {
     return out;
 }
 
+std::vector<yaml_value> yaml_value::named_items(const std::string& what) const {
+    auto out = items();
+    std::vector<std::pair<std::string, source_loc>> seen;
+    for (const auto& item : out) {
+        const auto name = item.is_map() ? item.get("name") : std::nullopt;
+        if (!name || !name->is_scalar()) continue;
+        const std::string n = name->as_string();
+        for (const auto& [earlier, at] : seen)
+            if (earlier == n)  // worded as the signal bus words a second component of one name
+                throw core::input_error(item.loc(), fmt::format("a second {} '{}' (the first at {})", what, core::echo(n, 80), at.str()), "a name of its own");
+        seen.emplace_back(n, item.loc());
+    }
+    return out;
+}
+
 void yaml_value::finish() const {
     require_map();
     for (auto it = node_.begin(); it != node_.end(); ++it) {

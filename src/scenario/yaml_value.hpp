@@ -59,6 +59,9 @@ public:
     std::vector<std::pair<std::string, yaml_value>> entries() const;
     /// Elements of a sequence.
     std::vector<yaml_value> items() const;
+    /// Elements of a list of named things (`what`: "camera", "population", …): an element whose
+    /// `name` an earlier one has is refused at it, naming the first.
+    std::vector<yaml_value> named_items(const std::string& what) const;
     /// Throws on the first key of this map that no has/at/get/number/string asked for.
     void finish() const;
 
