@@ -167,11 +167,38 @@ void check_projections(const brain_spec& spec, const brain_model& m) {
             throw input_error(p.weight.loc,
                               fmt::format("receptor '{}' of '{}' is a {}", p.receptor, p.post, p.weight_in_pA ? "conductance" : "current"),
                               p.weight_in_pA ? "weight_nS for a conductance receptor" : "weight_pA for a receptor without e_rev_mV");
+    }
+}
+
+// the longest delay a projection draws, in ms: a normal distribution's mean + 5 sd
+double longest_delay_ms(const distribution& d) {
+    switch (d.k) {
+        case distribution::kind::constant: return d.a;
+        case distribution::kind::uniform: return d.b;
+        case distribution::kind::normal: return d.a + 5 * d.b;
+    }
+    return d.a;
+}
+
+// A synapse holds its delay in 16 bits of time steps (connect()), and a brain's delay ring as
+// many steps as its longest delay: a delay outside [1, 65535] steps is refused at it, not clamped.
+// Returns the longest delay in steps.
+std::uint32_t check_delays(const brain_spec& spec) {
+    constexpr double most_steps = 65535;
+    std::uint32_t longest = 1;
+    for (const auto& p : spec.projections) {
         const double d_min = p.delay_ms.a;  // constant value or uniform low
         if (p.delay_ms.k != distribution::kind::normal && d_min < spec.dt_ms - 1e-12)
             throw input_error(p.delay_ms.loc, fmt::format("delay below one time step (got {} ms)", d_min),
                               fmt::format("delay_ms >= dt_ms = {}", spec.dt_ms));
+        const double steps = std::round(longest_delay_ms(p.delay_ms) / spec.dt_ms);
+        if (!(steps <= most_steps))
+            throw input_error(p.delay_ms.loc,
+                              fmt::format("a delay of up to {:.6g} ms, longer than the {} time steps of {} ms a synapse holds", longest_delay_ms(p.delay_ms), most_steps, spec.dt_ms),
+                              fmt::format("delays up to {:.6g} ms (for a normal distribution, mean + 5 sd)", most_steps * spec.dt_ms));
+        longest = std::max(longest, static_cast<std::uint32_t>(steps));
     }
+    return longest;
 }
 
 // Rough peak bytes, counted before anything is allocated. A neuron: state variables (a typical
@@ -195,14 +222,22 @@ double expected_synapses(const projection_spec& p, double n_pre, double n_post) 
 // refuses a brain too large to build, naming the population or projection that makes it so. On
 // several ranks each keeps every neuron's state but a share of the synapses, and the ranks on one
 // machine share its memory.
-void check_memory(const brain_spec& spec, double& total, const rank_layout& ranks) {
+void check_memory(const brain_spec& spec, double& total, const rank_layout& ranks, std::uint32_t longest_delay_steps) {
     const double node = ranks.on_this_node, synapse_share = node / ranks.size;
     std::map<std::string, double> sizes;
+    double inputs = 0;
     for (const auto& ps : spec.populations) {
         sizes[ps.name] = static_cast<double>(ps.size);
+        inputs += static_cast<double>(ps.size * ps.receptors.size());
         const double bytes = node * static_cast<double>(ps.size) * (bytes_per_neuron + bytes_per_receptor * static_cast<double>(ps.receptors.size()));
         core::reserve_memory(total, bytes, ps.loc, fmt::format("population '{}' of {} neurons", core::echo(ps.name), ps.size));
     }
+    // the delay ring: every receptor's input for each step up to the longest delay (brain_state)
+    if (const auto longest = std::max_element(spec.projections.begin(), spec.projections.end(),
+                                              [](const auto& a, const auto& b) { return longest_delay_ms(a.delay_ms) < longest_delay_ms(b.delay_ms); });
+        longest != spec.projections.end())
+        core::reserve_memory(total, node * inputs * (longest_delay_steps + 1.0) * 8, longest->delay_ms.loc,
+                             fmt::format("delays of up to {} steps (projection '{}'), held for all {:.3g} synaptic inputs", longest_delay_steps, core::echo(longest->name), inputs));
     for (const auto& p : spec.projections) {
         const auto pre = sizes.find(p.pre), post = sizes.find(p.post);
         if (pre == sizes.end() || post == sizes.end()) continue;  // check_projections names it
@@ -311,7 +346,7 @@ brain_model build_brain(const brain_spec& spec, std::uint64_t seed, const rank_l
     const expanded_spec x = expand_ensembles(spec, seed, memory);
     const brain_spec built = scaled(x.spec);
     if (ranks.size > 1) check_ranks(built);
-    check_memory(built, memory, ranks);
+    check_memory(built, memory, ranks, check_delays(built));
     build_populations(built, m, x.ensembles);
     cut_ranks(m, ranks);
     check_projections(built, m);

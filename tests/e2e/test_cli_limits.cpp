@@ -203,3 +203,23 @@ TEST(cli_limits, an_empty_out_is_refused_not_taken_for_the_default_folder) {
     EXPECT_NE(r.output.find("an empty path"), std::string::npos) << r.output;
     EXPECT_FALSE(std::filesystem::exists(d / "runs")) << "it ran into the default folder";
 }
+
+TEST(cli_limits, a_delay_longer_than_a_synapse_holds_is_refused_and_long_delays_count_in_the_memory_estimate) {
+    temp_dir d;
+    const auto brain = [&](const std::string& name, int size, const std::string& delay) {
+        return d.file(name, "dt_ms: 0.1\npopulations:\n  - {name: a, size: " + std::to_string(size) +
+                                ", model: lif_cond, receptors: [{name: e, tau_ms: 5, e_rev_mV: 0}]}\nprojections:\n  - {name: aa, from: a, to: a, receptor: e, rule: one_to_one, "
+                                "weight_nS: 1, delay_ms: " + delay + "}\n");
+    };
+    // 1e300 ms was clamped to 65535 steps without a word; a normal of mean 1e6 ms likewise
+    brain("far.yaml", 10, "1e300");
+    expect_error(check(d.file("s1.yaml", "brain: far.yaml\n")), "far.yaml:5:87: a delay of up to 1e+300 ms, longer than the 65535 time steps of 0.1 ms a synapse holds");
+    brain("normal.yaml", 10, "{normal: [1.0e6, 1.0e5]}");
+    expect_error(check(d.file("s2.yaml", "brain: normal.yaml\n")), "a delay of up to 1.5e+06 ms");
+    // within reach, 6 s of delays for 10^5 inputs is a ring of 48 GB: refused by the estimate,
+    // naming the delays rather than the population sizes
+    brain("ring.yaml", 100000, "6000");
+    expect_error(check(d.file("s3.yaml", "brain: ring.yaml\n")), "delays of up to 60000 steps (projection 'aa'), held for all 1e+05 synaptic inputs needs about");
+    brain("near.yaml", 10, "6000");
+    EXPECT_EQ(check(d.file("s4.yaml", "brain: near.yaml\n")).status, 0);
+}
