@@ -9,6 +9,14 @@ import tempfile
 import weakref
 
 from . import _neuroloop
+from .errors import NumericalError
+
+
+def _whole_number(value, what, least):
+    """value as an int of at least `least`, or a ValueError naming the argument."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or value != value or value < least or int(value) != value:
+        raise ValueError(f"{what} must be a whole number of at least {least} (got {value!r})")
+    return int(value)
 
 Spikes = collections.namedtuple("Spikes", "t_ms population neuron")
 Spikes.__doc__ = """Spikes as spikes.csv has them: times [ms], population index (into Trial.populations)
@@ -32,6 +40,8 @@ def load(scene, overrides=None, *, out=None, overwrite=False, threads=None, vide
 
     Raises InputError, with file, line and column, for what the command line would refuse.
     """
+    if threads is not None:
+        threads = _whole_number(threads, "threads", 1)
     if isinstance(scene, dict):
         if overrides:
             raise TypeError("overrides apply to scene files: change the dict instead")
@@ -76,23 +86,37 @@ class Trial:
 
     # --- running -------------------------------------------------------------------------
     def step(self, n=1):
-        """Advances n loop steps (fewer at the end of the trial); returns the steps taken."""
-        return self._core.step(int(n))
+        """Advances n loop steps (fewer at the end of the trial); returns the steps taken.
+
+        Raises NumericalError when a step fails numerically (trial.failure says the same), and
+        RuntimeError once the trial is closed or an error inside a step has ended it."""
+        return self._advance(_whole_number(n, "n", 0))
 
     def run(self, seconds=None):
-        """Runs for `seconds` of simulated time (whole loop steps), or to the end; returns self."""
+        """Runs for `seconds` of simulated time (whole loop steps), or to the end; returns self.
+        Raises as step() does."""
         if seconds is None:
             n = self._core.n_steps - self._core.steps_done
         else:
+            if isinstance(seconds, bool) or not isinstance(seconds, (int, float)) or not math.isfinite(seconds) or seconds < 0:
+                raise ValueError(f"seconds must be a number of at least 0 (got {seconds!r})")
             n = int(math.floor(seconds / self._core.step_s + 1e-9))
-        self._core.step(n)
+        self._advance(n)
         return self
 
+    def _advance(self, n):
+        done = self._core.step(n)
+        if self._core.failure:
+            raise NumericalError(self._core.failure)
+        return done
+
     def close(self):
-        """Ends the run (also before its duration) and writes the rest of the run directory;
-        returns summary.json as a dict. Closing twice returns the same."""
+        """Ends the run (also before its duration, and after a failure) and writes the rest of
+        the run directory; returns summary.json as a dict. Closing twice returns the same."""
         if self._summary is None:
-            self._core.finish()
+            # a trial an error ended inside a step has written its summary already
+            if not self._core.finished:
+                self._core.finish()
             with open(os.path.join(self.run_dir, "summary.json")) as f:
                 self._summary = json.load(f)
         return self._summary
@@ -130,8 +154,9 @@ class Trial:
 
     @property
     def failure(self):
-        """The numerical failure that ended the trial ('' if none)."""
-        return self._core.failure
+        """What ended the trial before its time: a numerical failure, or an error raised inside a
+        step (a transfer function's, Ctrl-C); '' if none."""
+        return self._core.failure or self._core.error
 
     @property
     def run_dir(self):

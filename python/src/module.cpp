@@ -52,6 +52,7 @@ public:
     /// Advances up to n steps (fewer when the trial ends); Ctrl-C interrupts between steps.
     std::uint64_t step(std::uint64_t n) {
         not_stepping();
+        if (trial_.finished()) throw std::logic_error(error_.empty() ? "the trial is closed" : "the trial was ended by an error in a step: " + error_);
         start();
         auto& s = trial_.state();
         const std::uint64_t before = s.steps_done();
@@ -60,20 +61,29 @@ public:
             bool& flag;
             ~done_stepping() { flag = false; }
         } guard{stepping_};
-        for (std::uint64_t done = 0; done < n && !trial_.finished();) {
-            const std::uint64_t chunk = std::min<std::uint64_t>(n - done, 1000);
-            bool more = true;
-            {
-                py::gil_scoped_release r;
-                for (std::uint64_t k = 0; k < chunk && (more = trial_.advance()); ++k) {
+        try {
+            for (std::uint64_t done = 0; done < n && !trial_.finished();) {
+                const std::uint64_t chunk = std::min<std::uint64_t>(n - done, 1000);
+                bool more = true;
+                {
+                    py::gil_scoped_release r;
+                    for (std::uint64_t k = 0; k < chunk && (more = trial_.advance()); ++k) {
+                    }
                 }
+                done += chunk;
+                if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+                if (!more) break;
             }
-            done += chunk;
-            if (PyErr_CheckSignals() != 0) throw py::error_already_set();
-            if (!more) break;
+        } catch (const std::exception& e) {
+            // an error inside a step ended the trial (its summary says why): its failure from now
+            // on; Ctrl-C between steps leaves the trial to go on or be closed
+            if (trial_.finished()) error_ = std::string(e.what()).substr(0, std::string_view(e.what()).find('\n'));  // without pybind11's traceback
+            throw;
         }
         return s.steps_done() - before;
     }
+
+    const std::string& error() const { return error_; }
 
     py::dict finish() {
         not_stepping();
@@ -131,6 +141,7 @@ private:
     loop::trial trial_;
     std::optional<core::signal_bus::component> python_;
     bool stepping_ = false;
+    std::string error_;  ///< what an exception inside a step said, which ended the trial
 };
 
 std::unique_ptr<trial_handle> build(const std::string& file, const std::string& text, const std::string& overrides, const std::string& out_dir,
@@ -178,6 +189,7 @@ PYBIND11_MODULE(_neuroloop, m) {
         .def_property_readonly("started", [](trial_handle& h) { return h.trial().started(); })
         .def_property_readonly("finished", [](trial_handle& h) { return h.trial().finished(); })
         .def_property_readonly("failure", [](trial_handle& h) { return h.trial().failure(); })
+        .def_property_readonly("error", &trial_handle::error)
         .def_property_readonly("out_dir", [](trial_handle& h) { return h.trial().out_dir(); })
         .def_property_readonly("describe", [](trial_handle& h) { return h.trial().describe(); })
         .def_property_readonly("steps_done", [](trial_handle& h) { return h.trial().state().steps_done(); })
