@@ -15,6 +15,7 @@ Writes RUN_DIR/figure.png. Scenes name their figure with `figure:`, so `neuroloo
 Needs numpy, matplotlib and PyYAML (Debian: python3-numpy, python3-matplotlib, python3-yaml), and
 ffmpeg for the snapshots from video.mp4.
 """
+import os
 import sys
 from pathlib import Path
 
@@ -69,8 +70,23 @@ def main():
         own = scene_figure(run)
         hint = f"; its scene's figure is '{own}'" if own else ""
         sys.exit(f"plot_run: a '{kind}' figure needs what this run did not record ({type(e).__name__}: {e}){hint}")
-    fig.savefig(run / "figure.png", dpi=DPI)
+    save_in_run(fig, run, "figure.png")
     print(f"figure → {run / 'figure.png'}")
+
+
+def save_in_run(fig, run, name):
+    """Saves fig as run/name as the engine writes its files: a new name.part in the run folder
+    (opened once, not through a link; the .part not through one either), renamed into place, so
+    a link planted at the name is replaced, never written through."""
+    folder = os.open(run, os.O_RDONLY | os.O_DIRECTORY | os.O_NOFOLLOW)
+    try:
+        part = name + ".part"
+        fd = os.open(part, os.O_WRONLY | os.O_CREAT | os.O_EXCL | os.O_NOFOLLOW, 0o666, dir_fd=folder)
+        with os.fdopen(fd, "wb") as f:
+            fig.savefig(f, dpi=DPI, format="png")
+        os.replace(part, name, src_dir_fd=folder, dst_dir_fd=folder)
+    finally:
+        os.close(folder)
 
 
 if __name__ == "__main__":

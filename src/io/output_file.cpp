@@ -6,14 +6,27 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 
 namespace neuroloop::io {
 
 output_file::output_file(std::string path) : path_(std::move(path)), part_(path_ + ".part") {
+    // the folder is opened once, not through a link (a planted `inputs` link would send the file
+    // elsewhere), and the file is created and renamed relative to it
+    const std::filesystem::path p(path_);
+    const std::string folder = p.has_parent_path() ? p.parent_path().string() : std::string(".");
+    name_ = p.filename().string();
+    dir_fd_ = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+    if (dir_fd_ < 0) {
+        const int e = errno;
+        throw write_error(e == ELOOP || e == ENOTDIR ? fmt::format("cannot create {}: {} is a link or not a folder (one this run did not make)", part_, folder)
+                                                     : fmt::format("cannot create {}: {}: {}", part_, folder, std::strerror(e)));
+    }
     // O_EXCL with O_CREAT never follows a link at the name (POSIX), O_NOFOLLOW says so twice
-    fd_ = ::open(part_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
+    fd_ = ::openat(dir_fd_, (name_ + ".part").c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
     if (fd_ < 0) {
         const int e = errno;
+        ::close(dir_fd_);
         throw write_error(e == EEXIST ? fmt::format("cannot create {}: it exists already (a file or link this run did not write)", part_)
                                       : fmt::format("cannot create {}: {}", part_, std::strerror(e)));
     }
@@ -47,12 +60,14 @@ void output_file::drain() {
 }
 
 output_file::~output_file() {
-    if (fd_ < 0) return;
-    try {
-        drain();  // a failed run keeps every whole row it had, still under the .part name
-    } catch (...) {
+    if (fd_ >= 0) {
+        try {
+            drain();  // a failed run keeps every whole row it had, still under the .part name
+        } catch (...) {
+        }
+        ::close(fd_);
     }
-    ::close(fd_);
+    if (dir_fd_ >= 0) ::close(dir_fd_);
 }
 
 void output_file::close() {
@@ -62,7 +77,7 @@ void output_file::close() {
     const int fd = fd_;
     fd_ = -1;
     if (::close(fd) != 0) fail("write");
-    if (std::rename(part_.c_str(), path_.c_str()) != 0)
+    if (::renameat(dir_fd_, (name_ + ".part").c_str(), dir_fd_, name_.c_str()) != 0)
         throw write_error(fmt::format("cannot rename {} to {}: {}", part_, path_, std::strerror(errno)));
 }
 

@@ -47,6 +47,8 @@ void prepare_run_directory(const std::string& dir, bool overwrite) {
         if (ec) throw core::input_error(at, fmt::format("cannot create the run directory {}: {}", dir, ec.message()), "a directory that can be written");
         return;
     }
+    // the run directory is written through no link: whoever can replace a link could redirect the run
+    if (fs::is_symlink(fs::symlink_status(dir, ec))) throw core::input_error(at, fmt::format("{} is a link", dir), "the directory itself, not a link to it");
     if (!fs::is_directory(dir, ec)) throw core::input_error(at, fmt::format("{} is not a directory", dir), "a new or empty directory");
     std::vector<std::string> ours, theirs;
     for (const auto& e : fs::directory_iterator(dir, ec)) {

@@ -272,3 +272,13 @@ TEST(run_directory, a_numerical_failure_is_a_status_with_complete_outputs_up_to_
         EXPECT_FALSE(fs::exists(d / "r/" + f + ".part")) << f;
     }
 }
+
+TEST(run_directory, an_out_that_is_a_link_is_refused) {
+    temp_dir d;
+    fs::create_directory(d / "real");
+    fs::create_directory_symlink(d / "real", d / "link");
+    const auto r = run_command(std::string(NEUROLOOP_BINARY) + " run " + coba + " --duration-s 0.01 --no-video --out " + d / "link");
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("--out: " + d / "link" + " is a link"), std::string::npos) << r.output;
+    EXPECT_TRUE(fs::is_empty(d / "real"));
+}

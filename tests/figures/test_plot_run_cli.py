@@ -32,3 +32,17 @@ def test_a_figure_the_run_did_not_record_is_a_message_not_a_traceback(run_scene)
     assert "Traceback" not in r.stderr
     r = plot_run("climb", run / "inputs")
     assert r.returncode == 1 and "is not a run directory" in r.stderr, r.stderr
+
+
+def test_a_link_planted_at_figure_png_is_replaced_not_written_through(run_scene, tmp_path):
+    run = run_scene("snake_slithering", 2)
+    victim = tmp_path / "victim.txt"
+    victim.write_text("not yours")
+    figure = run / "figure.png"
+    figure.unlink()
+    figure.symlink_to(victim)
+    r = plot_run("gait", run)
+    assert r.returncode == 0, r.stderr
+    assert victim.read_text() == "not yours"
+    assert not figure.is_symlink() and figure.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert not (run / "figure.png.part").exists()

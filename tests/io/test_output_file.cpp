@@ -94,3 +94,18 @@ TEST(csv, fields_are_quoted_only_when_they_need_it) {
     EXPECT_EQ(csv_field("cr\r"), "\"cr\r\"");
     EXPECT_EQ(csv_field(""), "");
 }
+
+TEST(output_file, a_folder_that_is_a_link_is_refused_and_nothing_lands_where_it_points) {
+    // a link named `inputs` planted in a run directory would take the copies of the scene elsewhere
+    temp_dir d;
+    fs::create_directory(d / "elsewhere");
+    fs::create_directory(d / "run");
+    fs::create_directory_symlink(d / "elsewhere", d / "run/inputs");
+    try {
+        output_file f(d / "run/inputs/scene.yaml");
+        FAIL() << "created through a link";
+    } catch (const write_error& e) {
+        EXPECT_NE(std::string(e.what()).find("is a link"), std::string::npos) << e.what();
+    }
+    EXPECT_TRUE(fs::is_empty(d / "elsewhere"));
+}

@@ -22,7 +22,8 @@ public:
 class output_file {
 public:
     /// Creates `path`.part; refuses (write_error) if that name exists already, even as a dangling
-    /// link, so a planted link or an earlier file is never written through or over.
+    /// link, or if its folder is a link, so a planted link or an earlier file is never written
+    /// through or over. The folder is opened once: creation and rename happen in that folder.
     explicit output_file(std::string path);
     ~output_file();  ///< writes out what is buffered and closes, but does not publish: close() does
     output_file(const output_file&) = delete;
@@ -67,8 +68,8 @@ private:
     static constexpr std::size_t block = 64 * 1024;  // small enough not to evict the brain's state from L2
     void drain();
     [[noreturn]] void fail(const char* what);
-    std::string path_, part_;
-    int fd_ = -1;
+    std::string path_, part_, name_;
+    int fd_ = -1, dir_fd_ = -1;
     long long size_ = 0;   ///< bytes written so far, all of them whole rows
     bool failed_ = false;  ///< a write failed: what follows in the buffer would not join up
     fmt::memory_buffer buf_;
