@@ -5,6 +5,7 @@
 #include "nef_build.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 
@@ -63,6 +64,19 @@ double synapse_jump(double synapse_ms, double dt_ms) { return -std::expm1(-dt_ms
 // (currents, then rates), and the n × n Gram matrix with its Cholesky factor, in doubles
 double decoder_solve_bytes(std::size_t n) { return 48.0 * static_cast<double>(n) * static_cast<double>(n); }
 
+// A decoder solve grows as n³: from a thousand or so neurons it takes seconds (8192 took a minute),
+// so `check` and `run` say what they are solving before the wait, and how long it took after.
+template <typename F>
+auto reported_solve(std::size_t neurons, const std::string& what, F&& solve) {
+    constexpr std::size_t reported_from = 1024;
+    if (neurons < reported_from) return solve();
+    fmt::print(stderr, "neuroloop: {}: solving for {} neurons (an n² system of {:.2g} GB)…\n", what, neurons, decoder_solve_bytes(neurons) / 1e9);
+    const auto t0 = std::chrono::steady_clock::now();
+    auto result = solve();
+    fmt::print(stderr, "neuroloop: {}: solved in {:.1f} s\n", what, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    return result;
+}
+
 }  // namespace
 
 expanded_spec expand_ensembles(const brain_spec& spec, std::uint64_t seed, double& memory) {
@@ -75,7 +89,8 @@ expanded_spec expand_ensembles(const brain_spec& spec, std::uint64_t seed, doubl
                            std::any_of(spec.populations.begin(), spec.populations.end(), [&](const auto& p) { return p.name == es.name; });
         if (taken) throw input_error(es.loc, fmt::format("the name '{}' is taken", es.name), "ensemble names distinct from every population");
         try {
-            x.ensembles[es.name] = std::make_shared<const nef::ensemble>(nef::make_ensemble(es, ensemble_key(seed, es.name)));
+            x.ensembles[es.name] = reported_solve(es.neurons, fmt::format("ensemble '{}' (its decoders)", core::echo(es.name)),
+                                                  [&] { return std::make_shared<const nef::ensemble>(nef::make_ensemble(es, ensemble_key(seed, es.name))); });
         } catch (const std::invalid_argument& e) {
             throw input_error(es.loc, e.what(), "max_rates_hz below 1000 / tau_ref_ms");
         }
@@ -100,7 +115,8 @@ expanded_spec expand_ensembles(const brain_spec& spec, std::uint64_t seed, doubl
         core::reserve_memory(peak, (12 + bytes_per_synapse) * pairs, c.loc,
                              fmt::format("connection '{}' ({} × {} weights and synapses)", core::echo(c.name), pre.size(), post.size()));
         memory += 4 * pairs;
-        const Eigen::MatrixXd d = function_decoders(c.function, pre, ensemble_key(seed, c.pre));
+        const Eigen::MatrixXd d = reported_solve(pre.size(), fmt::format("connection '{}' (the decoders of its function)", core::echo(c.name)),
+                                                 [&] { return function_decoders(c.function, pre, ensemble_key(seed, c.pre)); });
         const Eigen::MatrixXd map = dimension_map(c, static_cast<std::size_t>(d.cols()), post.dimensions);
         const Eigen::MatrixXd w = d * map.transpose() * post.scaled_encoders.transpose() * synapse_jump(c.synapse_ms, spec.dt_ms);
         projection_spec p;

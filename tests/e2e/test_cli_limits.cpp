@@ -223,3 +223,15 @@ TEST(cli_limits, a_delay_longer_than_a_synapse_holds_is_refused_and_long_delays_
     brain("near.yaml", 10, "6000");
     EXPECT_EQ(check(d.file("s4.yaml", "brain: near.yaml\n")).status, 0);
 }
+
+TEST(cli_limits, a_long_decoder_solve_says_what_it_solves_before_the_wait) {
+    temp_dir d;
+    d.file("nef.yaml", "dt_ms: 1\nensembles:\n  - {name: wide, neurons: 1024, dimensions: 1}\n  - {name: small, neurons: 50, dimensions: 1}\n"
+                       "connections:\n  - {name: wide_to_small, from: wide, to: small}\n");
+    const auto r = check(d.file("s.yaml", "brain: nef.yaml\n"));
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("ensemble 'wide' (its decoders): solving for 1024 neurons"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("connection 'wide_to_small' (the decoders of its function): solving for 1024 neurons"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("solved in"), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("ensemble 'small'"), std::string::npos) << "a quick solve is not reported";
+}
