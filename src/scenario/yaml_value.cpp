@@ -55,7 +55,8 @@ yaml_value yaml_value::load_text(const std::string& text, const std::string& fil
 
 source_loc yaml_value::loc() const {
     const YAML::Mark m = node_.Mark();
-    if (m.line < 0) return {file_};
+    // an empty document's root has no mark: it is the file from its start
+    if (m.line < 0) return path_.empty() ? source_loc{file_, 1, 1} : source_loc{file_};
     return {file_, m.line + 1, m.column + 1};
 }
 

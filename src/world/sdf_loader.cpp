@@ -15,6 +15,7 @@
 
 #include <fmt/format.h>
 #include <sdf/sdf.hh>
+#include <tinyxml.h>
 
 #include "neuroloop/core/input_file.hpp"
 
@@ -110,7 +111,12 @@ struct sdf_reader {
     }
 
     [[noreturn]] void rejected(const sdf::Errors& errors) const {
-        throw core::input_error(locate(errors.front()), fmt::format("not a valid SDF model: {}", core::echo(errors.front().Message(), 240)),
+        const core::source_loc where = locate(errors.front());
+        // libsdformat says only "Unable to read file" of XML that is not well-formed: where, tinyxml says
+        if (TiXmlDocument xml; where.line == 0 && (xml.Parse(text.c_str()), xml.Error()))
+            throw core::input_error({file, std::max(1, xml.ErrorRow()), std::max(1, xml.ErrorCol())}, fmt::format("not well-formed XML: {}", xml.ErrorDesc()),
+                                    "a well-formed SDF file");
+        throw core::input_error(where, fmt::format("not a valid SDF model: {}", core::echo(errors.front().Message(), 240)),
                                 "an SDF file libsdformat accepts, with one <model>");
     }
 

@@ -62,12 +62,16 @@ struct loader {
         return {file, static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(pos), '\n')) + 1, static_cast<int>(col)};
     }
 
-    // urdfdom's reason, placed at the element it names ("joint [j] ..."), where that can be found
-    [[noreturn]] void rejected(const std::string& why) const {
+    // urdfdom's reason, placed at the element it names ("joint [j] ...") or at the value it quotes
+    // ("length [1+1] is not a valid float"); a file with no <robot> at its first element
+    [[noreturn]] void rejected(const std::string& why, const TiXmlDocument& xml) const {
         core::source_loc where{file};
-        static const std::regex bracketed(R"(\[([^\]]+)\])");
-        for (auto it = std::sregex_iterator(why.begin(), why.end(), bracketed); it != std::sregex_iterator() && where.line == 0; ++it)
-            where = place_of(fmt::format("name=\"{}\"", (*it)[1].str()));
+        static const std::regex quoted(R"(\[([^\]]+)\]|\(([^)]+)\))");  // urdfdom quotes in [] or ()
+        for (const char* form : {"name=\"{}\"", "\"{}\"", "'{}'"})  // an element it names first, then a value
+            for (auto it = std::sregex_iterator(why.begin(), why.end(), quoted); it != std::sregex_iterator() && where.line == 0; ++it)
+                where = place_of(fmt::format(fmt::runtime(form), (*it)[1].matched ? (*it)[1].str() : (*it)[2].str()));
+        if (where.line == 0 && why.find("'robot' element") != std::string::npos)
+            where = xml.RootElement() ? core::source_loc{file, xml.RootElement()->Row(), xml.RootElement()->Column()} : core::source_loc{file, 1, 1};
         throw core::input_error(where, "not a valid URDF: " + (why.empty() ? std::string("urdfdom rejected it") : core::echo(why, 240)),
                                 "a URDF that check_urdf accepts");
     }
@@ -255,15 +259,17 @@ robot_model load_urdf(const std::string& file, const core::source_loc& reference
     const std::string text = core::read_input_file(file, referenced_at, "URDF file");
     ld.text = text;
     // urdfdom reports broken XML without its line: parse it first where the line is known
-    if (TiXmlDocument xml; xml.Parse(text.c_str()), xml.Error())
-        throw core::input_error({file, xml.ErrorRow(), xml.ErrorCol()}, fmt::format("not well-formed XML: {}", xml.ErrorDesc()), "a well-formed URDF");
+    TiXmlDocument xml;
+    // an empty document's error is at no row: it is the file from its start
+    if (xml.Parse(text.c_str()), xml.Error())
+        throw core::input_error({file, std::max(1, xml.ErrorRow()), std::max(1, xml.ErrorCol())}, fmt::format("not well-formed XML: {}", xml.ErrorDesc()), "a well-formed URDF");
     ld.require_finite_numbers(text);
     if (text.find("<xacro:") != std::string::npos)
-        throw core::input_error({file}, "a xacro file (it uses xacro: elements), and Debian has no xacro processor",
+        throw core::input_error(ld.place_of("<xacro:"), "a xacro file (it uses xacro: elements), and Debian has no xacro processor",
                                 "a URDF: expand it where ROS is installed (`xacro robot.urdf.xacro > robot.urdf`) and name the .urdf");
     urdfdom_messages messages(file);
     const urdf::ModelInterfaceSharedPtr m = urdf::parseURDF(text);
-    if (!m) ld.rejected(messages.first_error);
+    if (!m) ld.rejected(messages.first_error, xml);
     robot_model r;
     r.name = m->getName();
     r.file = file;

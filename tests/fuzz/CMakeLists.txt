@@ -1,6 +1,6 @@
-# libFuzzer targets, one per loader (clang only): fuzz_scenario, fuzz_brain, fuzz_motion, fuzz_urdf.
+# libFuzzer targets, one per loader (clang only): fuzz_scenario, fuzz_brain, fuzz_motion, fuzz_urdf, fuzz_sdf.
 # Seeded and run by tools/fuzz.sh; the inputs that once crashed live in regressions/<loader>/.
-set(loaders scenario brain motion urdf)  # in the order of fuzz::loaders
+set(loaders scenario brain motion urdf sdf)  # in the order of fuzz::loaders
 foreach(name IN LISTS loaders)
   list(FIND loaders ${name} index)
   add_executable(fuzz_${name} fuzz_target.cpp)

@@ -51,10 +51,13 @@ inline constexpr loader loaders[] = {
     {"brain", "yaml", [](const std::string& p) { scenario::read_brain_file(p); }},
     {"motion", "yaml", [](const std::string& p) { scenario::read_motion_file(p); }},
     {"urdf", "urdf", [](const std::string& p) { world::load_urdf(p, {"fuzz"}); }},
+    {"sdf", "sdf", [](const std::string& p) { world::load_sdf(p, {"fuzz"}); }},
 };
 
 /// Writes the input where `l` finds it and loads it. A located input error is the expected
-/// answer to bad input; any other exception escapes, and libFuzzer reports it as a crash.
+/// answer to bad input; any other exception escapes, and libFuzzer reports it as a crash. With
+/// NEUROLOOP_FUZZ_UNLOCATED set to a file, a refusal without a line is appended to it, to be
+/// counted (tools/fuzz.sh).
 inline void load_input(const loader& l, const std::uint8_t* data, std::size_t size) {
     const std::string path = (tree() / "input" / (std::string("input.") + l.ext)).string();
     std::FILE* f = std::fopen(path.c_str(), "wb");
@@ -63,7 +66,13 @@ inline void load_input(const loader& l, const std::uint8_t* data, std::size_t si
     std::fclose(f);
     try {
         l.load(path);
-    } catch (const core::input_error&) {
+    } catch (const core::input_error& e) {
+        static const char* unlocated = std::getenv("NEUROLOOP_FUZZ_UNLOCATED");
+        if (unlocated && e.loc().line == 0)
+            if (std::FILE* u = std::fopen(unlocated, "a")) {
+                std::fprintf(u, "%s\n", std::string(e.what()).substr(0, 300).c_str());
+                std::fclose(u);
+            }
     }
 }
 

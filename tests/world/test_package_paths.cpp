@@ -102,8 +102,8 @@ TEST(PackagePaths, a_bad_sdf_is_an_error_at_its_line) {
     const std::string broken = d.file("broken.sdf", "<?xml version=\"1.0\"?>\n<sdf version=\"1.8\">\n  <model name=\"m\">\n    <link name=\"a\">\n  </model>\n</sdf>\n");
     auto r = run_neuroloop("run " + scene(d, "", broken) + " --out " + d / "run1");
     EXPECT_EQ(r.status, 2) << r.output;
-    EXPECT_NE(r.output.find(broken + ":"), std::string::npos) << r.output;
-    EXPECT_NE(r.output.find("not a valid SDF model"), std::string::npos) << r.output;
+    // libsdformat says only "Unable to read file": the XML's own error is placed
+    EXPECT_NE(r.output.find(broken + ":5:3: not well-formed XML"), std::string::npos) << r.output;
 
     // an element SDF does not have would be dropped with a warning: it is refused at its line
     const std::string unknown = d.file("unknown.sdf", R"(<?xml version="1.0"?>
