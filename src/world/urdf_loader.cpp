@@ -175,9 +175,9 @@ struct loader {
     core::source_loc joint_place(const std::string& name) const {
         const auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
         const auto names = [&](std::string_view tag) {
-            for (auto at = tag.find("name"); at != std::string_view::npos; at = tag.find("name", at + 1)) {
-                if (at == 0 || !blank(tag[at - 1])) continue;
-                auto k = at + 4;
+            for (auto found = tag.find("name"); found != std::string_view::npos; found = tag.find("name", found + 1)) {
+                if (found == 0 || !blank(tag[found - 1])) continue;
+                auto k = found + 4;
                 while (k < tag.size() && blank(tag[k])) ++k;
                 if (k >= tag.size() || tag[k++] != '=') continue;
                 while (k < tag.size() && blank(tag[k])) ++k;
