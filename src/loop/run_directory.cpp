@@ -1,6 +1,10 @@
 #include "run_directory.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <array>
 #include <filesystem>
 #include <string_view>
@@ -47,6 +51,9 @@ void prepare_run_directory(const std::string& dir, bool overwrite) {
         if (ec) throw core::input_error(at, fmt::format("cannot create the run directory {}: {}", dir, ec.message()), "a directory that can be written");
         return;
     }
+    // an existing directory this process may not write in would fail at its first file
+    if (fs::is_directory(dir, ec) && ::access(dir.c_str(), W_OK | X_OK) != 0)
+        throw core::input_error(at, fmt::format("cannot write in {}: {}", dir, std::strerror(errno)), "a directory that can be written");
     // the run directory is written through no link: whoever can replace a link could redirect the run
     if (fs::is_symlink(fs::symlink_status(dir, ec))) throw core::input_error(at, fmt::format("{} is a link", dir), "the directory itself, not a link to it");
     if (!fs::is_directory(dir, ec)) throw core::input_error(at, fmt::format("{} is not a directory", dir), "a new or empty directory");

@@ -282,3 +282,21 @@ TEST(run_directory, an_out_that_is_a_link_is_refused) {
     EXPECT_NE(r.output.find("--out: " + d / "link" + " is a link"), std::string::npos) << r.output;
     EXPECT_TRUE(fs::is_empty(d / "real"));
 }
+
+TEST(run_directory, an_existing_out_this_user_may_not_write_in_is_bad_input_not_a_raw_filesystem_error) {
+    // as another user than root, who may write anywhere: setpriv's `nobody`, where it can switch
+    if (::geteuid() != 0) GTEST_SKIP() << "needs root to run the program as nobody";
+    const std::string as_nobody = "setpriv --reuid=65534 --regid=65534 --clear-groups ";
+    if (run_command(as_nobody + "test -x " + std::string(NEUROLOOP_BINARY)).status != 0) GTEST_SKIP() << "nobody may not run the program from where it was built";
+    temp_dir d;
+    fs::permissions(d.path, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec | fs::perms::others_read | fs::perms::others_exec);
+    d.file("b.yaml", "dt_ms: 0.1\npopulations:\n  - {name: a, size: 2, model: lif_cond}\n");
+    const auto scene = d.file("s.yaml", "brain: b.yaml\nduration_s: 0.01\n");
+    for (const char* f : {"b.yaml", "s.yaml"}) fs::permissions(d / f, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read | fs::perms::others_read);
+    fs::create_directory(d / "out");
+    fs::permissions(d / "out", fs::perms::owner_read | fs::perms::owner_exec | fs::perms::group_read | fs::perms::group_exec | fs::perms::others_read | fs::perms::others_exec);
+    const auto r = run_command(as_nobody + std::string(NEUROLOOP_BINARY) + " run " + scene + " --out " + d / "out");
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("--out: cannot write in " + d / "out" + ": Permission denied"), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("filesystem error"), std::string::npos) << r.output;
+}
