@@ -4,12 +4,13 @@
 #include <cstring>
 
 #include "neuroloop/core/assert.hpp"
+#include "neuroloop/core/interrupt.hpp"
 
 namespace neuroloop::brain {
 
 namespace {
 
-constexpr std::size_t header = 4;  // doubles before a report's neurons
+constexpr std::size_t header = 5;  // doubles before a report's neurons
 
 std::size_t owner(const brain_model& m, std::size_t g) {
     return static_cast<std::size_t>(std::upper_bound(m.rank_first.begin(), m.rank_first.end(), g) - m.rank_first.begin()) - 1;
@@ -78,7 +79,8 @@ void share_access(const brain_model& m, brain_state& s, const state_access& acce
     std::size_t n_inputs = 1;
     for_each_input(m, s, x, [&](double*, std::size_t n) { n_inputs += n; });
     x.inputs.assign(n_inputs, 0.0);
-    // a report: bad neuron, events, synapses and build time, then the mirrored neurons this rank owns
+    // a report: bad neuron, events, synapses, build time and a stop signal this rank received,
+    // then the mirrored neurons this rank owns
     std::fill(x.report_counts.begin(), x.report_counts.end(), header);
     for (const auto g : x.mirrored) x.report_counts[owner(m, g)] += static_cast<std::int32_t>(neuron_doubles(m, g));
     std::int32_t at = 0;
@@ -122,6 +124,7 @@ void report_to_first(const brain_model& m, brain_state& s) {
     x.report[1] = static_cast<double>(events);
     x.report[2] = static_cast<double>(m.synapses.size());
     x.report[3] = m.build_s;
+    x.report[4] = static_cast<double>(core::pending_signal().load(std::memory_order_relaxed));
     std::size_t at = header;
     const auto walk = [&](std::size_t rank, double* out, bool pack) {
         for (const auto g : x.mirrored) {
@@ -144,6 +147,10 @@ void report_to_first(const brain_model& m, brain_state& s) {
         ghost.events = static_cast<std::uint64_t>(in[1]);
         x.synapses_all += static_cast<std::uint64_t>(in[2]);
         x.build_s_max = std::max(x.build_s_max, in[3]);
+        // a SIGINT or SIGTERM that reached another rank stops the run as if it had reached this
+        // one: rank 0 ends the loop, flushes and writes summary.json, and tells the others to stop
+        int none = 0;
+        if (const int sig = static_cast<int>(in[4]); sig != 0) core::pending_signal().compare_exchange_strong(none, sig);
         at = header;
         walk(r, in, false);
     }

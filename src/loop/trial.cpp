@@ -11,12 +11,14 @@
 #include <fmt/chrono.h>
 #include <fmt/format.h>
 
+#include "neuroloop/core/interrupt.hpp"
 #include "neuroloop/io/report_html.hpp"
 #include "neuroloop/loop/live_view.hpp"
 #include "progress.hpp"
 #include "provenance.hpp"
 #include "run_directory.hpp"
 #include "summary.hpp"
+#include "neuroloop/core/interrupt.hpp"
 #include "trial_parts.hpp"
 
 namespace neuroloop::loop {
@@ -212,7 +214,8 @@ bool trial::impl::advance() {
     auto& p = state.engine();
     const auto& m = *p.model;
     if (p.steps_done >= m.n_steps || !failure.empty()) return false;
-    if (opt.interrupt && opt.interrupt->load(std::memory_order_relaxed)) return false;
+    // a signal may also come from another rank's report (brain::report_to_first), which sets only the pending signal
+    if (opt.interrupt && (opt.interrupt->load(std::memory_order_relaxed) || core::pending_signal().load(std::memory_order_relaxed) != 0)) return false;
     if (auto f = step(state)) {
         failure = std::move(*f);
         return false;
@@ -250,7 +253,7 @@ run_result trial::impl::finish() {
     prof.interrupted = p.steps_done < m.n_steps && failure.empty() && !prof.stopped;
     prof.failure = failure;
     if (prof.stopped) rec->event(sim_ms, "loop", "stopped", "stopped from the live page; outputs flushed");
-    if (prof.interrupted) rec->event(sim_ms, "loop", "interrupted", opt.interrupt && opt.interrupt->load() ? "stopped by signal; outputs flushed" : "ended before its duration; outputs flushed");
+    if (prof.interrupted) rec->event(sim_ms, "loop", "interrupted", opt.interrupt && (opt.interrupt->load() || core::pending_signal().load() != 0) ? "stopped by signal; outputs flushed" : "ended before its duration; outputs flushed");
     if (!failure.empty()) rec->event(sim_ms, "loop", "numerical_failure", failure);
     if (prof.deadline_misses > 10) rec->event(sim_ms, "loop", "deadline_misses", fmt::format("{} in all", prof.deadline_misses));
     rec->event(sim_ms, "loop", "end", fmt::format("{} steps", p.steps_done));

@@ -162,3 +162,40 @@ stimuli:
     assert max(per_step.values()) == 400  # all of a at once: 200 on each rank
     assert any(p == "b" for _, p in per_step)
     expect_same(one, two)
+
+
+def test_sigterm_to_another_rank_stops_the_run_as_it_does_on_rank_0(tmp_path):
+    # the second rank's own process gets SIGTERM: every rank ends, rank 0 flushes and writes
+    # summary.json ("interrupted") and the run exits 143, as when rank 0 gets it
+    import signal
+    import time
+    scene = str(__import__("pathlib").Path(__file__).resolve().parents[2] / "scenes" / "coba.yaml")
+    out = tmp_path / "run"
+    cmd = [MPIRUN, "-np", "2", "--oversubscribe", BINARY, "run", scene, "--out", str(out), "--duration-s", "300", "--threads", "1", "--no-video"]
+    p = subprocess.Popen(cmd, env=ENV, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        pid = None
+        for _ in range(600):  # the rank that is not rank 0: a neuroloop child whose OMPI rank is 1
+            time.sleep(0.1)
+            for d in os.listdir("/proc"):
+                if not d.isdigit():
+                    continue
+                try:
+                    env = open(f"/proc/{d}/environ", "rb").read().split(b"\0")
+                    exe = os.readlink(f"/proc/{d}/exe")
+                except OSError:
+                    continue
+                if exe.endswith("neuroloop") and b"OMPI_COMM_WORLD_RANK=1" in env:
+                    pid = int(d)
+            if pid and (out / "traces.csv.part").exists() and (out / "traces.csv.part").stat().st_size > 0:
+                break
+        assert pid, "rank 1 was not found"
+        os.kill(pid, signal.SIGTERM)
+        stdout, stderr = p.communicate(timeout=60)
+    finally:
+        if p.poll() is None:
+            p.kill()
+    assert p.returncode == 143, stderr
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["status"] == "interrupted", summary["status"]
+    assert "stopped by signal" in (out / "events.csv").read_text()
