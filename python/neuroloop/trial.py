@@ -2,6 +2,7 @@
 import collections
 import json
 import math
+import numbers
 import os
 import shutil
 import sys
@@ -14,7 +15,7 @@ from .errors import NumericalError
 
 def _whole_number(value, what, least):
     """value as an int of at least `least`, or a ValueError naming the argument."""
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or value != value or value < least or int(value) != value:
+    if isinstance(value, bool) or not isinstance(value, numbers.Real) or not math.isfinite(value) or value < least or int(value) != value:
         raise ValueError(f"{what} must be a whole number of at least {least} (got {value!r})")
     return int(value)
 
@@ -98,7 +99,7 @@ class Trial:
         if seconds is None:
             n = self._core.n_steps - self._core.steps_done
         else:
-            if isinstance(seconds, bool) or not isinstance(seconds, (int, float)) or not math.isfinite(seconds) or seconds < 0:
+            if isinstance(seconds, bool) or not isinstance(seconds, numbers.Real) or not math.isfinite(seconds) or seconds < 0:
                 raise ValueError(f"seconds must be a number of at least 0 (got {seconds!r})")
             n = int(math.floor(seconds / self._core.step_s + 1e-9))
         self._advance(n)
