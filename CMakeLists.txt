@@ -111,6 +111,7 @@ if(NEUROLOOP_BENCH_SLOWDOWN)
 endif()
 # a scene's figure is drawn by the project's own script, wherever the build is
 set_source_files_properties(src/app/run_check_info.cpp PROPERTIES COMPILE_DEFINITIONS NEUROLOOP_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
+set_source_files_properties(src/scenario/pynn_brain.cpp PROPERTIES COMPILE_DEFINITIONS NEUROLOOP_PYTHON_DIR="${PROJECT_SOURCE_DIR}/python")
 target_include_directories(neuroloop_engine PUBLIC include PRIVATE src)
 target_compile_definitions(neuroloop_engine PUBLIC NEUROLOOP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(neuroloop_engine

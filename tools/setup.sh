@@ -20,6 +20,7 @@ packages=(
   libcpp-httplib-dev chromium chromium-driver python3-selenium python3-pil sox espeak-ng
   libhdf5-dev python3-h5py libsdformat-dev
   openmpi-bin libopenmpi-dev
+  python3-pynn python3-scipy neuron-dev
 )
 
 missing=()
@@ -41,4 +42,5 @@ cmake --build build -j"$(nproc)"
 # `import neuroloop` wherever Python runs: the package folder on the path of Python 3's
 # user site-packages (as `pip install -e` would; `pip install .` copies it instead)
 site=$(/usr/bin/python3 -m site --user-site)
-mkdir -p "$site" && echo "$PWD/python" > "$site/neuroloop.pth"
+# and `import pyNN.neuroloop` (the PyNN backend): the .pth's import line registers its finder
+mkdir -p "$site" && printf '%s\nimport pynn_path\n' "$PWD/python" > "$site/neuroloop.pth"

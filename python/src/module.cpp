@@ -11,6 +11,7 @@
 #include <pybind11/stl.h>
 
 #include "frames.hpp"
+#include "neuroloop/brain/brain.hpp"
 #include "neuroloop/core/suggest.hpp"
 #include "neuroloop/core/wiring.hpp"
 #include "neuroloop/loop/trial.hpp"
@@ -228,6 +229,26 @@ PYBIND11_MODULE(_neuroloop, m) {
              [](trial_handle& h) {
                  const auto& l = h.log();
                  return py::make_tuple(array_of(l.event_t_ms), l.event_source, l.event_what, l.event_detail);
+             })
+        .def("connections",
+             [](trial_handle& h, std::uint32_t projection) {
+                 const auto c = brain::connections_of(h.trial().state().model().brain, h.trial().state().brain(), projection);
+                 return py::make_tuple(array_of(c.pre), array_of(c.post), array_of(c.weight), array_of(c.delay_steps));
+             })
+        .def("state_column",
+             [](trial_handle& h, std::size_t population, const std::string& variable) {
+                 auto& s = h.trial().state();
+                 const auto* column = brain::find_column(s.model().brain, s.brain(), population, variable);
+                 if (!column) throw py::key_error(fmt::format("no state variable '{}'", variable));
+                 return array_of(*column);
+             })
+        .def("set_state_column",
+             [](trial_handle& h, std::size_t population, const std::string& variable, const std::vector<double>& values) {
+                 auto& s = h.trial().state();
+                 auto* column = brain::find_column(s.model().brain, s.brain(), population, variable);
+                 if (!column) throw py::key_error(fmt::format("no state variable '{}'", variable));
+                 if (values.size() != column->size()) throw py::value_error(fmt::format("{} values for {} neurons", values.size(), column->size()));
+                 std::copy(values.begin(), values.end(), column->begin());
              })
         .def("traces", [](trial_handle& h) {
             const auto& l = h.log();

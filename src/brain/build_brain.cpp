@@ -197,6 +197,12 @@ std::uint32_t check_delays(const brain_spec& spec) {
                               fmt::format("a delay of up to {:.6g} ms, longer than the {} time steps of {} ms a synapse holds", longest_delay_ms(p.delay_ms), most_steps, spec.dt_ms),
                               fmt::format("delays up to {:.6g} ms (for a normal distribution, mean + 5 sd)", most_steps * spec.dt_ms));
         longest = std::max(longest, static_cast<std::uint32_t>(steps));
+        for (const double d : p.pair_delay_ms) {
+            if (!(d >= spec.dt_ms - 1e-12 && d <= most_steps * spec.dt_ms))
+                throw input_error(p.loc, fmt::format("a pair's delay of {:.6g} ms is outside one to {} time steps of {} ms", d, most_steps, spec.dt_ms),
+                                  fmt::format("delays from {} to {:.6g} ms", spec.dt_ms, most_steps * spec.dt_ms));
+            longest = std::max(longest, static_cast<std::uint32_t>(std::round(d / spec.dt_ms)));
+        }
     }
     return longest;
 }
@@ -356,6 +362,7 @@ brain_model build_brain(const brain_spec& spec, std::uint64_t seed, const rank_l
     build_stimuli(built, m);
     build_record(built, m);
     build_synapse_probes(built, m, origin);
+    if (built.record.connections) m.synapse_projection = origin.projection;
     build_decoded(built, m);
     m.build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     m.resident_bytes_per_synapse = synapse_bytes(m);

@@ -182,9 +182,12 @@ void draw_synapses(plan& pl, const brain_model& m, Keep keep) {
         if constexpr (!Values) {
             keep(i, j, 0.0f, std::uint16_t{0});
         } else {
-            const double raw = p.weight_matrix.empty() ? draw_at(p.weight, weight_key, k) : p.weight_matrix[i * pl.post->size + j];
+            const double raw = !p.pair_weight.empty()    ? p.pair_weight[k]
+                               : p.weight_matrix.empty() ? draw_at(p.weight, weight_key, k)
+                                                         : p.weight_matrix[i * pl.post->size + j];
             const double w = p.weight_in_pA ? raw : std::max(0.0, raw);  // a conductance cannot be negative
-            const auto d = static_cast<std::uint16_t>(std::clamp(std::round(draw_at(p.delay_ms, delay_key, k) / m.dt_ms), 1.0, 65535.0));
+            const double delay_ms = p.pair_delay_ms.empty() ? draw_at(p.delay_ms, delay_key, k) : p.pair_delay_ms[k];
+            const auto d = static_cast<std::uint16_t>(std::clamp(std::round(delay_ms / m.dt_ms), 1.0, 65535.0));
             pl.max_delay = std::max(pl.max_delay, d);
             keep(i, j, static_cast<float>(w), d);
         }

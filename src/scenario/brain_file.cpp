@@ -5,6 +5,7 @@
 #include "neuroloop/scenario/scenario.hpp"
 #include "neuroloop/core/suggest.hpp"
 #include "nef_section.hpp"
+#include "sections.hpp"
 #include "yaml_value.hpp"
 
 namespace neuroloop::scenario {
@@ -181,6 +182,23 @@ std::vector<std::pair<std::size_t, std::size_t>> read_pairs(const yaml_value& v)
     return pairs;
 }
 
+// an explicit projection's pairs, each [pre, post] or, with its own weight and delay,
+// [pre, post, weight, delay_ms] (PyNN's FromListConnector); all pairs alike
+void read_explicit_pairs(const yaml_value& v, projection_spec& p) {
+    const auto items = v.items();
+    const std::size_t n = items.empty() ? 2 : items.front().items().size();
+    for (const auto& pair : items) {
+        const auto ends = pair.items();
+        if (ends.size() != n || (n != 2 && n != 4))
+            pair.fail(fmt::format("{} numbers given", ends.size()), n == 4 ? "[pre, post, weight, delay_ms] as the first pair" : "[pre, post] as the first pair, or [pre, post, weight, delay_ms]");
+        p.pairs.emplace_back(ends[0].as_count(), ends[1].as_count());
+        if (n == 4) {
+            p.pair_weight.push_back(ends[2].as_number(p.weight_in_pA ? -1e12 : 0, 1e12));
+            p.pair_delay_ms.push_back(ends[3].as_number(0, 1e7));
+        }
+    }
+}
+
 connect_rule read_rule(const yaml_value& v) {
     const std::string s = v.as_string();
     if (s == "all_to_all") return connect_rule::all_to_all;
@@ -221,8 +239,6 @@ projection_spec read_projection(const yaml_value& v, double dt_ms) {
         p.gaussian = !profile || profile->as_choice({"gaussian", "exponential"}, "profile") == 0;
         p.max_distance_um = v.number("max_distance_um", 1e300, 0);
     }
-    if (p.rule == connect_rule::explicit_list)
-        p.pairs = read_pairs(v.at("pairs"));
     p.allow_self = v.has("allow_self") ? v.at("allow_self").as_bool() : true;
     if (v.has("weight_pA") && !v.has("weight_nS")) {
         p.weight = read_distribution(v.at("weight_pA"));
@@ -230,6 +246,7 @@ projection_spec read_projection(const yaml_value& v, double dt_ms) {
     } else {
         p.weight = read_distribution(v.at("weight_nS"));
     }
+    if (p.rule == connect_rule::explicit_list) read_explicit_pairs(v.at("pairs"), p);
     if (auto sv = v.get("stdp")) {
         stdp_spec s;
         s.loc = sv->loc();
@@ -310,6 +327,7 @@ record_spec read_record(const yaml_value& v) {
                 r.spike_locs.push_back(s.loc());
             }
     }
+    if (auto connections = v.get("connections")) r.connections = connections->as_bool();
     if (auto interval = v.get("trace_interval_ms")) {
         r.trace_interval_ms = interval->as_number(0.001);
         r.loc = interval->loc();
@@ -340,9 +358,11 @@ record_spec read_record(const yaml_value& v) {
 
 }  // namespace
 
-brain_spec read_brain_file(const std::string& file) {
-    const auto root = yaml_value::load_file(file, {file}, "brain file");
+brain_spec read_brain_file(const std::string& file) { return read_brain(yaml_value::load_file(file, {file}, "brain file")); }
+
+brain_spec read_brain(const yaml_value& root) {
     brain_spec b;
+    const std::string& file = root.file();
     b.file = file;
     const auto dt = root.at("dt_ms");
     b.dt_ms = dt.as_number(0.001, 10);

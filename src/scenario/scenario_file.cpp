@@ -96,15 +96,21 @@ scenario_spec read_root(const yaml_value& root, const std::string& file) {
         throw core::input_error({file}, "the scene's name is its file name: " + what, expected + ", given as name:");
     }
     // a scene without a brain runs the world alone (robot tests, motor programs, benchmarks); a
-    // list joins several brain files into one brain
-    if (const auto brain = root.get("brain")) {
+    // list joins several brain files into one brain; a map is the brain itself, or a PyNN script
+    const auto brain = root.get("brain");
+    if (brain && brain->is_map()) {
+        if (const auto script = brain->get("pynn")) {
+            if (brain->node().size() != 1) brain->fail("a PyNN brain takes no other keys", "brain: {pynn: script.py}");
+            s.brain_files.push_back(script->as_input_file(file, "PyNN script", core::max_text_bytes));
+        }
+    } else if (brain) {
         if (brain->is_sequence() && brain->items().empty()) brain->fail("an empty list of brain files", "a brain file, or a list of them");
         for (const auto& b : brain->is_sequence() ? brain->items() : std::vector{*brain})
             s.brain_files.push_back(b.as_input_file(file, "brain file", core::max_text_bytes));
     }
     // a smaller (or the full) version of the brain for this scene, in place of the file's `scale`
     const auto brain_scale = root.get("brain_scale");
-    if (brain_scale && s.brain_files.empty()) brain_scale->fail("brain_scale without a brain", "a scene with brain:");
+    if (brain_scale && !brain) brain_scale->fail("brain_scale without a brain", "a scene with brain:");
     const double scale = brain_scale ? brain_scale->as_number(1e-4, 1) : 0;
     s.duration_s = root.number("duration_s", 1, 1e-6, 1e7);
     s.seed = static_cast<std::uint64_t>(root.number("seed", 1, 0, 9.007199254740992e15));
@@ -151,7 +157,10 @@ scenario_spec read_root(const yaml_value& root, const std::string& file) {
     if (auto motor = root.get("motor"))
         for (const auto& m : motor->named_items("motor program")) s.motor.push_back(read_motor_program(m, file));
     root.finish();
-    if (!s.brain_files.empty()) s.brain = read_brain_files(s.brain_files);
+    if (brain && brain->is_map())
+        s.brain = brain->has("pynn") ? read_pynn_brain(brain->at("pynn"), file) : read_brain(*brain);
+    else if (!s.brain_files.empty())
+        s.brain = read_brain_files(s.brain_files);
     if (brain_scale) {
         s.brain.scale = scale;
         s.brain.scale_loc = brain_scale->loc();

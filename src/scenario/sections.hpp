@@ -29,6 +29,13 @@ render::camera_spec read_camera(const yaml_value& v);
 /// key inside maps). The values carry no position, as they are in no file; throws input_error.
 void apply_overrides(YAML::Node root, const std::string& overrides, const std::string& file);
 
+/// A brain given as a map: its keys as a brain file's (the whole brain in the scene).
+brain::brain_spec read_brain(const yaml_value& root);
+
+/// `brain: {pynn: script.py}`: the brain the PyNN script builds, run through pyNN.neuroloop's
+/// exporter in Python; the script's errors are located in it.
+brain::brain_spec read_pynn_brain(const yaml_value& script_key, const std::string& scene_file);
+
 /// `video: false`, or `video: {camera, inset, enabled}`.
 void read_video(const yaml_value& v, scenario_spec& s);
 

@@ -34,6 +34,17 @@ void apply_reward(const brain_model& m, brain_state& s, double reward);
 double read_probe(const brain_model& m, const brain_state& s, const trace_probe& p);
 double read_probe(const brain_model& m, const brain_state& s, const synapse_probe& p);
 
+/// One projection's synapses, each as (pre, post) within their populations, its weight now
+/// ([nS] or [pA]) and its delay [brain steps].
+struct connection_list {
+    std::vector<std::uint32_t> pre, post;
+    std::vector<double> weight;
+    std::vector<std::uint16_t> delay_steps;
+};
+/// The synapses of the spec's projection `projection`; needs the brain file's
+/// record: {connections: true}, else throws std::logic_error.
+connection_list connections_of(const brain_model& m, const brain_state& s, std::uint32_t projection);
+
 /// The state column `variable` of `population`, or nullptr.
 std::vector<double>* find_column(const brain_model& m, brain_state& s, std::size_t population, const std::string& variable);
 

@@ -148,6 +148,9 @@ struct brain_model {
     std::vector<synapse_probe> synapse_probes;
     std::vector<decoded_readout> decoded;
     core::tick trace_interval = 1000;
+    /// per synapse, the index of its projection in the spec, kept when the brain file's
+    /// record: {connections: true} asks (else empty)
+    std::vector<std::uint32_t> synapse_projection;
     /// rank k owns neurons [rank_first[k], rank_first[k+1]) and keeps only the synapses onto them
     std::vector<std::size_t> rank_first;
     int rank = 0;

@@ -149,6 +149,9 @@ struct projection_spec {
     bool gaussian = true;
     double max_distance_um = 1e300;
     std::vector<std::pair<std::size_t, std::size_t>> pairs;  ///< explicit_list: (pre, post)
+    /// explicit_list: a weight and a delay per pair, in the order of `pairs`, where the file gives
+    /// them ([pre, post, weight, delay_ms]); empty: drawn from `weight` and `delay_ms`
+    std::vector<double> pair_weight, pair_delay_ms;
     bool allow_self = true;
     distribution weight;     ///< [nS] onto a conductance receptor, [pA] onto a current one
     bool weight_in_pA = false;  ///< written as weight_pA
@@ -233,6 +236,9 @@ struct record_spec {
     std::vector<trace_spec> traces;
     std::vector<decoded_spec> decoded;
     double trace_interval_ms = 1;
+    /// keep each synapse's projection, so that a projection's connections can be listed after the
+    /// build (the PyNN backend's Projection.get); costs 4 bytes a synapse
+    bool connections = false;
     source_loc loc;
 };
 

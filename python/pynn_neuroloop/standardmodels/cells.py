@@ -1,0 +1,165 @@
+"""PyNN's standard cell types as this engine's neuron models.
+
+Each type keeps PyNN's names and units as its native parameters (identity translations); `engine`
+turns one set of values into the engine population's model, parameters and receptors, in the
+engine's units (pF, nS, pA), and `state` names each PyNN state variable's engine column with the
+factor from the engine's unit to PyNN's. The receptors are called as PyNN's receptor types, so a
+projection's receptor_type names its engine receptor directly.
+"""
+
+from pyNN.standardmodels import cells, build_translations
+
+
+def _identity(cls):
+    return build_translations(*[(name, name) for name in cls.default_parameters])
+
+
+def _conductances(p, kind):
+    return [{"name": "excitatory", "kind": kind, "tau_ms": p["tau_syn_E"], "e_rev_mV": p["e_rev_E"]},
+            {"name": "inhibitory", "kind": kind, "tau_ms": p["tau_syn_I"], "e_rev_mV": p["e_rev_I"]}]
+
+
+def _currents(p, kind):
+    return [{"name": "excitatory", "kind": kind, "tau_ms": p["tau_syn_E"]},
+            {"name": "inhibitory", "kind": kind, "tau_ms": p["tau_syn_I"]}]
+
+
+_LIF_STATE = {"v": ("v", 1.0)}
+_COND_STATE = {"v": ("v", 1.0), "gsyn_exc": ("g_excitatory", 1e-3), "gsyn_inh": ("g_inhibitory", 1e-3)}
+
+
+def _lif_cond(p, kind):
+    c_pF = p["cm"] * 1e3
+    return {"model": "lif_cond", "integrator": "exponential_euler",
+            "params": {"C_pF": c_pF, "g_L_nS": c_pF / p["tau_m"], "E_L_mV": p["v_rest"], "V_th_mV": p["v_thresh"],
+                       "V_reset_mV": p["v_reset"], "t_ref_ms": p["tau_refrac"]},
+            "receptors": _conductances(p, kind)}
+
+
+class IF_cond_exp(cells.IF_cond_exp):
+    __doc__ = cells.IF_cond_exp.__doc__
+    translations = _identity(cells.IF_cond_exp)
+    state = _COND_STATE
+
+    def engine(self, p):
+        return _lif_cond(p, "exponential")
+
+
+class IF_cond_alpha(cells.IF_cond_alpha):
+    __doc__ = cells.IF_cond_alpha.__doc__
+    translations = _identity(cells.IF_cond_alpha)
+    state = _COND_STATE
+
+    def engine(self, p):
+        return _lif_cond(p, "alpha")
+
+
+class IF_facets_hardware1(cells.IF_facets_hardware1):
+    __doc__ = cells.IF_facets_hardware1.__doc__
+    translations = _identity(cells.IF_facets_hardware1)
+    state = _COND_STATE
+
+    def engine(self, p):
+        # fixed by the hardware: 0.2 nF and exponential synapses of 20 ms, PyNN's own description
+        q = dict(p, cm=0.2, tau_m=0.2 / (p["g_leak"] * 1e-3), v_reset=p["v_reset"], v_thresh=p["v_thresh"],
+                 tau_refrac=1.0, tau_syn_E=20.0, tau_syn_I=20.0)
+        return _lif_cond(q, "exponential")
+
+
+class IF_curr_exp(cells.IF_curr_exp):
+    __doc__ = cells.IF_curr_exp.__doc__
+    translations = _identity(cells.IF_curr_exp)
+    state = _LIF_STATE
+
+    def engine(self, p):
+        # NEST's exact integration of the same equations (iaf_psc_exp)
+        return {"model": "iaf_psc_exp",
+                "params": {"C_pF": p["cm"] * 1e3, "tau_m_ms": p["tau_m"], "E_L_mV": p["v_rest"], "V_th_mV": p["v_thresh"],
+                           "V_reset_mV": p["v_reset"], "t_ref_ms": p["tau_refrac"]},
+                "receptors": _currents(p, "exponential")}
+
+
+class IF_curr_alpha(cells.IF_curr_alpha):
+    __doc__ = cells.IF_curr_alpha.__doc__
+    translations = _identity(cells.IF_curr_alpha)
+    state = _LIF_STATE
+
+    def engine(self, p):
+        e = _lif_cond(dict(p, e_rev_E=0, e_rev_I=0), "alpha")
+        e["receptors"] = _currents(p, "alpha")
+        return e
+
+
+def _adex(p, kind):
+    c_pF = p["cm"] * 1e3
+    return {"model": "adex", "integrator": "rk2",
+            "params": {"C_pF": c_pF, "g_L_nS": c_pF / p["tau_m"], "E_L_mV": p["v_rest"], "V_T_mV": p["v_thresh"],
+                       "Delta_T_mV": p["delta_T"], "tau_w_ms": p["tau_w"], "a_nS": p["a"], "b_nA": p["b"],
+                       "V_reset_mV": p["v_reset"], "V_cut_mV": p["v_spike"], "t_ref_ms": p["tau_refrac"]},
+            "receptors": _conductances(p, kind)}
+
+
+_ADEX_STATE = dict(_COND_STATE, w=("w", 1e-3))
+
+
+class EIF_cond_exp_isfa_ista(cells.EIF_cond_exp_isfa_ista):
+    __doc__ = cells.EIF_cond_exp_isfa_ista.__doc__
+    translations = _identity(cells.EIF_cond_exp_isfa_ista)
+    state = _ADEX_STATE
+
+    def engine(self, p):
+        return _adex(p, "exponential")
+
+
+class EIF_cond_alpha_isfa_ista(cells.EIF_cond_alpha_isfa_ista):
+    __doc__ = cells.EIF_cond_alpha_isfa_ista.__doc__
+    translations = _identity(cells.EIF_cond_alpha_isfa_ista)
+    state = _ADEX_STATE
+
+    def engine(self, p):
+        return _adex(p, "alpha")
+
+
+class HH_cond_exp(cells.HH_cond_exp):
+    __doc__ = cells.HH_cond_exp.__doc__
+    translations = _identity(cells.HH_cond_exp)
+    state = dict(_COND_STATE, m=("m", 1.0), h=("h", 1.0), n=("n", 1.0))
+    area_um2 = 20000.0  # the totals PyNN gives, as densities over this membrane
+
+    def engine(self, p):
+        per_area = 1e-3 / (self.area_um2 * 1e-8)  # µS or nF over the area → mS/cm² or µF/cm²
+        return {"model": "traub_miles", "integrator": "crank_nicolson",
+                "params": {"area_um2": self.area_um2, "C_uF_cm2": p["cm"] * per_area, "gNa_mS_cm2": p["gbar_Na"] * per_area,
+                           "gK_mS_cm2": p["gbar_K"] * per_area, "gL_mS_cm2": p["g_leak"] * per_area, "ENa_mV": p["e_rev_Na"],
+                           "EK_mV": p["e_rev_K"], "EL_mV": p["e_rev_leak"], "VT_mV": p["v_offset"], "V_th_mV": -20.0},
+                "receptors": _conductances(p, "exponential")}
+
+
+class Izhikevich(cells.Izhikevich):
+    __doc__ = cells.Izhikevich.__doc__
+    translations = _identity(cells.Izhikevich)
+    state = {"v": ("v", 1.0), "u": ("u", 1.0)}
+
+    def engine(self, p):
+        return {"model": "izhikevich", "integrator": "rk2",
+                "params": {"a": p["a"], "b": p["b"], "c_mV": p["c"], "d": p["d"], "v_peak_mV": 30.0},
+                "receptors": [{"name": "excitatory", "kind": "exponential", "tau_ms": 0.1},
+                              {"name": "inhibitory", "kind": "exponential", "tau_ms": 0.1}]}
+
+
+class SpikeSourcePoisson(cells.SpikeSourcePoisson):
+    __doc__ = cells.SpikeSourcePoisson.__doc__
+    translations = _identity(cells.SpikeSourcePoisson)
+    state = {}
+
+    def engine(self, p):
+        return {"model": "poisson", "params": {"rate_hz": p["rate"]}}
+
+
+class SpikeSourceArray(cells.SpikeSourceArray):
+    __doc__ = cells.SpikeSourceArray.__doc__
+    translations = _identity(cells.SpikeSourceArray)
+    state = {}
+
+    def engine(self, p):
+        return {"model": "spike_generator"}

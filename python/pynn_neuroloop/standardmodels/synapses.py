@@ -1,0 +1,59 @@
+"""PyNN's synapse types as the engine's projection options: static weights, Tsodyks–Markram
+short-term plasticity (the projection's short_term block) and pair-based STDP with additive or
+multiplicative weight dependence (its stdp block)."""
+
+from pyNN.standardmodels import synapses, build_translations
+from ..simulator import state
+
+
+class _MinimumDelay:
+    def _get_minimum_delay(self):
+        return state.min_delay
+
+
+def _identity(cls, extra=()):
+    return build_translations(*[(name, name) for name in list(cls.default_parameters) + list(extra)])
+
+
+class StaticSynapse(_MinimumDelay, synapses.StaticSynapse):
+    __doc__ = synapses.StaticSynapse.__doc__
+    translations = _identity(synapses.StaticSynapse)
+
+    def engine(self, p):
+        return {}
+
+
+class TsodyksMarkramSynapse(_MinimumDelay, synapses.TsodyksMarkramSynapse):
+    __doc__ = synapses.TsodyksMarkramSynapse.__doc__
+    translations = _identity(synapses.TsodyksMarkramSynapse)
+
+    def engine(self, p):
+        return {"short_term": {"U": p["U"], "tau_rec_ms": p["tau_rec"], "tau_facil_ms": p["tau_facil"]}}
+
+
+class AdditiveWeightDependence(synapses.AdditiveWeightDependence):
+    __doc__ = synapses.AdditiveWeightDependence.__doc__
+    translations = _identity(synapses.AdditiveWeightDependence)
+    rule = "additive"
+
+
+class MultiplicativeWeightDependence(synapses.MultiplicativeWeightDependence):
+    __doc__ = synapses.MultiplicativeWeightDependence.__doc__
+    translations = _identity(synapses.MultiplicativeWeightDependence)
+    rule = "multiplicative"
+
+
+class SpikePairRule(synapses.SpikePairRule):
+    __doc__ = synapses.SpikePairRule.__doc__
+    translations = _identity(synapses.SpikePairRule)
+
+
+class STDPMechanism(_MinimumDelay, synapses.STDPMechanism):
+    __doc__ = synapses.STDPMechanism.__doc__
+    base_translations = build_translations(("weight", "weight"), ("delay", "delay"), ("dendritic_delay_fraction", "dendritic_delay_fraction"))
+
+    def engine(self, p):
+        # the engine's rule scales A± by w_max (additive) as PyNN's does; weights in nS or pA
+        return {"stdp": {"rule": self.weight_dependence.rule, "a_plus": p["A_plus"], "a_minus": p["A_minus"],
+                         "tau_plus_ms": p["tau_plus"], "tau_minus_ms": p["tau_minus"],
+                         "w_min": p["w_min"], "w_max": p["w_max"]}}

@@ -1,0 +1,210 @@
+"""pyNN.neuroloop against closed forms: a model, connector, source or recording that is wrong
+fails here. Times in ms, PyNN's units throughout."""
+
+import json
+import math
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import pynn_path  # noqa: F401 — this checkout's backend as pyNN.neuroloop
+
+pyNN = pytest.importorskip("pyNN")
+import pyNN.neuroloop as sim  # noqa: E402
+from pyNN import errors  # noqa: E402
+
+from conftest import ROOT, run_cli  # noqa: E402
+
+
+def spikes_of(population):
+    return [np.asarray(st.magnitude) for st in population.get_data("spikes").segments[-1].spiketrains]
+
+
+def signal_of(population, name):
+    return next(s for s in population.get_data(name).segments[-1].analogsignals if s.name == name)
+
+
+def test_IF_cond_exp_with_offset_fires_at_the_closed_form_time_and_its_v_follows_it():
+    sim.setup(timestep=0.1)
+    cell = sim.Population(1, sim.IF_cond_exp(i_offset=1.0, tau_refrac=2.0), label="cell")
+    cell.record(["spikes", "v"])
+    sim.run(100.0)
+    # v = v_rest + I R (1 − e^{−t/τ}) with R = τ/C = 20 MΩ, so 20 mV; threshold 15 mV above rest
+    first = 20.0 * math.log(4.0)
+    times = spikes_of(cell)[0]
+    assert times[0] == pytest.approx(first, abs=0.1)
+    assert np.diff(times) == pytest.approx(first + 2.0, abs=0.2)
+    v = signal_of(cell, "v")
+    assert v.shape == (1001, 1)  # t = 0 … 100 ms inclusive, as every backend gives
+    t = v.times.magnitude
+    before = t < 27.0
+    assert v.magnitude[before, 0] == pytest.approx(-65 + 20 * (1 - np.exp(-t[before] / 20.0)), abs=1e-3)
+
+
+def test_IF_curr_exp_integrates_exactly_and_takes_initial_values():
+    sim.setup(timestep=0.1)
+    cell = sim.Population(2, sim.IF_curr_exp(i_offset=0.5, v_thresh=0.0), label="cell")
+    cell.initialize(v=np.array([-70.0, -60.0]))
+    cell.record("v")
+    sim.run(50.0)
+    v = signal_of(cell, "v").magnitude
+    t = np.arange(v.shape[0]) * 0.1
+    for k, v0 in enumerate([-70.0, -60.0]):  # R = 20 MΩ: v∞ = −65 + 10 mV
+        assert v[:, k] == pytest.approx(-55 + (v0 + 55) * np.exp(-t / 20.0), abs=1e-6)
+
+
+def test_a_spike_moves_the_conductance_by_its_weight_after_its_delay():
+    sim.setup(timestep=0.1)
+    source = sim.Population(1, sim.SpikeSourceArray(spike_times=[10.0]), label="source")
+    cell = sim.Population(1, sim.IF_cond_exp(tau_syn_E=5.0), label="cell")
+    sim.Projection(source, cell, sim.OneToOneConnector(), sim.StaticSynapse(weight=0.004, delay=1.5),
+                   receptor_type="excitatory")
+    cell.record("gsyn_exc")
+    sim.run(40.0)
+    g = signal_of(cell, "gsyn_exc")
+    assert str(g.units.dimensionality) == "uS"
+    t, g = g.times.magnitude, g.magnitude[:, 0]
+    assert np.all(g[t < 11.4] == 0)
+    after = t >= 11.55
+    arrival = t[after][0]
+    assert arrival == pytest.approx(11.5, abs=0.1 + 1e-9)
+    assert g[after] == pytest.approx(0.004 * np.exp(-(t[after] - arrival) / 5.0), rel=1e-6)
+
+
+def test_a_dc_source_acts_only_between_start_and_stop():
+    sim.setup(timestep=0.1)
+    cell = sim.Population(1, sim.IF_curr_exp(v_thresh=100.0), label="cell")
+    sim.DCSource(amplitude=0.5, start=20.0, stop=60.0).inject_into(cell)
+    cell.record("v")
+    sim.run(100.0)
+    v = signal_of(cell, "v").magnitude[:, 0]
+    t = np.arange(v.size) * 0.1
+    assert np.all(np.abs(v[t < 20.0] + 65.0) < 1e-9)
+    assert v[np.argmin(np.abs(t - 60.0))] == pytest.approx(-65 + 10 * (1 - math.exp(-40 / 20.0)), abs=0.05)
+    assert v[-1] < v[np.argmin(np.abs(t - 60.0))] - 5  # decays back after the stop
+
+
+@pytest.mark.parametrize("n_pre,n_post", [(30, 40), (50, 50)])
+def test_connectors_make_what_they_promise(n_pre, n_post):
+    sim.setup(timestep=0.1, rng_seed=3)
+    a = sim.Population(n_pre, sim.IF_cond_exp(), label="a")
+    b = sim.Population(n_post, sim.IF_cond_exp(), label="b")
+    syn = sim.StaticSynapse(weight=0.002, delay=0.5)
+    all_to_all = sim.Projection(a, b, sim.AllToAllConnector(), syn)
+    assert len(all_to_all) == n_pre * n_post
+    w, d = all_to_all.get(["weight", "delay"], format="array")
+    assert np.allclose(w, 0.002) and np.allclose(d, 0.5)
+    no_self = sim.Projection(b, b, sim.AllToAllConnector(allow_self_connections=False), syn)
+    pairs = np.array(no_self.get("weight", format="list"))[:, :2]
+    assert len(pairs) == n_post * (n_post - 1) and not np.any(pairs[:, 0] == pairs[:, 1])
+    fixed = sim.Projection(a, b, sim.FixedProbabilityConnector(0.2), syn)
+    expected = 0.2 * n_pre * n_post
+    assert abs(len(fixed) - expected) < 4 * math.sqrt(expected * 0.8)
+    indegree = sim.Projection(a, b, sim.FixedNumberPreConnector(7), syn)
+    pairs = np.array(indegree.get("weight", format="list"))[:, :2].astype(int)
+    for j in range(n_post):
+        pres = pairs[pairs[:, 1] == j, 0]
+        assert len(pres) == 7 and len(set(pres)) == 7
+    if n_pre == n_post:
+        one = np.array(sim.Projection(a, b, sim.OneToOneConnector(), syn).get("weight", format="list"))
+        assert np.array_equal(one[:, 0], one[:, 1]) and len(one) == n_pre
+
+
+def test_a_list_connector_keeps_each_weight_and_delay_in_pynn_units():
+    sim.setup(timestep=0.1)
+    a = sim.Population(3, sim.IF_curr_exp(), label="a")
+    b = sim.Population(2, sim.IF_curr_exp(), label="b")
+    given = [(0, 1, 0.25, 1.2), (2, 0, -0.5, 3.4), (1, 1, 0.125, 0.1)]
+    prj = sim.Projection(a, b, sim.FromListConnector(given, column_names=["weight", "delay"]))
+    got = sorted(prj.get(["weight", "delay"], format="list"))
+    assert got == pytest.approx(sorted(given))
+
+
+def test_a_poisson_source_fires_at_its_rate_and_only_in_its_window():
+    sim.setup(timestep=0.1, rng_seed=5)
+    source = sim.Population(500, sim.SpikeSourcePoisson(rate=40.0, start=200.0, duration=300.0), label="drive")
+    source.record("spikes")
+    sim.run(700.0)
+    times = np.concatenate(spikes_of(source))
+    assert times.min() >= 200.0 and times.max() < 500.0
+    expected = 500 * 40.0 * 0.3
+    assert abs(times.size - expected) < 4 * math.sqrt(expected)
+
+
+def test_reset_runs_the_same_network_again():
+    sim.setup(timestep=0.1, rng_seed=2)
+    drive = sim.Population(50, sim.SpikeSourcePoisson(rate=50.0), label="drive")
+    cells = sim.Population(20, sim.IF_cond_exp(), label="cells")
+    sim.Projection(drive, cells, sim.FixedProbabilityConnector(0.3), sim.StaticSynapse(weight=0.01))
+    cells.record("spikes")
+    sim.run(200.0)
+    sim.reset()
+    sim.run(200.0)
+    segments = cells.get_data("spikes").segments
+    assert len(segments) == 2
+    first, second = ([np.asarray(st.magnitude) for st in s.spiketrains] for s in segments)
+    assert sum(len(s) for s in first) > 0
+    assert all(np.array_equal(x, y) for x, y in zip(first, second))
+
+
+def test_bad_input_fails_as_pynn_says():
+    sim.setup(timestep=0.1)
+    with pytest.raises(errors.NonExistentParameterError):
+        sim.IF_cond_exp(tau_mem=10.0)
+    cells = sim.Population(2, sim.IF_cond_exp(), label="cells")
+    with pytest.raises(errors.RecordingError):
+        cells.record("w")
+    with pytest.raises(errors.ConnectionError):
+        sim.Projection(cells, cells, sim.AllToAllConnector(), receptor_type="nmda")
+    sim.Population(2, sim.IF_cond_exp(tau_m=[10.0, 20.0]), label="mixed")
+    with pytest.raises(errors.InvalidParameterValueError, match="tau_m"):
+        sim.run(1.0)
+    with pytest.raises(errors.NoModelAvailableError):
+        sim.ACSource(amplitude=1.0)
+
+
+def test_get_simulator_finds_the_backend():
+    from pyNN.utility import get_simulator
+    saved = sys.argv
+    sys.argv = ["script.py", "neuroloop"]
+    try:
+        module, _ = get_simulator()
+    finally:
+        sys.argv = saved
+    assert module is sim
+
+
+BRAITENBERG = """
+import pyNN.neuroloop as sim
+sim.setup(timestep=0.1)
+left = sim.Population(3, sim.IF_cond_exp(i_offset=0.8), label="left eye")
+motor = sim.Population(2, sim.IF_cond_exp(), label="motor")
+sim.Projection(left, motor, sim.AllToAllConnector(), sim.StaticSynapse(weight=0.05, delay=1.0))
+sim.run(1000.0)
+raise RuntimeError("not reached: export stops at run()")
+"""
+
+
+def test_a_scene_brain_may_be_a_pynn_script(tmp_path):
+    script = tmp_path / "brain.py"
+    script.write_text(BRAITENBERG)
+    scene = tmp_path / "scene.yaml"
+    scene.write_text(json.dumps({"name": "pynn_scene", "brain": {"pynn": "brain.py"}, "duration_s": 0.2, "step_ms": 1,
+                                 "video": False}))
+    done = run_cli("run", scene, "--out", tmp_path / "run")
+    assert done.returncode == 0, done.stderr
+    spikes = (tmp_path / "run" / "spikes.csv").read_text().splitlines()
+    populations = {line.split(",")[1] for line in spikes[1:]}
+    assert "left_eye" in populations and "motor" in populations  # labels as the brain's names
+
+
+def test_a_failing_pynn_script_is_refused_at_its_line(tmp_path):
+    script = tmp_path / "brain.py"
+    script.write_text("import pyNN.neuroloop as sim\nsim.setup()\nsim.IF_cond_exp(tau_mem=3)\n")
+    scene = tmp_path / "scene.yaml"
+    scene.write_text(json.dumps({"name": "bad", "brain": {"pynn": "brain.py"}, "video": False}))
+    done = run_cli("check", scene)
+    assert done.returncode == 2
+    assert f"{script}:3:1:" in done.stderr and "NonExistentParameterError" in done.stderr
