@@ -37,7 +37,7 @@ def setup(timestep=DEFAULT_TIMESTEP, min_delay=DEFAULT_MIN_DELAY, **extra_params
     common.setup(timestep, min_delay, **extra_params)
     simulator.state.clear()
     simulator.state.dt = float(timestep)
-    simulator.state.min_delay = float(timestep if min_delay == "auto" else min_delay)
+    simulator.state.min_delay = min_delay if min_delay == "auto" else float(min_delay)
     simulator.state.max_delay = max_delay if max_delay == "auto" else float(max_delay)
     simulator.state.threads = int(extra_params.get("threads", 1))
     seeds = extra_params.get("rng_seeds") or [extra_params.get("rng_seed", 1)]

@@ -2,7 +2,7 @@
 arrays until the network is compiled into the engine."""
 
 import numpy as np
-from pyNN import common
+from pyNN import common, errors
 from pyNN.standardmodels import StandardCellType
 from pyNN.parameters import ParameterSpace, simplify
 from . import simulator
@@ -26,6 +26,7 @@ class PopulationView(common.PopulationView):
         parameter_space.evaluate(simplify=False)
         for name, value in parameter_space.items():
             self.parent._parameters[name][self.mask] = value
+        _check_spike_times(self.parent._parameters)
 
     def _set_initial_value_array(self, variable, initial_values):
         self.parent._initial[variable][self.mask] = _evaluated(initial_values, self.size)
@@ -33,6 +34,13 @@ class PopulationView(common.PopulationView):
 
     def _get_view(self, selector, label=None):
         return PopulationView(self, selector, label)
+
+
+def _check_spike_times(parameters):
+    for times in np.asarray(parameters.get("spike_times", [])).reshape(-1):
+        values = np.asarray(getattr(times, "value", times), dtype=float)
+        if np.any(np.diff(values) < 0):
+            raise errors.InvalidParameterValueError("spike times must be in increasing order")
 
 
 def _evaluated(value, size):
@@ -58,6 +66,7 @@ class Population(common.Population):
         parameter_space.shape = (self.size,)
         parameter_space.evaluate(simplify=False)
         self._parameters = parameter_space.as_dict()
+        _check_spike_times(self._parameters)
         self._initial = {name: np.zeros(self.size) for name in self.celltype.default_initial_values}
         for cell in self.all_cells:
             cell.parent = self
@@ -79,3 +88,4 @@ class Population(common.Population):
         parameter_space.evaluate(simplify=False)
         for name, value in parameter_space.items():
             self._parameters[name] = value
+        _check_spike_times(self._parameters)

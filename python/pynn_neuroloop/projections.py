@@ -18,9 +18,16 @@ class Connection(common.Connection):
         self.presynaptic_index = int(projection._table()[0][k])
         self.postsynaptic_index = int(projection._table()[1][k])
 
-    def _get(name):
-        return property(lambda self: float(self.projection._table()[self.projection._column(name)][self.k]))
-    weight, delay = _get("weight"), _get("delay")
+    def _attribute(name):
+        def get(self):
+            return float(self.projection._table()[self.projection._column(name)][self.k])
+
+        def set(self, value):
+            self.projection._materialize()
+            self.projection._connections[self.projection._column(name)][self.k] = float(value)
+            simulator.state.changed(f"setting a connection's {name}")
+        return property(get, set)
+    weight, delay = _attribute("weight"), _attribute("delay")
 
     def as_tuple(self, *names):
         return tuple(getattr(self, n) for n in names)
@@ -81,17 +88,19 @@ class Projection(common.Projection):
         common.Projection.__init__(self, presynaptic_population, postsynaptic_population, connector, synapse_type,
                                    source, receptor_type, space, label)
         simulator.state.changed("creating a projection")
-        self._pending = None      # collected from PyNN's connector: pre ids, post ids, weights, delays
-        self._connections = None  # (pre index, post index, weight, delay) arrays, once known
-        self.rule = None
+        self._pending = None      # collected from PyNN's connector while it runs
+        self._connections = None  # [pre index, post index, weight, delay] arrays, once known
+        self._ids = None          # (pre ID, post ID) arrays of the same connections
+        self._params = {}         # the synapse type's other parameters, an array per name
+        self.rule = None          # the engine's rule that draws them; None: the list is given
         native = self.synapse_type.native_parameters
         weight, delay = engine_value(native["weight"]), engine_value(native["delay"])
-        others = {k: native[k] for k in native.keys() if k not in ("weight", "delay")}
-        constant_others = all(engine_value(v) is not None and not isinstance(engine_value(v), dict) for v in others.values())
+        others = {k: engine_value(native[k]) for k in native.keys() if k not in ("weight", "delay")}
         rule = engine_rule(connector, self.pre, self.post)
-        if rule is not None and weight is not None and delay is not None and constant_others:
+        if rule is not None and weight is not None and delay is not None and \
+                all(v is not None and not isinstance(v, dict) for v in others.values()):
             self.rule = dict(rule, weight=weight, delay=delay)
-            self.synapse_parameters = {k: engine_value(v) for k, v in others.items()}
+            self._constants = others
         else:
             self._pending = ([], [], [], [], {})
             connector.connect(self)
@@ -111,26 +120,38 @@ class Projection(common.Projection):
 
     def _finish_pending(self):
         pre_ids, post_ids, weights, delays, others = self._pending
+        self._pending = None
         join = lambda parts: np.concatenate(parts) if parts else np.zeros(0)
-        self._pending = (join(pre_ids).astype(int), join(post_ids).astype(int), join(weights), join(delays))
-        self.synapse_parameters = {}
-        for name, parts in others.items():
-            values = np.unique(join(parts))
-            if values.size > 1:
-                raise errors.InvalidParameterValueError(
-                    f"pyNN.neuroloop takes one value of '{name}' per projection (the engine's short-term and STDP "
-                    f"parameters are a projection's), got {values.size} different ones")
-            self.synapse_parameters[name] = float(values[0]) if values.size else None
-        pre_index = np.asarray(self.pre.id_to_index(self._pending[0]) if self._pending[0].size else [], dtype=int)
-        post_index = np.asarray(self.post.id_to_index(self._pending[1]) if self._pending[1].size else [], dtype=int)
-        self._connections = [pre_index, post_index, self._pending[2], self._pending[3]]
+        self._ids = (join(pre_ids).astype(int), join(post_ids).astype(int))
+        self._params = {name: join(parts) for name, parts in others.items()}
+        index = lambda cells, ids: np.asarray(cells.id_to_index(ids) if ids.size else [], dtype=int)
+        self._connections = [index(self.pre, self._ids[0]), index(self.post, self._ids[1]), join(weights), join(delays)]
+
+    def _materialize(self):
+        """From here on the projection is its list of connections (to set them, or to carry them
+        into a rebuilt network as they are now)."""
+        table = self._table()
+        if self.rule is not None:
+            self._ids = (table[0] + int(self.pre.first_id), table[1] + int(self.post.first_id))
+            self._params = {name: np.full(table[0].size, value) for name, value in self._constants.items()}
+            self.rule = None
 
     # the connections, read back from the engine where it drew them
     def _table(self):
         if self._connections is None:
-            simulator.state.ensure_compiled()
-            self._connections = simulator.state.compiled.connections(self)
+            state = simulator.state
+            if state.trial is None:
+                state.ensure_compiled()
+            self._connections = state.compiled.connections(self)
         return self._connections
+
+    def _values(self, name):
+        name = name[:-1] if name in ("weights", "delays") else name
+        if name in ("presynaptic_index", "postsynaptic_index", "weight", "delay"):
+            return self._table()[self._column(name)]
+        if self.rule is not None:
+            return np.full(len(self), self._constants.get(name, np.nan))
+        return self._params.get(name, np.full(len(self), np.nan))
 
     def _column(self, name):
         return {"presynaptic_index": 0, "postsynaptic_index": 1, "weight": 2, "delay": 3}[name]
@@ -147,24 +168,29 @@ class Projection(common.Projection):
             yield Connection(self, k)
 
     def _get_attributes_as_list(self, names):
-        table = self._table()
-        columns = [table[self._column(n)] if n in ("presynaptic_index", "postsynaptic_index", "weight", "delay")
-                   else np.full(len(self), self.synapse_parameters.get(n, np.nan)) for n in names]
-        return [tuple(row) for row in np.column_stack(columns).tolist()] if columns else []
+        columns = [self._values(n) for n in names]
+        return [tuple(row) for row in np.column_stack(columns).tolist()] if columns and len(self) else []
 
     def _get_attributes_as_arrays(self, names, multiple_synapses="sum"):
         pre, post = self._table()[0], self._table()[1]
+        op = Projection.MULTI_SYNAPSE_OPERATIONS[multiple_synapses]
         out = []
         for name in names:
-            name = name[:-1] if name.endswith("s") and name[:-1] in ("weight", "delay") else name
-            values = self._table()[self._column(name)] if name in ("weight", "delay") else np.full(len(self), self.synapse_parameters.get(name, np.nan))
             array = np.full((self.pre.size, self.post.size), np.nan)
-            op = Projection.MULTI_SYNAPSE_OPERATIONS[multiple_synapses]
-            for i, j, v in zip(pre, post, values):
+            for i, j, v in zip(pre, post, self._values(name)):
                 array[i, j] = v if np.isnan(array[i, j]) else op(array[i, j], v)
             out.append(array)
         return out
 
-    def set(self, **attributes):
-        raise NotImplementedError("Projection.set is not yet available in pyNN.neuroloop: weights are set "
-                                  "through the synapse type when the projection is made")
+    def _set_attributes(self, parameter_space):
+        self._materialize()
+        pre, post = self._connections[0], self._connections[1]
+        for name in parameter_space.keys():
+            lazy = parameter_space[name]
+            lazy.shape = (self.pre.size, self.post.size)
+            values = np.asarray(lazy[pre, post] if pre.size else [], dtype=float).reshape(-1)
+            if name in ("weight", "delay"):
+                self._connections[self._column(name)] = np.broadcast_to(values, pre.shape).astype(float).copy()
+            else:
+                self._params[name] = np.broadcast_to(values, pre.shape).astype(float).copy()
+        simulator.state.changed("setting synaptic parameters")

@@ -20,13 +20,10 @@ class Recorder(recording.Recorder):
         return simulator.state.populations.index(self.population)
 
     def _get_spiketimes(self, ids, clear=False):
-        state = simulator.state
-        if state.trial is None:
-            return np.array([], dtype=int), np.array([])
-        neurons, times = simulator.spike_times_of(self._population_index(), state.trial, state.dt)
+        neurons, times = simulator.spike_times_of(self._population_index())
         first = int(self.population.first_id)
         wanted = np.isin(neurons + first, np.asarray([int(i) for i in ids], dtype=int))
-        times = times[wanted] + state.t_start
+        times = times[wanted]
         keep = times >= float(self._recording_start_time)
         return neurons[wanted][keep] + first, times[keep]
 
@@ -35,8 +32,9 @@ class Recorder(recording.Recorder):
         indices = [self.population.id_to_index(int(i)) for i in ids]
         if state.trial is None or not indices:
             return np.zeros((0, len(indices))), None
-        return state.compiled.signals(self._population_index(), variable, indices, self.sampling_interval,
-                                      float(self._recording_start_time)), None
+        from .brain import signals
+        return signals(state, self._population_index(), variable, indices, self.sampling_interval,
+                       float(self._recording_start_time)), None
 
     def _local_count(self, variable, filter_ids=None):
         ids = self.filter_recorded(variable, filter_ids)

@@ -26,12 +26,25 @@ class State(common.control.BaseState):
         self.mpi_rank = 0
         self.num_processes = 1
         self.dt = 0.1
-        self.min_delay = 0.1
+        self._min_delay = 0.1
         self.max_delay = 10.0
         self.threads = 1
         self.seed = 1
-        self.trial = None
+        self.trial, self.compiled, self.past, self.dirty = None, None, [], False
         self.clear()
+
+    @property
+    def min_delay(self):
+        """As set up, or with "auto" the shortest delay of any projection (the time step without one)."""
+        if self._min_delay != "auto":
+            return self._min_delay
+        delays = [prj.rule["delay"] if prj.rule is not None and not isinstance(prj.rule["delay"], dict)
+                  else float(np.min(prj._table()[3])) for prj in self.projections if prj.rule is not None or len(prj)]
+        return min(delays) if delays else self.dt
+
+    @min_delay.setter
+    def min_delay(self, value):
+        self._min_delay = value
 
     # the network
     def clear(self):
@@ -39,52 +52,70 @@ class State(common.control.BaseState):
         self.populations = []
         self.projections = []
         self.current_sources = []
+        self.write_on_end = []
         self.id_counter = 0
         self.segment_counter = -1
-        self.discard()
         self.reset()
 
     def discard(self):
-        """Drops the compiled trial: the network changed in a way it cannot follow."""
+        """Drops the compiled trials: the next run() compiles the network from time 0."""
+        for trial, _compiled in self.past:
+            trial.close()
         if self.trial is not None:
             self.trial.close()
-        self.trial = None
-        self.compiled = None
+        self.trial, self.compiled, self.past, self.dirty = None, None, [], False
 
     def changed(self, what):
-        """A change to the network after it was compiled: before the first step it recompiles, after
-        it the engine cannot take it without starting again (reset())."""
+        """The network changed. Before the first step the next run compiles it afresh; after it,
+        the next run builds it again with the change and carries the simulation's state over."""
         if self.trial is None:
             return
-        if self.steps_done == 0:
+        if self.step == 0:
             self.discard()
-            return
-        raise NotImplementedError(
-            f"{what} after the simulation has started: pyNN.neuroloop compiles the network into the "
-            "engine at the first run(); change it before run() or after reset()")
+        else:
+            self.dirty = True
 
     @property
-    def steps_done(self):
-        return 0 if self.trial is None else self.trial._core.steps_done
+    def step(self):
+        """Brain steps simulated in this segment."""
+        return 0 if self.trial is None else self.compiled.first_step + self.trial._core.steps_done
 
     @property
     def t(self):
-        return self.t_start + self.steps_done * self.dt
+        return self.step * self.dt
 
     def ensure_compiled(self):
         if self.trial is None:
             from . import brain
-            self.trial, self.compiled = brain.build_trial(self)
+            self.trial, self.compiled = brain.build_trial(self, first_step=0)
+        elif self.dirty:
+            self.rebuild()
         return self.trial
+
+    def rebuild(self):
+        """The changed network as a new trial that goes on from the old one's state: every
+        projection as the connections it has now (their weights as plasticity left them)."""
+        from . import brain
+        for prj in self.projections:
+            prj._materialize()
+        trial, compiled = brain.build_trial(self, first_step=self.step)
+        trial._core.adopt_dynamics(self.trial._core)
+        compiled.resume(self.step)
+        self.past.append((self.trial, self.compiled))
+        self.trial, self.compiled, self.dirty = trial, compiled, False
+
+    def trials(self):
+        """(trial, compiled) of this segment, oldest first."""
+        return self.past + ([(self.trial, self.compiled)] if self.trial is not None else [])
 
     def run(self, simtime):
         trial = self.ensure_compiled()
-        target = self.steps_done + int(round(simtime / self.dt))
+        target = self.step + int(round(simtime / self.dt))
         # in pieces between the scheduled changes (sources switching on and off)
-        while self.steps_done < target:
-            self.compiled.apply_events(self.steps_done)
-            upto = min(target, self.compiled.next_event(self.steps_done) or target)
-            trial.step(upto - self.steps_done)
+        while self.step < target:
+            self.compiled.apply_events(self.step)
+            upto = min(target, self.compiled.next_event(self.step) or target)
+            trial.step(upto - self.step)
             self.check(trial)
         self.running = True
 
@@ -95,8 +126,7 @@ class State(common.control.BaseState):
     def check(trial):
         failure = trial.failure
         if failure:
-            raise NotImplementedError(f"the simulation failed: {failure}") if "numerical" not in failure \
-                else ArithmeticError(failure)
+            raise ArithmeticError(f"the simulation failed: {failure}")
 
     def initial_values_changed(self, population):
         """initialize() sets the state now, and what reset() returns to."""
@@ -114,12 +144,18 @@ class State(common.control.BaseState):
 state = State()
 
 
-def spike_times_of(population_index, trial, dt):
-    """(neuron index within the population, time [ms]) of every spike so far."""
-    steps, neurons = trial._core.spikes()
-    first, size = state.compiled.population_ranges[population_index]
-    mask = (neurons >= first) & (neurons < first + size)
-    return neurons[mask] - first, state.compiled.spike_time_ms(steps[mask])
+def spike_times_of(population_index):
+    """(neuron index within the population, time [ms]) of every spike of this segment."""
+    neurons, times = [], []
+    for trial, compiled in state.trials():
+        steps, global_neurons = trial._core.spikes()
+        first, size = compiled.population_ranges[population_index]
+        mask = (global_neurons >= first) & (global_neurons < first + size)
+        neurons.append(global_neurons[mask].astype(int) - first)
+        times.append(compiled.spike_time_ms(steps[mask]))
+    if not neurons:
+        return np.zeros(0, dtype=int), np.zeros(0)
+    return np.concatenate(neurons), np.concatenate(times)
 
 
 def as_array(values, size):

@@ -235,6 +235,25 @@ PYBIND11_MODULE(_neuroloop, m) {
                  const auto c = brain::connections_of(h.trial().state().model().brain, h.trial().state().brain(), projection);
                  return py::make_tuple(array_of(c.pre), array_of(c.post), array_of(c.weight), array_of(c.delay_steps));
              })
+        .def("adopt_dynamics",
+             [](trial_handle& h, trial_handle& from) {
+                 try {
+                     brain::adopt_dynamics(h.trial().state().brain(), from.trial().state().brain());
+                 } catch (const std::invalid_argument& e) {
+                     throw py::value_error(e.what());
+                 }
+             })
+        .def("stimulus_current",
+             [](trial_handle& h, const std::string& name, std::uint64_t first_step, std::uint64_t n) {
+                 const auto& m = h.trial().state().model().brain;
+                 const int k = m.find_stimulus(name);
+                 if (k < 0) throw py::key_error(fmt::format("no stimulus '{}'", name));
+                 const auto& st = m.stimuli[static_cast<std::size_t>(k)];
+                 std::vector<double> nA(n, 0.0);
+                 for (std::uint64_t i = 0; i < n; ++i)
+                     if (!st.probabilistic && st.active(first_step + i)) nA[i] = st.current_pA(first_step + i) / 1000;
+                 return array_of(nA);
+             })
         .def("state_column",
              [](trial_handle& h, std::size_t population, const std::string& variable) {
                  auto& s = h.trial().state();

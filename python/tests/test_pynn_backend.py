@@ -162,7 +162,7 @@ def test_bad_input_fails_as_pynn_says():
     with pytest.raises(errors.InvalidParameterValueError, match="tau_m"):
         sim.run(1.0)
     with pytest.raises(errors.NoModelAvailableError):
-        sim.ACSource(amplitude=1.0)
+        sim.GIF_cond_exp()
 
 
 def test_get_simulator_finds_the_backend():

@@ -55,8 +55,10 @@ void apply_stimuli(const brain_model& m, brain_state& s, const partition& part, 
                 continue;
             }
             if (!st.probabilistic) {
-                if (st.active(step))
-                    for (std::size_t g = a; g < b; ++g) i_ext[g - pop.first] += st.amplitude_pA;
+                if (st.active(step)) {
+                    const double current = st.current_pA(step);
+                    for (std::size_t g = a; g < b; ++g) i_ext[g - pop.first] += current;
+                }
                 continue;
             }
             // a draw per neuron every period, counter-based so any partition draws the same

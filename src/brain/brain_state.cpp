@@ -1,6 +1,9 @@
 #include "neuroloop/brain/brain_state.hpp"
 
 #include <algorithm>
+#include <stdexcept>
+
+#include <fmt/format.h>
 
 #include "draw.hpp"
 #include "neuroloop/brain/rank_exchange.hpp"
@@ -107,6 +110,60 @@ brain_state::brain_state(const brain_model& m, std::size_t n_partitions, std::si
             split[seg * cuts + k - 1] = static_cast<std::uint32_t>(std::lower_bound(t0, t1, local_input(k)) - t0);
     }
     if (m.n_ranks() > 1) exchange = make_rank_exchange(m, *this);
+}
+
+}  // namespace neuroloop::brain
+
+namespace neuroloop::brain {
+
+namespace {
+
+template <class T>
+void copy_same(std::vector<T>& to, const std::vector<T>& from, const char* what) {
+    if (to.size() != from.size()) throw std::invalid_argument(fmt::format("{}: {} values, the rebuilt brain has {}", what, from.size(), to.size()));
+    to = from;
+}
+
+}  // namespace
+
+void adopt_dynamics(brain_state& to, const brain_state& from) {
+    if (to.populations.size() != from.populations.size() || to.partitions.size() != from.partitions.size())
+        throw std::invalid_argument("the rebuilt brain has other populations or partitions");
+    for (std::size_t k = 0; k < to.populations.size(); ++k) {
+        auto& a = to.populations[k];
+        const auto& b = from.populations[k];
+        if (a.vars.size() != b.vars.size()) throw std::invalid_argument("a population's model has other state variables");
+        for (std::size_t c = 0; c < a.vars.size(); ++c) copy_same(a.vars[c], b.vars[c], "a state variable");
+        copy_same(a.g, b.g, "synaptic conductances");
+        copy_same(a.g_aux, b.g_aux, "synaptic conductances");
+        copy_same(a.refractory, b.refractory, "refractory counts");
+    }
+    // input in flight keeps its arrival step: slot = step mod ring_slots on either side
+    const std::size_t n_inputs = from.ring.size() / from.ring_slots;
+    if (to.ring.size() / to.ring_slots != n_inputs) throw std::invalid_argument("the rebuilt brain has other synaptic inputs");
+    std::fill(to.ring.begin(), to.ring.end(), 0.0);
+    for (std::size_t d = 0; d < std::min(to.ring_slots, from.ring_slots); ++d) {
+        const std::size_t a = (from.step + d) % to.ring_slots, b = (from.step + d) % from.ring_slots;
+        std::copy_n(from.ring.begin() + static_cast<std::ptrdiff_t>(b * n_inputs), n_inputs, to.ring.begin() + static_cast<std::ptrdiff_t>(a * n_inputs));
+    }
+    for (std::size_t k = 0; k < to.partitions.size(); ++k)
+        for (int parity = 0; parity < 2; ++parity) {
+            to.partitions[k].fired[parity] = from.partitions[k].fired[parity];
+            to.partitions[k].n_fired[parity] = from.partitions[k].n_fired[parity];
+        }
+    copy_same(to.stp_u, from.stp_u, "short-term plasticity");
+    copy_same(to.stp_r, from.stp_r, "short-term plasticity");
+    copy_same(to.stp_a, from.stp_a, "short-term plasticity");
+    copy_same(to.stp_last_step, from.stp_last_step, "short-term plasticity");
+    for (int parity = 0; parity < 2; ++parity) copy_same(to.stp_efficacy[parity], from.stp_efficacy[parity], "short-term plasticity");
+    // weights are the rebuilt model's: it was built from the weights as they are now
+    copy_same(to.trace_pre, from.trace_pre, "STDP traces");
+    copy_same(to.trace_post, from.trace_post, "STDP traces");
+    copy_same(to.trace_step, from.trace_step, "STDP traces");
+    copy_same(to.eligibility, from.eligibility, "eligibility");
+    copy_same(to.eligibility_step, from.eligibility_step, "eligibility");
+    to.decoded = from.decoded.size() == to.decoded.size() ? from.decoded : to.decoded;
+    to.step = from.step;
 }
 
 }  // namespace neuroloop::brain

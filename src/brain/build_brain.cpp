@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <numbers>
 
 #include <fmt/format.h>
 
@@ -269,11 +270,22 @@ void build_stimuli(const brain_spec& spec, brain_model& m) {
         s.amplitude_pA = st.amplitude_nA * 1000;
         s.start_step = steps_of(st.start_ms, m.dt_ms);
         s.stop_step = st.stop_ms > 1e200 ? UINT64_MAX : steps_of(st.stop_ms, m.dt_ms);
-        if (st.k != stimulus_spec::kind::step) {
+        if (st.k == stimulus_spec::kind::pulse_train || st.k == stimulus_spec::kind::probability_pulses) {
             s.width_steps = std::max<std::uint64_t>(1, steps_of(st.width_ms, m.dt_ms));
             s.period_steps = std::max<std::uint64_t>(s.width_steps, steps_of(st.period_ms, m.dt_ms));
         }
         s.probabilistic = st.k == stimulus_spec::kind::probability_pulses;
+        if (st.k == stimulus_spec::kind::sine) {
+            s.wave = stimulus::waveform::sine;
+            s.offset_pA = st.offset_nA * 1000;
+            s.radians_per_step = 2 * std::numbers::pi * st.frequency_hz * m.dt_ms / 1000;
+            s.phase_rad = st.phase_deg * std::numbers::pi / 180;
+        } else if (st.k == stimulus_spec::kind::noise) {
+            s.wave = stimulus::waveform::noise;
+            s.amplitude_pA = st.mean_nA * 1000;
+            s.stdev_pA = st.stdev_nA * 1000;
+            s.draw_steps = std::max<std::uint64_t>(1, steps_of(st.interval_ms, m.dt_ms));
+        }
         if (pop.ensemble && st.k != stimulus_spec::kind::value)
             throw input_error(st.loc, fmt::format("'{}' is an ensemble, whose input current is unitless", st.target),
                               "a stimulus of kind value");

@@ -293,15 +293,24 @@ stimulus_spec read_stimulus(const yaml_value& v, std::size_t index) {
     s.target_loc = target.loc();
     s.name = v.string("name", fmt::format("stimulus_{}", index));  // unnamed ones stay unique
     using kind = stimulus_spec::kind;
-    constexpr kind kinds[] = {kind::step, kind::pulse_train, kind::probability_pulses, kind::value};
-    s.k = kinds[v.at("kind").as_choice({"step", "pulse_train", "probability_pulses", "value"}, "stimulus kind")];
+    constexpr kind kinds[] = {kind::step, kind::pulse_train, kind::probability_pulses, kind::value, kind::sine, kind::noise};
+    s.k = kinds[v.at("kind").as_choice({"step", "pulse_train", "probability_pulses", "value", "sine", "noise"}, "stimulus kind")];
     if (auto first = v.get("first")) s.first = first->as_count();
     if (auto count = v.get("count")) s.count = count->as_count(1);
     if (s.k == stimulus_spec::kind::value) {
         if (auto value = v.get("value"))
             for (const auto& x : value->is_scalar() ? std::vector<yaml_value>{*value} : value->items()) s.value.push_back(x.as_number());
+    } else if (s.k == stimulus_spec::kind::noise) {
+        s.mean_nA = v.number("mean_nA", 0);
+        s.stdev_nA = v.at("stdev_nA").as_number(0);
+        s.interval_ms = v.at("interval_ms").as_number(1e-6);
     } else {
         s.amplitude_nA = v.at("amplitude_nA").as_number();
+    }
+    if (s.k == stimulus_spec::kind::sine) {
+        s.offset_nA = v.number("offset_nA", 0);
+        s.frequency_hz = v.at("frequency_hz").as_number(0);
+        s.phase_deg = v.number("phase_deg", 0);
     }
     s.start_ms = v.number("start_ms", 0, 0);
     s.stop_ms = v.number("stop_ms", 1e300, s.start_ms);

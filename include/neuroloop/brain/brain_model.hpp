@@ -1,6 +1,7 @@
 #pragma once
 // The compiled brain: validated, in canonical units, with flat index tables. Immutable after
 // build_brain(), so one model can back many states.
+#include <cmath>
 #include <cstddef>
 #include <array>
 #include <cstdint>
@@ -10,6 +11,7 @@
 
 #include "neuroloop/brain/brain_spec.hpp"
 #include "neuroloop/brain/neuron_model.hpp"
+#include "neuroloop/core/rng.hpp"
 #include "neuroloop/core/ticks.hpp"
 
 namespace neuroloop::brain {
@@ -88,10 +90,25 @@ struct stimulus {
     double amplitude_pA = 0;
     std::uint64_t start_step = 0, stop_step = 0, width_steps = 0, period_steps = 0;  ///< period 0: a step
     bool probabilistic = false;   ///< probability_pulses: each neuron draws its own pulses
+    enum class waveform { constant, sine, noise } wave = waveform::constant;
+    double offset_pA = 0, radians_per_step = 0, phase_rad = 0;  ///< sine
+    double stdev_pA = 0;                                         ///< noise: amplitude_pA is its mean
+    std::uint64_t draw_steps = 1;                                ///< noise: steps between draws
     double initial_probability = 0;
     std::vector<double> initial_value;  ///< a value input of an ensemble when not empty
     std::uint64_t rng_key = 0;
     bool within(std::uint64_t step) const { return step >= start_step && step < stop_step; }
+    /// The current of a step, sine or noise in a step where it is active [pA]: one waveform for
+    /// all its neurons, drawn counter-based so it is the same for any partition.
+    double current_pA(std::uint64_t step) const {
+        const std::uint64_t since = step - start_step;
+        switch (wave) {
+            case waveform::sine: return offset_pA + amplitude_pA * std::sin(radians_per_step * static_cast<double>(since) + phase_rad);
+            case waveform::noise: return amplitude_pA + stdev_pA * core::counter_normal(rng_key, since / draw_steps);
+            case waveform::constant: break;
+        }
+        return amplitude_pA;
+    }
     /// For steps and pulse trains: the current is on in this step.
     bool active(std::uint64_t step) const {
         return within(step) && (period_steps == 0 || (step - start_step) % period_steps < width_steps);

@@ -167,13 +167,17 @@ struct projection_spec {
 /// period_ms each neuron starts a pulse of width_ms with its own probability (NCS's input from a
 /// spike-probability vector, which a transfer function sets while the trial runs).
 struct stimulus_spec {
-    enum class kind { step, pulse_train, probability_pulses, value };
+    enum class kind { step, pulse_train, probability_pulses, value, sine, noise };
     std::string name, target;
     kind k = kind::step;
     std::size_t first = 0;
     std::optional<std::size_t> count;  ///< all neurons from `first` when absent
     double amplitude_nA = 0, start_ms = 0, stop_ms = 1e300, width_ms = 1, period_ms = 0;
     double probability = 0;  ///< probability_pulses: the initial probability of every neuron
+    /// sine: amplitude_nA · sin(2π frequency_hz (t − start) + phase_deg) + offset_nA (PyNN's ACSource)
+    double offset_nA = 0, frequency_hz = 0, phase_deg = 0;
+    /// noise: mean_nA + stdev_nA · N(0, 1), a new draw every interval_ms (PyNN's NoisyCurrentSource)
+    double mean_nA = 0, stdev_nA = 0, interval_ms = 0;
     std::vector<double> value;  ///< value: the initial vector fed into an ensemble, which transfer functions set
     source_loc loc, target_loc;
 };

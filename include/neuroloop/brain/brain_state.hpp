@@ -83,4 +83,10 @@ struct brain_state {
     std::size_t max_steps_per_advance = 1;  ///< capacity of the partition logs
 };
 
+/// Carries the dynamics of `from` (membranes, synaptic input in flight, plasticity, the step)
+/// into `to`, a state of a brain rebuilt with other parameters, weights, stimuli or spike times
+/// but the same neurons and synapses: a simulation goes on with a changed model (PyNN's set()
+/// between runs). Stimulus state stays `to`'s. Throws std::invalid_argument naming what differs.
+void adopt_dynamics(brain_state& to, const brain_state& from);
+
 }  // namespace neuroloop::brain

@@ -7,6 +7,7 @@ factor from the engine's unit to PyNN's. The receptors are called as PyNN's rece
 projection's receptor_type names its engine receptor directly.
 """
 
+from pyNN import errors
 from pyNN.standardmodels import cells, build_translations
 
 
@@ -153,7 +154,49 @@ class SpikeSourcePoisson(cells.SpikeSourcePoisson):
     state = {}
 
     def engine(self, p):
-        return {"model": "poisson", "params": {"rate_hz": p["rate"]}}
+        return {"model": "poisson", "params": {"rate_hz": 0.0}}
+
+
+class SpikeSourcePoissonRefractory(cells.SpikeSourcePoissonRefractory):
+    __doc__ = cells.SpikeSourcePoissonRefractory.__doc__
+    translations = _identity(cells.SpikeSourcePoissonRefractory)
+    state = {}
+
+    def engine(self, p):
+        return {"model": "poisson", "params": {"rate_hz": 0.0, "dead_time_ms": p["tau_refrac"]}}
+
+
+class SpikeSourceGamma(cells.SpikeSourceGamma):
+    __doc__ = cells.SpikeSourceGamma.__doc__
+    translations = _identity(cells.SpikeSourceGamma)
+    state = {}
+    rate_parameter = "beta"  # the events' rate; every alpha-th is a spike
+
+    def engine(self, p):
+        if p["alpha"] != int(p["alpha"]) or p["alpha"] < 1:
+            raise errors.InvalidParameterValueError(
+                f"pyNN.neuroloop's gamma sources take a whole shape alpha (got {p['alpha']}): every alpha-th "
+                "event of a Poisson process of rate beta is a spike")
+        return {"model": "poisson", "params": {"rate_hz": 0.0, "gamma_order": int(p["alpha"])}}
+
+
+def _unavailable(cls, why):
+    class Unavailable(cls):
+        __doc__ = cls.__doc__
+
+        def __init__(self, *args, **kwargs):
+            raise errors.NoModelAvailableError(f"{cls.__name__} is not available in pyNN.neuroloop: {why}")
+    Unavailable.__name__ = Unavailable.__qualname__ = cls.__name__
+    return Unavailable
+
+
+IF_curr_delta = _unavailable(cells.IF_curr_delta, "the engine's synapses are exponential, alpha or dual-exponential kernels, "
+                             "not voltage jumps")
+IF_cond_exp_gsfa_grr = _unavailable(cells.IF_cond_exp_gsfa_grr, "the engine has no model with spike-frequency adaptation "
+                                    "and relative-refractory conductances")
+GIF_cond_exp = _unavailable(cells.GIF_cond_exp, "the engine has no generalised integrate-and-fire model (spike-triggered "
+                            "current, moving threshold, escape noise)")
+SpikeSourceInhGamma = _unavailable(cells.SpikeSourceInhGamma, "the engine's sources have no time-varying gamma shape")
 
 
 class SpikeSourceArray(cells.SpikeSourceArray):

@@ -6,7 +6,6 @@ stimulus covers a range of neurons). A StepCurrentSource is a step per interval;
 """
 
 import numpy as np
-from pyNN import errors
 from pyNN.parameters import ParameterSpace
 from pyNN.standardmodels import electrodes, build_translations
 from ..simulator import state
@@ -19,35 +18,56 @@ class _CurrentSource:
         super().__init__(**parameters)
         self.parameter_space.shape = (1,)
         self.parameter_space.evaluate(simplify=True)
-        self._values.update(self.parameter_space.items())
+        self._store(self.parameter_space.items())
         state.current_sources.append(self)
+
+    def _store(self, items):
+        for name, value in items:
+            value = value.value if hasattr(value, "value") and not isinstance(value, np.ndarray) else value
+            if isinstance(value, np.ndarray) and value.size == 1 and value.dtype == object:
+                value = value.flat[0]
+            self._values[name] = getattr(value, "value", value) if not np.isscalar(value) else value
+        self._normalise()
 
     def set_native_parameters(self, parameters):
         parameters.evaluate(simplify=True)
+        self._store(parameters.items())
         state.changed(f"changing a {type(self).__name__}")
-        for name, value in parameters.items():
-            self._values[name] = value.value if hasattr(value, "value") else value
-        self._check()
 
     def get_native_parameters(self):
         return ParameterSpace(dict(self._values), self.get_schema(), shape=(1,))
 
-    def _check(self):
+    def _normalise(self):
         pass
 
     def _value(self, name):
         value = self._values.get(name, self.default_parameters[name])
-        if isinstance(value, np.ndarray) and value.size == 1:
-            value = value.flat[0]
-        return getattr(value, "value", value)
+        value = getattr(value, "value", value)
+        return value.flat[0] if isinstance(value, np.ndarray) and value.size == 1 and value.dtype != object else value
 
     def inject_into(self, cells):
+        if any(not cell.celltype.injectable for cell in cells):
+            raise TypeError("Can't inject current into a spike source.")
         state.changed("injecting a current")
         self._targets.extend(cells)
 
-    def steps(self):
-        """(start_ms, stop_ms, amplitude_nA) of the source's constant pieces."""
+    def pieces(self):
+        """The source as engine stimuli (kind and its keys, start_ms, stop_ms), without targets."""
         raise NotImplementedError
+
+    def record(self):
+        self._recorded = True
+
+    def _get_data(self):
+        """(t [ms], current [nA]) at every step so far, the current the step's start sees (PyNN's
+        convention: a source switched on at t acts on the cell from the next step)."""
+        n = state.step + 1
+        t = np.arange(n) * state.dt
+        current = np.zeros(n)
+        if state.trial is not None:
+            for name in state.compiled.source_stimuli.get(id(self), []):
+                current += state.trial._core.stimulus_current(name, 0, n)
+        return t, current
 
     def _round(self, t):
         return float(np.rint(t / state.dt) * state.dt)
@@ -57,42 +77,49 @@ class DCSource(_CurrentSource, electrodes.DCSource):
     __doc__ = electrodes.DCSource.__doc__
     translations = build_translations(("amplitude", "amplitude"), ("start", "start"), ("stop", "stop"))
 
-    def steps(self):
-        return [(self._round(self._value("start")), self._round(self._value("stop")), float(self._value("amplitude")))]
+    def pieces(self):
+        return [{"kind": "step", "amplitude_nA": float(self._value("amplitude")),
+                 "start_ms": self._round(self._value("start")), "stop_ms": self._round(self._value("stop"))}]
 
 
 class StepCurrentSource(_CurrentSource, electrodes.StepCurrentSource):
     __doc__ = electrodes.StepCurrentSource.__doc__
     translations = build_translations(("amplitudes", "amplitudes"), ("times", "times"))
 
-    def _check(self):
-        times = np.asarray(self._value("times"), dtype=float)
-        amplitudes = np.asarray(self._value("amplitudes"), dtype=float)
+    def _normalise(self):
+        times = np.asarray(self._value("times"), dtype=float).reshape(-1)
+        amplitudes = np.asarray(self._value("amplitudes"), dtype=float).reshape(-1)
         if times.size != amplitudes.size:
             raise ValueError("times and amplitudes must be of the same size")
         if np.any(times < 0) or np.any(np.diff(times) <= 0):
             raise ValueError("Step current cannot accept negative timestamps and times must be increasing")
+        # onto the time grid; a time rounded onto the previous one's step replaces it (NEURON's way)
+        grid = np.rint(times / state.dt) * state.dt
+        keep = np.append(np.diff(grid) > 1e-9, True) if grid.size else np.zeros(0, dtype=bool)
+        self._values["times"], self._values["amplitudes"] = grid[keep], amplitudes[keep]
 
-    def steps(self):
-        times = [self._round(t) for t in np.asarray(self._value("times"), dtype=float)]
-        amplitudes = list(np.asarray(self._value("amplitudes"), dtype=float))
-        # NEURON's convention: a time rounded onto the previous one's step replaces it
-        pieces = {}
-        for t, a in zip(times, amplitudes):
-            pieces[t] = a
-        starts = sorted(pieces)
-        return [(t, starts[k + 1] if k + 1 < len(starts) else 1e300, pieces[t]) for k, t in enumerate(starts)]
-
-
-def _unavailable(cls, why):
-    class Unavailable(cls):
-        __doc__ = cls.__doc__
-
-        def __init__(self, *args, **kwargs):
-            raise errors.NoModelAvailableError(f"{cls.__name__} is not available in pyNN.neuroloop: {why}")
-    Unavailable.__name__ = cls.__name__
-    return Unavailable
+    def pieces(self):
+        times, amplitudes = self._values["times"], self._values["amplitudes"]
+        return [{"kind": "step", "amplitude_nA": float(a), "start_ms": float(t),
+                 "stop_ms": float(times[k + 1]) if k + 1 < times.size else 1e300}
+                for k, (t, a) in enumerate(zip(times, amplitudes))]
 
 
-ACSource = _unavailable(electrodes.ACSource, "the engine's stimuli are steps and pulse trains")
-NoisyCurrentSource = _unavailable(electrodes.NoisyCurrentSource, "the engine's stimuli are steps and pulse trains")
+class ACSource(_CurrentSource, electrodes.ACSource):
+    __doc__ = electrodes.ACSource.__doc__
+    translations = build_translations(*[(n, n) for n in electrodes.ACSource.default_parameters])
+
+    def pieces(self):
+        return [{"kind": "sine", "amplitude_nA": float(self._value("amplitude")), "offset_nA": float(self._value("offset")),
+                 "frequency_hz": float(self._value("frequency")), "phase_deg": float(self._value("phase")),
+                 "start_ms": self._round(self._value("start")), "stop_ms": self._round(self._value("stop"))}]
+
+
+class NoisyCurrentSource(_CurrentSource, electrodes.NoisyCurrentSource):
+    __doc__ = electrodes.NoisyCurrentSource.__doc__
+    translations = build_translations(*[(n, n) for n in electrodes.NoisyCurrentSource.default_parameters])
+
+    def pieces(self):
+        return [{"kind": "noise", "mean_nA": float(self._value("mean")), "stdev_nA": float(self._value("stdev")),
+                 "interval_ms": max(float(self._value("dt")), state.dt),
+                 "start_ms": self._round(self._value("start")), "stop_ms": self._round(self._value("stop"))}]

@@ -8,7 +8,7 @@ from ..simulator import state
 
 class _MinimumDelay:
     def _get_minimum_delay(self):
-        return state.min_delay
+        return state.dt if state._min_delay == "auto" else state.min_delay
 
 
 def _identity(cls, extra=()):

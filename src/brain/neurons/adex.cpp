@@ -43,12 +43,14 @@ public:
         g_l_ = p.get("g_L_nS", 30, 1e-9);
         e_l_ = p.get("E_L_mV", -70.6);
         v_t_ = p.get("V_T_mV", -50.4);
-        delta_t_ = p.get("Delta_T_mV", 2, 1e-6);
+        delta_t_ = p.get("Delta_T_mV", 2, 0);
         tau_w_ = p.get("tau_w_ms", 144, 1e-6);
         a_ = p.get("a_nS", 4);
         b_pA_ = p.get("b_nA", 0.0805) * 1000;
         v_reset_ = p.get("V_reset_mV", e_l_);
-        v_cut_ = p.get("V_cut_mV", 20);
+        // Δ_T = 0 is the limit of a sharp spike at V_T: a LIF with adaptation that fires there
+        const double v_cut = p.get("V_cut_mV", 20);
+        v_cut_ = delta_t_ > 0 ? v_cut : v_t_;
         const double t_ref = p.get("t_ref_ms", 0, 0);
         p.finish();
         ref_steps_ = static_cast<std::int32_t>(std::ceil(t_ref / dt_ - 1e-9));
@@ -93,7 +95,7 @@ public:
 
 private:
     double dv(double v, double w, double g_syn, double drive) const {
-        const double spike = g_l_ * delta_t_ * std::exp(std::min((v - v_t_) / delta_t_, 200.0));
+        const double spike = delta_t_ > 0 ? g_l_ * delta_t_ * std::exp(std::min((v - v_t_) / delta_t_, 200.0)) : 0.0;
         return (g_l_ * (e_l_ - v) + spike - w + drive - g_syn * v) / c_;
     }
     double dw(double v, double w) const { return (a_ * (v - e_l_) - w) / tau_w_; }
