@@ -127,6 +127,13 @@ class Projection(common.Projection):
         index = lambda cells, ids: np.asarray(cells.id_to_index(ids) if ids.size else [], dtype=int)
         self._connections = [index(self.pre, self._ids[0]), index(self.post, self._ids[1]), join(weights), join(delays)]
 
+    def _connect_here(self):
+        """Draws the connections with PyNN's connector instead of the engine's rule."""
+        self.rule = None
+        self._pending = ([], [], [], [], {})
+        self._connector.connect(self)
+        self._finish_pending()
+
     def _materialize(self):
         """From here on the projection is its list of connections (to set them, or to carry them
         into a rebuilt network as they are now)."""
@@ -188,7 +195,8 @@ class Projection(common.Projection):
         for name in parameter_space.keys():
             lazy = parameter_space[name]
             lazy.shape = (self.pre.size, self.post.size)
-            values = np.asarray(lazy[pre, post] if pre.size else [], dtype=float).reshape(-1)
+            full = np.broadcast_to(np.asarray(lazy.evaluate(simplify=False), dtype=float), lazy.shape)
+            values = full[pre, post] if pre.size else np.zeros(0)
             if name in ("weight", "delay"):
                 self._connections[self._column(name)] = np.broadcast_to(values, pre.shape).astype(float).copy()
             else:

@@ -32,7 +32,7 @@ class Recorder(recording.Recorder):
         indices = [self.population.id_to_index(int(i)) for i in ids]
         if state.trial is None or not indices:
             return np.zeros((0, len(indices))), None
-        from .brain import signals
+        from .compiled import signals
         return signals(state, self._population_index(), variable, indices, self.sampling_interval,
                        float(self._recording_start_time)), None
 

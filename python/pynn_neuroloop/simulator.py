@@ -131,8 +131,7 @@ class State(common.control.BaseState):
     def initial_values_changed(self, population):
         """initialize() sets the state now, and what reset() returns to."""
         if self.trial is not None:
-            from . import brain
-            brain.write_initial_values(self.compiled, self.trial, self.populations.index(population), population)
+            self.compiled.write_initial_values(self.populations.index(population), population)
 
     def reset(self):
         self.discard()
@@ -145,17 +144,11 @@ state = State()
 
 
 def spike_times_of(population_index):
-    """(neuron index within the population, time [ms]) of every spike of this segment."""
-    neurons, times = [], []
-    for trial, compiled in state.trials():
-        steps, global_neurons = trial._core.spikes()
-        first, size = compiled.population_ranges[population_index]
-        mask = (global_neurons >= first) & (global_neurons < first + size)
-        neurons.append(global_neurons[mask].astype(int) - first)
-        times.append(compiled.spike_time_ms(steps[mask]))
-    if not neurons:
+    """(cell index within the population, time [ms]) of every spike of this segment."""
+    found = [compiled.spikes(population_index) for _trial, compiled in state.trials()]
+    if not found:
         return np.zeros(0, dtype=int), np.zeros(0)
-    return np.concatenate(neurons), np.concatenate(times)
+    return np.concatenate([c for c, _t in found]), np.concatenate([t for _c, t in found])
 
 
 def as_array(values, size):

@@ -43,6 +43,21 @@ def test_IF_cond_exp_with_offset_fires_at_the_closed_form_time_and_its_v_follows
     assert v.magnitude[before, 0] == pytest.approx(-65 + 20 * (1 - np.exp(-t[before] / 20.0)), abs=1e-3)
 
 
+def test_cells_that_differ_in_a_model_parameter_each_follow_their_own():
+    sim.setup(timestep=0.1)
+    tau = np.array([20.0, 30.0, 20.0, 30.0, 40.0])
+    cells = sim.Population(5, sim.IF_cond_exp(i_offset=1.0, tau_m=tau, tau_refrac=50.0), label="mixed")
+    source = sim.Population(1, sim.SpikeSourceArray(spike_times=[1.0]), label="source")
+    prj = sim.Projection(source, cells, sim.AllToAllConnector(), sim.StaticSynapse(weight=0.0, delay=1.0))
+    cells.record("spikes")
+    sim.run(60.0)
+    # I R = τ mV above rest, threshold 15 mV up: t = τ ln(τ / (τ − 15))
+    expected = tau * np.log(tau / (tau - 15.0))
+    first = np.array([times[0] for times in spikes_of(cells)])
+    assert first == pytest.approx(expected, abs=0.1)
+    assert len(prj) == 5 and sorted(int(j) for _i, j, _w in prj.get("weight", format="list")) == list(range(5))
+
+
 def test_IF_curr_exp_integrates_exactly_and_takes_initial_values():
     sim.setup(timestep=0.1)
     cell = sim.Population(2, sim.IF_curr_exp(i_offset=0.5, v_thresh=0.0), label="cell")
@@ -158,9 +173,10 @@ def test_bad_input_fails_as_pynn_says():
         cells.record("w")
     with pytest.raises(errors.ConnectionError):
         sim.Projection(cells, cells, sim.AllToAllConnector(), receptor_type="nmda")
-    sim.Population(2, sim.IF_cond_exp(tau_m=[10.0, 20.0]), label="mixed")
-    with pytest.raises(errors.InvalidParameterValueError, match="tau_m"):
-        sim.run(1.0)
+    with pytest.raises(errors.InvalidParameterValueError):
+        sim.Population(1, sim.SpikeSourceArray(spike_times=[5.0, 2.0]))
+    with pytest.raises(ValueError):
+        sim.StepCurrentSource(times=[0.4, 0.2], amplitudes=[0.5, 0.5])
     with pytest.raises(errors.NoModelAvailableError):
         sim.GIF_cond_exp()
 

@@ -28,6 +28,8 @@ class _CurrentSource:
                 value = value.flat[0]
             self._values[name] = getattr(value, "value", value) if not np.isscalar(value) else value
         self._normalise()
+        for name, value in self._values.items():  # read back as attributes, as on NEURON
+            object.__setattr__(self, name, value)
 
     def set_native_parameters(self, parameters):
         parameters.evaluate(simplify=True)
