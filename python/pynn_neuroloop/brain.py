@@ -36,8 +36,8 @@ def compile_network(state, first_step=0):
         if prj.rule is not None and any(layout.split(state.populations.index(x)) for x in (prj.pre, prj.post)):
             prj._connect_here()  # the engine's rule draws between whole populations only
         entries = _projection(prj, state, layout, len(brain["projections"]))
-        projection_index[id(prj)] = len(brain["projections"])
-        brain["projections"].extend(entries)
+        projection_index[id(prj)] = [(len(brain["projections"]) + n, rows, ids) for n, (_e, rows, ids) in enumerate(entries)]
+        brain["projections"].extend(e for e, _rows, _ids in entries)
     intervals = [p.recorder.sampling_interval for p in state.populations
                  if any(v != "spikes" and ids for v, ids in p.recorder.recorded.items())]
     interval = min(intervals) if intervals else state.dt
@@ -124,15 +124,16 @@ def _synapse_blocks(prj, key, params):
 
 def _projection(prj, state, layout, index):
     """The engine projections of one PyNN projection: its rule, or its connections as lists, one
-    per pair of engine populations and set of synapse parameters (the engine's are a projection's)."""
+    per pair of engine populations and set of synapse parameters (the engine's are a projection's);
+    each with the projection's table rows it holds and its populations' cell IDs (None for a rule)."""
     if prj.rule is not None:
         pre_k, post_k = state.populations.index(prj.pre), state.populations.index(prj.post)
         key = _weight_key(prj.post.celltype)
         rule = dict(prj.rule)
         weight, delay = rule.pop("weight"), rule.pop("delay")
-        return [dict(rule, name=f"projection{index}", **{"from": layout.parts[pre_k][0][0], "to": layout.parts[post_k][0][0]},
-                     receptor=prj.receptor_type, **{key: _scaled(weight, 1e3)}, delay_ms=delay,
-                     **_synapse_blocks(prj, key, prj._constants))]
+        return [(dict(rule, name=f"projection{index}", **{"from": layout.parts[pre_k][0][0], "to": layout.parts[post_k][0][0]},
+                      receptor=prj.receptor_type, **{key: _scaled(weight, 1e3)}, delay_ms=delay,
+                      **_synapse_blocks(prj, key, prj._constants)), None, None)]
     pre_ids, post_ids = prj._ids
     weights, delays = prj._connections[2], prj._connections[3]
     pre_k, pre_cell = _cells_of(state, pre_ids)
@@ -149,11 +150,13 @@ def _projection(prj, state, layout, index):
         mask = np.all(keys == group, axis=1)
         key = _weight_key(state.populations[b].celltype)
         pairs = np.column_stack([pre_local[mask], post_local[mask], weights[mask] * 1e3, delays[mask]])
-        entries.append(dict(name=f"projection{index + len(entries)}",
-                            **{"from": layout.parts[a][ga][0], "to": layout.parts[b][gb][0]},
-                            receptor=prj.receptor_type, rule="explicit",
-                            pairs=[[int(i), int(j), w, d] for i, j, w, d in pairs.tolist()], **{key: 0.0},
-                            delay_ms=state.dt, **_synapse_blocks(prj, key, dict(zip(param_names, group[4:].tolist())))))
+        entry = dict(name=f"projection{index + len(entries)}", **{"from": layout.parts[a][ga][0], "to": layout.parts[b][gb][0]},
+                     receptor=prj.receptor_type, rule="explicit",
+                     pairs=[[int(i), int(j), w, d] for i, j, w, d in pairs.tolist()], **{key: 0.0},
+                     delay_ms=state.dt, **_synapse_blocks(prj, key, dict(zip(param_names, group[4:].tolist()))))
+        # the table rows it holds, and the IDs of its engine populations' cells, to read weights back
+        part_ids = (layout.parts[a][ga][2] + int(state.populations[a].first_id), layout.parts[b][gb][2] + int(state.populations[b].first_id))
+        entries.append((entry, np.flatnonzero(mask), part_ids))
     return entries
 
 

@@ -15,6 +15,9 @@ class Compiled:
         self.projection_index = projection_index
         self.trace_interval_ms = trace_interval_ms
         self.source_stimuli = source_stimuli  # id(current source) → names of its stimuli on its first cell
+        # the spike times each source was given when this trial was built
+        self.given_times = {k: np.array(p._parameters["spike_times"], copy=True) for k, p in enumerate(state.populations)
+                            if type(p.celltype).__name__ == "SpikeSourceArray"}
         self.events = {}  # brain step → [(engine population, state column, values)]
         self.rates = []   # per Poisson part: (engine population, rate, start, stop)
 
@@ -85,12 +88,41 @@ class Compiled:
             mask = (neurons >= first) & (neurons < first + size)
             cells.append(part_cells[neurons[mask].astype(int) - first])
             times.append(np.asarray(steps[mask], dtype=float) * self.state.dt)
-        return np.concatenate(cells), np.concatenate(times)
+        cells, times = np.concatenate(cells), np.concatenate(times)
+        if type(self.state.populations[k].celltype).__name__ == "SpikeSourceArray":
+            times = self._given_times(k, cells, times)
+        return cells, times
+
+    def _given_times(self, k, cells, times):
+        """A spike source's spikes at the times it was given, not at the start of their step: the
+        engine delivers them in that step, as NEURON's event queue delivers at the given time."""
+        given = self.given_times[k]
+        out = times.copy()
+        for cell in np.unique(cells):
+            listed = np.sort(np.asarray(getattr(given[cell], "value", given[cell]), dtype=float))
+            step_of = np.floor(listed / self.state.dt + 1e-9)
+            mine = np.flatnonzero(cells == cell)
+            at = np.searchsorted(step_of, np.rint(times[mine] / self.state.dt))
+            ok = at < listed.size
+            out[mine[ok]] = listed[at[ok]]
+        return out
 
     def connections(self, projection):
         """A projection the engine drew, read back: [pre, post, weight, delay] in PyNN units."""
-        pre, post, weight, delay = self.trial._core.connections(self.projection_index[id(projection)])
+        (engine_k, _rows, _ids), = self.projection_index[id(projection)]
+        pre, post, weight, delay = self.trial._core.connections(engine_k)
         return [pre.astype(int), post.astype(int), weight * 1e-3, delay.astype(float) * self.state.dt]
+
+    def weights(self, projection, table_ids):
+        """The weights now of a projection given as a list, in the order of its table, whose
+        connections' IDs are `table_ids` (plasticity changes them as the trial runs)."""
+        out = np.zeros(table_ids[0].size)
+        for engine_k, rows, (pre_cells, post_cells) in self.projection_index[id(projection)]:
+            pre, post, weight, _delay = self.trial._core.connections(engine_k)
+            engine_order = np.lexsort((post_cells[post.astype(int)], pre_cells[pre.astype(int)]))
+            table_order = np.lexsort((table_ids[1][rows], table_ids[0][rows]))
+            out[rows[table_order]] = weight[engine_order] * 1e-3
+        return out
 
     def trace_name(self, k, cell, engine_var):
         g = self.layout.part_of[k][cell]

@@ -143,14 +143,21 @@ class Projection(common.Projection):
             self._params = {name: np.full(table[0].size, value) for name, value in self._constants.items()}
             self.rule = None
 
-    # the connections, read back from the engine where it drew them
+    # the connections, read back from the engine where it drew them, with the weights plasticity
+    # has given them
     def _table(self):
+        state = simulator.state
         if self._connections is None:
-            state = simulator.state
             if state.trial is None:
                 state.ensure_compiled()
             self._connections = state.compiled.connections(self)
+        elif self._plastic() and state.trial is not None and not state.dirty and id(self) in state.compiled.projection_index:
+            self._connections[2] = state.compiled.connections(self)[2] if self.rule is not None \
+                else state.compiled.weights(self, self._ids)
         return self._connections
+
+    def _plastic(self):
+        return getattr(self.synapse_type, "timing_dependence", None) is not None
 
     def _values(self, name):
         name = name[:-1] if name in ("weights", "delays") else name
