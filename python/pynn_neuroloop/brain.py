@@ -31,12 +31,14 @@ def compile_network(state, first_step=0):
     source_stimuli = {}
     for source in state.current_sources:
         _current_source(source, state, layout, brain["stimuli"], source_stimuli)
-    projection_index = {}
+    projection_index, weight_scales, extra_delays = {}, {}, {}
     for prj in state.projections:
         if prj.rule is not None and any(layout.split(state.populations.index(x)) for x in (prj.pre, prj.post)):
             prj._connect_here()  # the engine's rule draws between whole populations only
         entries = _projection(prj, state, layout, len(brain["projections"]))
         projection_index[id(prj)] = [(len(brain["projections"]) + n, rows, ids) for n, (_e, rows, ids) in enumerate(entries)]
+        weight_scales[id(prj)] = _weight_scale(state.populations[_first_population(prj.post, state)].celltype)
+        extra_delays[id(prj)] = _extra_delay(prj.pre, state)
         brain["projections"].extend(e for e, _rows, _ids in entries)
     intervals = [p.recorder.sampling_interval for p in state.populations
                  if any(v != "spikes" and ids for v, ids in p.recorder.recorded.items())]
@@ -56,6 +58,7 @@ def compile_network(state, first_step=0):
         if not brain[key]:
             del brain[key]
     compiled = Compiled(state, layout, brain, projection_index, interval, first_step, source_stimuli)
+    compiled.weight_scales, compiled.extra_delays = weight_scales, extra_delays
     return compiled, brain
 
 
@@ -72,7 +75,7 @@ def _population(p, parts, stimuli):
             for amplitude in np.unique(mine[mine != 0]):
                 for first, count in _runs(np.flatnonzero(mine == amplitude)):
                     stimuli.append({"name": f"{name}.i_offset.{len(stimuli)}", "target": name, "kind": "step",
-                                    "first": first, "count": count, "amplitude_nA": float(amplitude)})
+                                    "first": first, "count": count, "amplitude_nA": float(amplitude) * _current_scale(p.celltype)})
         entries.append(entry)
     return entries
 
@@ -92,13 +95,40 @@ def _current_source(source, state, layout, stimuli, recorded):
                 for piece in source.pieces():
                     if (piece["kind"] == "step" and piece["amplitude_nA"] == 0) or piece["stop_ms"] <= piece["start_ms"]:
                         continue
-                    entry = dict(piece, name=f"{name}.{type(source).__name__}.{len(stimuli)}", target=name, first=first, count=count)
+                    entry = dict(_scaled_current(piece, _current_scale(state.populations[k].celltype)),
+                                 name=f"{name}.{type(source).__name__}.{len(stimuli)}", target=name, first=first, count=count)
                     if entry["stop_ms"] >= 1e11:
                         del entry["stop_ms"]
                     if first_cell:
                         recorded.setdefault(id(source), []).append(entry["name"])
                     stimuli.append(entry)
                 first_cell = False
+
+
+def _extra_delay(cells, state):
+    """A spike of a cell reported at the end of its step reaches its targets a delay after that."""
+    return getattr(state.populations[_first_population(cells, state)].celltype, "spike_delay_steps", 0) * state.dt
+
+
+def _delayed(delay, extra):
+    if isinstance(delay, dict):
+        (kind, (a, b)), = delay.items()
+        return {kind: [a + extra, b + extra] if kind == "uniform" else [a + extra, b]}
+    return delay + extra
+
+
+def _current_scale(celltype):
+    """Injected nA as the engine's nA for `celltype` (Izhikevich's current is per pF)."""
+    return getattr(celltype, "current_scale", 1.0)
+
+
+def _scaled_current(piece, scale):
+    return {k: v * scale if k in ("amplitude_nA", "offset_nA", "mean_nA", "stdev_nA") else v for k, v in piece.items()}
+
+
+def _weight_scale(celltype):
+    """PyNN's weight unit (µS, nA) to the engine's (nS, pA) for synapses onto `celltype`."""
+    return getattr(celltype, "weight_scale", 1e3)
 
 
 def _weight_key(celltype):
@@ -117,8 +147,9 @@ def _synapse_blocks(prj, key, params):
     stdp = blocks.get("stdp")
     if stdp:
         unit = key.split("_")[1]
-        stdp[f"w_min_{unit}"] = stdp.pop("w_min") * 1e3
-        stdp[f"w_max_{unit}"] = stdp.pop("w_max") * 1e3
+        scale = _weight_scale(prj.post.celltype)
+        stdp[f"w_min_{unit}"] = stdp.pop("w_min") * scale
+        stdp[f"w_max_{unit}"] = stdp.pop("w_max") * scale
     return blocks
 
 
@@ -132,10 +163,11 @@ def _projection(prj, state, layout, index):
         rule = dict(prj.rule)
         weight, delay = rule.pop("weight"), rule.pop("delay")
         return [(dict(rule, name=f"projection{index}", **{"from": layout.parts[pre_k][0][0], "to": layout.parts[post_k][0][0]},
-                      receptor=prj.receptor_type, **{key: _scaled(weight, 1e3)}, delay_ms=delay,
+                      receptor=prj.receptor_type, **{key: _scaled(weight, _weight_scale(prj.post.celltype))},
+                      delay_ms=_delayed(delay, _extra_delay(prj.pre, state)),
                       **_synapse_blocks(prj, key, prj._constants)), None, None)]
     pre_ids, post_ids = prj._ids
-    weights, delays = prj._connections[2], prj._connections[3]
+    weights, delays = prj._connections[2], prj._connections[3] + _extra_delay(prj.pre, state)
     pre_k, pre_cell = _cells_of(state, pre_ids)
     post_k, post_cell = _cells_of(state, post_ids)
     pre_part, pre_local = _parts_of(layout, pre_k, pre_cell)
@@ -149,7 +181,7 @@ def _projection(prj, state, layout, index):
         a, ga, b, gb = (int(x) for x in group[:4])
         mask = np.all(keys == group, axis=1)
         key = _weight_key(state.populations[b].celltype)
-        pairs = np.column_stack([pre_local[mask], post_local[mask], weights[mask] * 1e3, delays[mask]])
+        pairs = np.column_stack([pre_local[mask], post_local[mask], weights[mask] * _weight_scale(state.populations[b].celltype), delays[mask]])
         entry = dict(name=f"projection{index + len(entries)}", **{"from": layout.parts[a][ga][0], "to": layout.parts[b][gb][0]},
                      receptor=prj.receptor_type, rule="explicit",
                      pairs=[[int(i), int(j), w, d] for i, j, w, d in pairs.tolist()], **{key: 0.0},
@@ -158,6 +190,12 @@ def _projection(prj, state, layout, index):
         part_ids = (layout.parts[a][ga][2] + int(state.populations[a].first_id), layout.parts[b][gb][2] + int(state.populations[b].first_id))
         entries.append((entry, np.flatnonzero(mask), part_ids))
     return entries
+
+
+def _first_population(cells, state):
+    while hasattr(cells, "parent") or hasattr(cells, "populations"):
+        cells = cells.populations[0] if hasattr(cells, "populations") else cells.parent
+    return state.populations.index(cells)
 
 
 def _parts_of(layout, ks, cells):

@@ -89,6 +89,7 @@ class Compiled:
             cells.append(part_cells[neurons[mask].astype(int) - first])
             times.append(np.asarray(steps[mask], dtype=float) * self.state.dt)
         cells, times = np.concatenate(cells), np.concatenate(times)
+        times = times + getattr(self.state.populations[k].celltype, "spike_delay_steps", 0) * self.state.dt
         if type(self.state.populations[k].celltype).__name__ == "SpikeSourceArray":
             times = self._given_times(k, cells, times)
         return cells, times
@@ -111,7 +112,8 @@ class Compiled:
         """A projection the engine drew, read back: [pre, post, weight, delay] in PyNN units."""
         (engine_k, _rows, _ids), = self.projection_index[id(projection)]
         pre, post, weight, delay = self.trial._core.connections(engine_k)
-        return [pre.astype(int), post.astype(int), weight * 1e-3, delay.astype(float) * self.state.dt]
+        delay_ms = delay.astype(float) * self.state.dt - self.extra_delays[id(projection)]
+        return [pre.astype(int), post.astype(int), weight / self.weight_scales[id(projection)], delay_ms]
 
     def weights(self, projection, table_ids):
         """The weights now of a projection given as a list, in the order of its table, whose
@@ -121,7 +123,7 @@ class Compiled:
             pre, post, weight, _delay = self.trial._core.connections(engine_k)
             engine_order = np.lexsort((post_cells[post.astype(int)], pre_cells[pre.astype(int)]))
             table_order = np.lexsort((table_ids[1][rows], table_ids[0][rows]))
-            out[rows[table_order]] = weight[engine_order] * 1e-3
+            out[rows[table_order]] = weight[engine_order] / self.weight_scales[id(projection)]
         return out
 
     def trace_name(self, k, cell, engine_var):

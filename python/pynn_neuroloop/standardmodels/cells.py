@@ -7,8 +7,11 @@ factor from the engine's unit to PyNN's. The receptors are called as PyNN's rece
 projection's receptor_type names its engine receptor directly.
 """
 
+import math
+
 from pyNN import errors
 from pyNN.standardmodels import cells, build_translations
+from ..simulator import state
 
 
 def _identity(cls):
@@ -29,15 +32,26 @@ _LIF_STATE = {"v": ("v", 1.0)}
 _COND_STATE = {"v": ("v", 1.0), "gsyn_exc": ("g_excitatory", 1e-3), "gsyn_inh": ("g_inhibitory", 1e-3)}
 
 
+def _refractory(p):
+    # NEURON and NEST stamp a spike at the end of the step that crosses threshold and hold the
+    # membrane from there; lif_cond holds from the step's start: one step more matches them
+    return p["tau_refrac"] + state.dt
+
+
+class _StampedAtStepEnd:
+    """Its spikes are reported at the end of the step that crossed threshold, as NEURON's are."""
+    spike_delay_steps = 1
+
+
 def _lif_cond(p, kind):
     c_pF = p["cm"] * 1e3
     return {"model": "lif_cond", "integrator": "exponential_euler",
             "params": {"C_pF": c_pF, "g_L_nS": c_pF / p["tau_m"], "E_L_mV": p["v_rest"], "V_th_mV": p["v_thresh"],
-                       "V_reset_mV": p["v_reset"], "t_ref_ms": p["tau_refrac"]},
+                       "V_reset_mV": p["v_reset"], "t_ref_ms": _refractory(p)},
             "receptors": _conductances(p, kind)}
 
 
-class IF_cond_exp(cells.IF_cond_exp):
+class IF_cond_exp(_StampedAtStepEnd, cells.IF_cond_exp):
     __doc__ = cells.IF_cond_exp.__doc__
     translations = _identity(cells.IF_cond_exp)
     state = _COND_STATE
@@ -46,7 +60,7 @@ class IF_cond_exp(cells.IF_cond_exp):
         return _lif_cond(p, "exponential")
 
 
-class IF_cond_alpha(cells.IF_cond_alpha):
+class IF_cond_alpha(_StampedAtStepEnd, cells.IF_cond_alpha):
     __doc__ = cells.IF_cond_alpha.__doc__
     translations = _identity(cells.IF_cond_alpha)
     state = _COND_STATE
@@ -55,7 +69,7 @@ class IF_cond_alpha(cells.IF_cond_alpha):
         return _lif_cond(p, "alpha")
 
 
-class IF_facets_hardware1(cells.IF_facets_hardware1):
+class IF_facets_hardware1(_StampedAtStepEnd, cells.IF_facets_hardware1):
     __doc__ = cells.IF_facets_hardware1.__doc__
     translations = _identity(cells.IF_facets_hardware1)
     state = _COND_STATE
@@ -67,7 +81,7 @@ class IF_facets_hardware1(cells.IF_facets_hardware1):
         return _lif_cond(q, "exponential")
 
 
-class IF_curr_exp(cells.IF_curr_exp):
+class IF_curr_exp(_StampedAtStepEnd, cells.IF_curr_exp):
     __doc__ = cells.IF_curr_exp.__doc__
     translations = _identity(cells.IF_curr_exp)
     state = _LIF_STATE
@@ -80,7 +94,7 @@ class IF_curr_exp(cells.IF_curr_exp):
                 "receptors": _currents(p, "exponential")}
 
 
-class IF_curr_alpha(cells.IF_curr_alpha):
+class IF_curr_alpha(_StampedAtStepEnd, cells.IF_curr_alpha):
     __doc__ = cells.IF_curr_alpha.__doc__
     translations = _identity(cells.IF_curr_alpha)
     state = _LIF_STATE
@@ -121,7 +135,7 @@ class EIF_cond_alpha_isfa_ista(cells.EIF_cond_alpha_isfa_ista):
         return _adex(p, "alpha")
 
 
-class HH_cond_exp(cells.HH_cond_exp):
+class HH_cond_exp(_StampedAtStepEnd, cells.HH_cond_exp):
     __doc__ = cells.HH_cond_exp.__doc__
     translations = _identity(cells.HH_cond_exp)
     state = dict(_COND_STATE, m=("m", 1.0), h=("h", 1.0), n=("n", 1.0))
@@ -132,20 +146,29 @@ class HH_cond_exp(cells.HH_cond_exp):
         return {"model": "traub_miles", "integrator": "crank_nicolson",
                 "params": {"area_um2": self.area_um2, "C_uF_cm2": p["cm"] * per_area, "gNa_mS_cm2": p["gbar_Na"] * per_area,
                            "gK_mS_cm2": p["gbar_K"] * per_area, "gL_mS_cm2": p["g_leak"] * per_area, "ENa_mV": p["e_rev_Na"],
-                           "EK_mV": p["e_rev_K"], "EL_mV": p["e_rev_leak"], "VT_mV": p["v_offset"], "V_th_mV": -20.0},
+                           "EK_mV": p["e_rev_K"], "EL_mV": p["e_rev_leak"], "VT_mV": p["v_offset"], "V_th_mV": 10.0},
                 "receptors": _conductances(p, "exponential")}
 
 
-class Izhikevich(cells.Izhikevich):
+class Izhikevich(_StampedAtStepEnd, cells.Izhikevich):
     __doc__ = cells.Izhikevich.__doc__
     translations = _identity(cells.Izhikevich)
     state = {"v": ("v", 1.0), "u": ("u", 1.0)}
+    # PyNN's cell is 1 pF: 1 nA is I = 1000 mV/ms, where the engine counts 1 nA as I = 1
+    current_scale = 1000.0
+    synapse_tau_ms = 0.1
+
+    @property
+    def weight_scale(self):
+        """A weight is a jump of v [mV], as in PyNN's model; here a fast current receptor whose
+        steps' currents, each held over its step, sum to that jump (1 pA is 0.001 mV/ms)."""
+        return 1000.0 * (1 - math.exp(-state.dt / self.synapse_tau_ms)) / state.dt
 
     def engine(self, p):
         return {"model": "izhikevich", "integrator": "rk2",
                 "params": {"a": p["a"], "b": p["b"], "c_mV": p["c"], "d": p["d"], "v_peak_mV": 30.0},
-                "receptors": [{"name": "excitatory", "kind": "exponential", "tau_ms": 0.1},
-                              {"name": "inhibitory", "kind": "exponential", "tau_ms": 0.1}]}
+                "receptors": [{"name": "excitatory", "kind": "exponential", "tau_ms": self.synapse_tau_ms},
+                              {"name": "inhibitory", "kind": "exponential", "tau_ms": self.synapse_tau_ms}]}
 
 
 class SpikeSourcePoisson(cells.SpikeSourcePoisson):
