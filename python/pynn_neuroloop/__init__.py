@@ -12,6 +12,7 @@ from pyNN import common
 from pyNN.common.control import DEFAULT_MAX_DELAY, DEFAULT_TIMESTEP, DEFAULT_MIN_DELAY
 from pyNN.connectors import *  # noqa: F401,F403 — PyNN's connectors, as every backend offers them
 from pyNN.random import NumpyRNG, RandomDistribution  # noqa: F401
+from .random import NativeRNG  # noqa: F401
 from pyNN.recording import get_io
 from pyNN.standardmodels import StandardCellType
 from pyNN import space  # noqa: F401

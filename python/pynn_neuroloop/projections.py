@@ -149,8 +149,9 @@ class Projection(common.Projection):
         state = simulator.state
         if self._connections is None:
             if state.trial is None:
-                state.ensure_compiled()
-            self._connections = state.compiled.connections(self)
+                state.ensure_compiled()  # which may draw them here, where the engine cannot
+            if self._connections is None:
+                self._connections = state.compiled.connections(self)
         elif self._plastic() and state.trial is not None and not state.dirty and id(self) in state.compiled.projection_index:
             self._connections[2] = state.compiled.connections(self)[2] if self.rule is not None \
                 else state.compiled.weights(self, self._ids)
