@@ -2,6 +2,7 @@
 short-term plasticity (the projection's short_term block) and pair-based STDP with additive or
 multiplicative weight dependence (its stdp block)."""
 
+from pyNN import errors
 from pyNN.standardmodels import synapses, build_translations
 from ..simulator import state
 
@@ -57,3 +58,24 @@ class STDPMechanism(_MinimumDelay, synapses.STDPMechanism):
         return {"stdp": {"rule": self.weight_dependence.rule, "a_plus": p["A_plus"], "a_minus": p["A_minus"],
                          "tau_plus_ms": p["tau_plus"], "tau_minus_ms": p["tau_minus"],
                          "w_min": p["w_min"], "w_max": p["w_max"]}}
+
+
+def _unavailable(cls, why):
+    class Unavailable(cls):
+        __doc__ = cls.__doc__
+
+        def __init__(self, *args, **kwargs):
+            raise errors.NoModelAvailableError(f"{cls.__name__} is not available in pyNN.neuroloop: {why}")
+    Unavailable.__name__ = Unavailable.__qualname__ = cls.__name__
+    return Unavailable
+
+
+_STOCHASTIC = "the engine's synapses transmit every spike (no release probability)"
+SimpleStochasticSynapse = _unavailable(synapses.SimpleStochasticSynapse, _STOCHASTIC)
+StochasticTsodyksMarkramSynapse = _unavailable(synapses.StochasticTsodyksMarkramSynapse, _STOCHASTIC)
+MultiQuantalSynapse = _unavailable(synapses.MultiQuantalSynapse, _STOCHASTIC)
+ElectricalSynapse = _unavailable(synapses.ElectricalSynapse, "the engine has no gap junctions")
+Vogels2011Rule = _unavailable(synapses.Vogels2011Rule, "the engine's STDP is the pair rule of brains/README.md")
+GutigWeightDependence = _unavailable(synapses.GutigWeightDependence, "the engine's STDP weight dependence is additive or multiplicative")
+AdditivePotentiationMultiplicativeDepression = _unavailable(
+    synapses.AdditivePotentiationMultiplicativeDepression, "the engine's STDP weight dependence is additive or multiplicative")
