@@ -76,6 +76,8 @@ target_compile_options(neuroloop_warnings INTERFACE -Wall -Wextra -Wpedantic -Ws
 
 if(NEUROLOOP_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
+  # the loaders are fuzzed, not Python: a PyNN brain is refused instead of run per input
+  add_compile_definitions(NEUROLOOP_FUZZING)
   set(NEUROLOOP_SANITIZE ON)
 endif()
 if(NEUROLOOP_SANITIZE)

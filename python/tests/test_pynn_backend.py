@@ -224,3 +224,53 @@ def test_a_failing_pynn_script_is_refused_at_its_line(tmp_path):
     done = run_cli("check", scene)
     assert done.returncode == 2
     assert f"{script}:3:1:" in done.stderr and "NonExistentParameterError" in done.stderr
+
+
+def test_tsodyks_markram_depresses_the_second_spike_by_the_closed_form():
+    sim.setup(timestep=0.1)
+    source = sim.Population(1, sim.SpikeSourceArray(spike_times=[10.0, 20.0]), label="source")
+    cell = sim.Population(1, sim.IF_cond_exp(tau_syn_E=2.0, v_thresh=100.0), label="cell")
+    synapse = sim.TsodyksMarkramSynapse(U=0.5, tau_rec=800.0, tau_facil=0.0, weight=0.01, delay=1.0)
+    sim.Projection(source, cell, sim.OneToOneConnector(), synapse, receptor_type="excitatory")
+    cell.record("gsyn_exc")
+    sim.run(30.0)
+    g = signal_of(cell, "gsyn_exc").magnitude[:, 0]
+    jumps = np.flatnonzero(np.diff(g) > 1e-9)
+    assert len(jumps) == 2
+    first = g[jumps[0] + 1]
+    second = g[jumps[1] + 1] - g[jumps[1]] * math.exp(-0.1 / 2.0)
+    assert first == pytest.approx(0.5 * 0.01, rel=1e-6)  # u = U on the first spike
+    recovered = 1 - 0.5 * math.exp(-10.0 / 800.0)         # R after one spike and 10 ms
+    assert second == pytest.approx(0.5 * recovered * 0.01, rel=1e-4)
+
+
+def test_a_change_between_runs_goes_on_from_the_state_reached():
+    sim.setup(timestep=0.1)
+    cell = sim.Population(1, sim.IF_curr_exp(v_thresh=100.0), label="cell")
+    source = sim.DCSource(amplitude=0.5, start=0.0)
+    source.inject_into(cell)
+    cell.record("v")
+    sim.run(40.0)
+    source.amplitude = 1.0
+    sim.run(40.0)
+    v = signal_of(cell, "v").magnitude[:, 0]
+    t = np.arange(v.size) * 0.1
+    assert v.size == 801
+    v40 = -65 + 10 * (1 - math.exp(-40 / 20.0))
+    after = t > 40.05
+    # from v(40) toward −65 + 20 mV, as one continuous membrane (no restart at the change)
+    assert v[after] == pytest.approx(-45 + (v40 + 45) * np.exp(-(t[after] - 40.0) / 20.0), abs=0.03)
+
+
+def test_an_ac_source_is_its_sine_from_its_start_and_reads_back():
+    sim.setup(timestep=0.1)
+    cell = sim.Population(1, sim.IF_curr_exp(v_thresh=100.0), label="cell")
+    source = sim.ACSource(amplitude=0.4, offset=0.1, frequency=25.0, phase=0.0, start=10.0, stop=90.0)
+    source.inject_into(cell)
+    source.record()
+    sim.run(100.0)
+    current = source.get_data()
+    t, i = current.times.magnitude, current.magnitude.reshape(-1)
+    on = (t >= 10.0 - 1e-9) & (t < 90.0 - 1e-9)
+    assert np.all(i[~on] == 0)
+    assert i[on] == pytest.approx(0.1 + 0.4 * np.sin(2 * np.pi * 25.0 * (t[on] - 10.0) / 1000.0), abs=1e-9)
