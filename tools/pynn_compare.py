@@ -3,7 +3,7 @@
 what it recorded: spike times cell by cell for small populations, and population rate and ISI CV
 for larger ones, plus the script's wall time on each.
 
-    tools/pynn_compare.py SCRIPT.py [--against neuron] [--seeds 1 2 3] [--cells 20] [-- SCRIPT ARGS]
+    tools/pynn_compare.py [--against neuron] [--seeds 1,2,3] [--cells 20] SCRIPT.py [-- SCRIPT ARGS]
 
 The script is run as `python3 SCRIPT.py BACKEND ARGS` (PyNN's examples' style, through
 pyNN.utility.get_simulator), or with `import pyNN.<backend> as sim` replaced by the backend
@@ -94,7 +94,7 @@ def main():
     parser.add_argument("script")
     parser.add_argument("--backend", default="neuroloop")
     parser.add_argument("--against", default="neuron")
-    parser.add_argument("--seeds", type=int, nargs="+", default=[1])
+    parser.add_argument("--seeds", type=lambda s: [int(x) for x in s.split(",")], default=[1], help="comma-separated, e.g. 1,2,3")
     parser.add_argument("--cells", type=int, default=20, help="populations up to this size are compared cell by cell")
     parser.add_argument("--python", default="/usr/bin/python3")
     parser.add_argument("extra", nargs=argparse.REMAINDER)

@@ -26,7 +26,7 @@ Events = collections.namedtuple("Events", "t_ms source event detail")
 Events.__doc__ = "events.csv as columns: times [ms] (NumPy) and lists of strings."
 
 
-def load(scene, overrides=None, *, out=None, overwrite=False, threads=None, video=None, relative_to=None):
+def load(scene, overrides=None, *, out=None, overwrite=False, threads=None, video=None, relative_to=None, pairs=None):
     """Builds a trial from a scene: the path of a scene file, or the scene as a dict.
 
     overrides    a dict of scene keys to values, applied before the scene is read, e.g.
@@ -38,6 +38,9 @@ def load(scene, overrides=None, *, out=None, overwrite=False, threads=None, vide
     video        render video.mp4 (default: when out is given)
     relative_to  for a dict: the file or folder its relative paths are relative to (default: the
                  working directory)
+    pairs        {projection name: (pre, post, weight, delay_ms) arrays} for explicit projections
+                 written with `pairs: []`: connections made in Python (as the PyNN backend's are),
+                 handed over without a text
 
     Raises InputError, with file, line and column, for what the command line would refuse.
     """
@@ -62,7 +65,7 @@ def load(scene, overrides=None, *, out=None, overwrite=False, threads=None, vide
         out = tempfile.mkdtemp(prefix=f"neuroloop-{name}-")
     try:
         core = _neuroloop.build(file, text, json.dumps(overrides) if overrides else "", os.fspath(out), overwrite, threads or 0,
-                                (not temporary) if video is None else bool(video), [sys.executable, *sys.argv])
+                                (not temporary) if video is None else bool(video), [sys.executable, *sys.argv], pairs or {})
     except BaseException:
         if temporary:
             shutil.rmtree(out, ignore_errors=True)

@@ -20,6 +20,7 @@ from . import simulator
 from .standardmodels.cells import *  # noqa: F401,F403
 from .standardmodels.synapses import *  # noqa: F401,F403
 from .standardmodels.electrodes import *  # noqa: F401,F403
+from .standardmodels.native import native_cell_type  # noqa: F401
 from .populations import Population, PopulationView, Assembly  # noqa: F401
 from .projections import Projection
 
@@ -33,7 +34,9 @@ def list_standard_models():
 
 def setup(timestep=DEFAULT_TIMESTEP, min_delay=DEFAULT_MIN_DELAY, **extra_params):
     """Starts a new simulation. Extra parameters: `threads` (the engine's worker threads; results do
-    not depend on them) and `rng_seed` (the engine's seed for the connections and sources it draws)."""
+    not depend on them), `rng_seed` (the engine's seed for the connections and sources it draws)
+    and `engine_connectors` (default True; False draws every connection with PyNN's own code and
+    the script's RNG, the same network pyNN.neuron builds)."""
     max_delay = extra_params.get("max_delay", DEFAULT_MAX_DELAY)
     common.setup(timestep, min_delay, **extra_params)
     simulator.state.clear()
@@ -41,6 +44,9 @@ def setup(timestep=DEFAULT_TIMESTEP, min_delay=DEFAULT_MIN_DELAY, **extra_params
     simulator.state.min_delay = min_delay if min_delay == "auto" else float(min_delay)
     simulator.state.max_delay = max_delay if max_delay == "auto" else float(max_delay)
     simulator.state.threads = int(extra_params.get("threads", 1))
+    # False: every connector runs PyNN's code with the script's RNG, so a random network is the
+    # one other backends draw (slower to build); True: the engine draws what it can
+    simulator.state.engine_connectors = bool(extra_params.get("engine_connectors", True))
     seeds = extra_params.get("rng_seeds") or [extra_params.get("rng_seed", 1)]
     simulator.state.seed = int(seeds[0])
     return rank()

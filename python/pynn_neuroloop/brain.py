@@ -22,8 +22,11 @@ def _runs(indices):
     return [(int(run[0]), int(run.size)) for run in np.split(indices, breaks)]
 
 
-def compile_network(state, first_step=0):
+def compile_network(state, first_step=0, inline_pairs=False):
+    """The brain dict and its Compiled readers. Explicit projections' pairs go into the dict when
+    `inline_pairs` (a brain exported as text), else into compiled.pairs as arrays for the build."""
     layout = Layout(state.populations)
+    pairs = {}
     brain = {"dt_ms": state.dt, "populations": [], "projections": [], "stimuli": [],
              "record": {"spikes": "all", "connections": True, "traces": []}}
     for k, p in enumerate(state.populations):
@@ -35,7 +38,7 @@ def compile_network(state, first_step=0):
     for prj in state.projections:
         if prj.rule is not None and any(layout.split(state.populations.index(x)) for x in (prj.pre, prj.post)):
             prj._connect_here()  # the engine's rule draws between whole populations only
-        entries = _projection(prj, state, layout, len(brain["projections"]))
+        entries = _projection(prj, state, layout, len(brain["projections"]), None if inline_pairs else pairs)
         projection_index[id(prj)] = [(len(brain["projections"]) + n, rows, ids) for n, (_e, rows, ids) in enumerate(entries)]
         weight_scales[id(prj)] = _weight_scale(state.populations[_first_population(prj.post, state)].celltype)
         extra_delays[id(prj)] = _extra_delay(prj.pre, state)
@@ -58,7 +61,7 @@ def compile_network(state, first_step=0):
         if not brain[key]:
             del brain[key]
     compiled = Compiled(state, layout, brain, projection_index, interval, first_step, source_stimuli)
-    compiled.weight_scales, compiled.extra_delays = weight_scales, extra_delays
+    compiled.weight_scales, compiled.extra_delays, compiled.pairs = weight_scales, extra_delays, pairs
     return compiled, brain
 
 
@@ -153,7 +156,7 @@ def _synapse_blocks(prj, key, params):
     return blocks
 
 
-def _projection(prj, state, layout, index):
+def _projection(prj, state, layout, index, arrays):
     """The engine projections of one PyNN projection: its rule, or its connections as lists, one
     per pair of engine populations and set of synapse parameters (the engine's are a projection's);
     each with the projection's table rows it holds and its populations' cell IDs (None for a rule)."""
@@ -181,10 +184,15 @@ def _projection(prj, state, layout, index):
         a, ga, b, gb = (int(x) for x in group[:4])
         mask = np.all(keys == group, axis=1)
         key = _weight_key(state.populations[b].celltype)
-        pairs = np.column_stack([pre_local[mask], post_local[mask], weights[mask] * _weight_scale(state.populations[b].celltype), delays[mask]])
-        entry = dict(name=f"projection{index + len(entries)}", **{"from": layout.parts[a][ga][0], "to": layout.parts[b][gb][0]},
-                     receptor=prj.receptor_type, rule="explicit",
-                     pairs=[[int(i), int(j), w, d] for i, j, w, d in pairs.tolist()], **{key: 0.0},
+        name = f"projection{index + len(entries)}"
+        columns = (pre_local[mask], post_local[mask], weights[mask] * _weight_scale(state.populations[b].celltype), delays[mask])
+        if arrays is None:
+            listed = [[int(i), int(j), w, d] for i, j, w, d in np.column_stack(columns).tolist()]
+        else:
+            arrays[name] = (columns[0].astype(np.uint32), columns[1].astype(np.uint32), columns[2].astype(float), columns[3].astype(float))
+            listed = []
+        entry = dict(name=name, **{"from": layout.parts[a][ga][0], "to": layout.parts[b][gb][0]},
+                     receptor=prj.receptor_type, rule="explicit", pairs=listed, **{key: 0.0},
                      delay_ms=state.dt, **_synapse_blocks(prj, key, dict(zip(param_names, group[4:].tolist()))))
         # the table rows it holds, and the IDs of its engine populations' cells, to read weights back
         part_ids = (layout.parts[a][ga][2] + int(state.populations[a].first_id), layout.parts[b][gb][2] + int(state.populations[b].first_id))
@@ -218,6 +226,6 @@ def build_trial(state, first_step):
     compiled, brain = compile_network(state, first_step)
     scene = {"name": "pynn", "brain": brain, "duration_s": LONGEST_S, "seed": int(state.seed),
              "step_ms": state.dt, "video": False}
-    trial = neuroloop.load(scene, threads=state.threads)
+    trial = neuroloop.load(scene, threads=state.threads, pairs=compiled.pairs)
     compiled.bind(trial)
     return trial, compiled

@@ -38,7 +38,7 @@ def main(script):
         sys.stdout = out
     if not state.populations:
         return _error(out, script, None, "the script made no population")
-    _compiled, network = brain.compile_network(state)
+    _compiled, network = brain.compile_network(state, inline_pairs=True)
     json.dump({"brain": network}, out)
     out.write("\n")
     del sim

@@ -96,7 +96,7 @@ class Projection(common.Projection):
         native = self.synapse_type.native_parameters
         weight, delay = engine_value(native["weight"]), engine_value(native["delay"])
         others = {k: engine_value(native[k]) for k in native.keys() if k not in ("weight", "delay")}
-        rule = engine_rule(connector, self.pre, self.post)
+        rule = engine_rule(connector, self.pre, self.post) if simulator.state.engine_connectors else None
         if rule is not None and weight is not None and delay is not None and \
                 all(v is not None and not isinstance(v, dict) for v in others.values()):
             self.rule = dict(rule, weight=weight, delay=delay)

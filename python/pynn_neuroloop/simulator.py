@@ -30,6 +30,7 @@ class State(common.control.BaseState):
         self.max_delay = 10.0
         self.threads = 1
         self.seed = 1
+        self.engine_connectors = True
         self.trial, self.compiled, self.past, self.dirty = None, None, [], False
         self.clear()
 

@@ -1,9 +1,12 @@
 // The `neuroloop._neuroloop` extension: a trial built from a scene, stepped with the GIL
 // released, its records and signals read as arrays, and Python transfer functions added to its
 // stage plan. python/neuroloop/ wraps it in the documented Python API.
+#include <algorithm>
 #include <atomic>
+#include <map>
 #include <memory>
 #include <thread>
+#include <tuple>
 
 #include <fmt/format.h>
 #include <pybind11/numpy.h>
@@ -12,6 +15,7 @@
 
 #include "frames.hpp"
 #include "neuroloop/brain/brain.hpp"
+#include "neuroloop/brain/model_info.hpp"
 #include "neuroloop/core/suggest.hpp"
 #include "neuroloop/core/wiring.hpp"
 #include "neuroloop/loop/trial.hpp"
@@ -145,9 +149,37 @@ private:
     std::string error_;  ///< what an exception inside a step said, which ended the trial
 };
 
+/// An explicit projection's pairs given as arrays (pre, post, weight, delay_ms), as the PyNN
+/// backend hands over what PyNN's connectors drew: a million pairs are not worth a YAML text.
+using pair_arrays = std::tuple<py::array_t<std::uint32_t>, py::array_t<std::uint32_t>, py::array_t<double>, py::array_t<double>>;
+
+void fill_pairs(brain::brain_spec& brain, const std::map<std::string, pair_arrays>& given) {
+    for (const auto& [name, arrays] : given) {
+        const auto it = std::find_if(brain.projections.begin(), brain.projections.end(), [&](const auto& p) { return p.name == name; });
+        if (it == brain.projections.end() || it->rule != brain::connect_rule::explicit_list || !it->pairs.empty())
+            throw py::value_error(fmt::format("pairs for '{}', which is no explicit projection with `pairs: []`", name));
+        const auto& [pre, post, weight, delay] = arrays;
+        const auto n = static_cast<std::size_t>(pre.size());
+        if (static_cast<std::size_t>(post.size()) != n || static_cast<std::size_t>(weight.size()) != n || static_cast<std::size_t>(delay.size()) != n)
+            throw py::value_error(fmt::format("pairs for '{}' of unequal lengths", name));
+        const auto i = pre.unchecked<1>();
+        const auto j = post.unchecked<1>();
+        const auto w = weight.unchecked<1>();
+        const auto d = delay.unchecked<1>();
+        it->pairs.resize(n), it->pair_weight.resize(n), it->pair_delay_ms.resize(n);
+        for (std::size_t k = 0; k < n; ++k) {
+            const auto kk = static_cast<py::ssize_t>(k);
+            it->pairs[k] = {i(kk), j(kk)};
+            it->pair_weight[k] = w(kk), it->pair_delay_ms[k] = d(kk);
+        }
+    }
+}
+
 std::unique_ptr<trial_handle> build(const std::string& file, const std::string& text, const std::string& overrides, const std::string& out_dir,
-                                    bool overwrite, std::size_t threads, bool video, std::vector<std::string> command_line) {
-    const auto spec = !text.empty() ? scenario::read_scenario_text(text, file) : overrides.empty() ? scenario::read_scenario(file) : scenario::read_scenario(file, overrides);
+                                    bool overwrite, std::size_t threads, bool video, std::vector<std::string> command_line,
+                                    const std::map<std::string, pair_arrays>& pairs) {
+    auto spec = !text.empty() ? scenario::read_scenario_text(text, file) : overrides.empty() ? scenario::read_scenario(file) : scenario::read_scenario(file, overrides);
+    fill_pairs(spec.brain, pairs);
     loop::run_options o;
     o.out_dir = out_dir, o.overwrite = overwrite, o.video = video, o.command_line = std::move(command_line);
     o.threads = threads ? threads : std::max(1u, std::thread::hardware_concurrency());
@@ -180,8 +212,16 @@ PYBIND11_MODULE(_neuroloop, m) {
         }
     });
 
+    m.def("model_info", [](const std::string& name) -> py::object {
+        const auto info = brain::describe_neuron_model(name);
+        if (!info) return py::none();
+        py::list parameters;
+        for (const auto& p : info->parameters) parameters.append(py::make_tuple(p.name, p.fallback));
+        return py::make_tuple(parameters, info->state, info->needs);
+    });
+
     m.def("build", &python::build, py::arg("file"), py::arg("text"), py::arg("overrides"), py::arg("out_dir"), py::arg("overwrite"), py::arg("threads"),
-          py::arg("video"), py::arg("command_line"));
+          py::arg("video"), py::arg("command_line"), py::arg("pairs") = std::map<std::string, python::pair_arrays>{});
 
     py::class_<trial_handle>(m, "TrialCore")
         .def("start", &trial_handle::start)

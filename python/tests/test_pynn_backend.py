@@ -274,3 +274,32 @@ def test_an_ac_source_is_its_sine_from_its_start_and_reads_back():
     on = (t >= 10.0 - 1e-9) & (t < 90.0 - 1e-9)
     assert np.all(i[~on] == 0)
     assert i[on] == pytest.approx(0.1 + 0.4 * np.sin(2 * np.pi * 25.0 * (t[on] - 10.0) / 1000.0), abs=1e-9)
+
+
+def test_without_engine_connectors_the_network_is_the_one_pynn_draws():
+    import pyNN.mock as mock
+    drawn = []
+    for backend, extra in ((mock, {}), (sim, {"engine_connectors": False})):
+        backend.setup(timestep=0.1, **extra)
+        a = backend.Population(40, backend.IF_cond_exp(), label="a")
+        b = backend.Population(30, backend.IF_cond_exp(), label="b")
+        rng = pyNN.random.NumpyRNG(seed=77)
+        prj = backend.Projection(a, b, backend.FixedProbabilityConnector(0.3, rng=rng),
+                                 backend.StaticSynapse(weight=pyNN.random.RandomDistribution("uniform", (0.001, 0.002), rng=rng)))
+        drawn.append(sorted((int(i), int(j), round(w, 12)) for i, j, w in prj.get("weight", format="list")))
+    assert len(drawn[0]) > 200 and drawn[0] == drawn[1]
+
+
+def test_a_native_cell_type_is_the_engine_model_with_its_parameters():
+    sim.setup(timestep=0.1)
+    Native = sim.native_cell_type("lif_cond")
+    assert {"C_pF", "g_L_nS", "V_th_mV", "tau_syn_E"} <= set(Native.default_parameters)
+    cell = sim.Population(1, Native(C_pF=100.0, g_L_nS=10.0, E_L_mV=-60.0, V_th_mV=-50.0, V_reset_mV=-60.0, t_ref_ms=0.0), label="n")
+    cell.initialize(v=-60.0)
+    sim.DCSource(amplitude=0.2).inject_into(cell)
+    cell.record("spikes")
+    sim.run(100.0)
+    # I / g_L = 20 mV above rest, threshold 10 mV up: t = τ ln 2 with τ = C / g_L = 10 ms
+    assert spikes_of(cell)[0][0] == pytest.approx(10 * math.log(2), abs=0.1 + 1e-9)
+    with pytest.raises(errors.NoModelAvailableError):
+        sim.native_cell_type("no_such_model")
