@@ -81,6 +81,7 @@ void brain_reference::read_synapses(const brain::brain_model& m) {
     for (std::size_t pre = 0; pre < n_; ++pre) {
         for (std::uint64_t seg = s.row[pre]; seg < s.row[pre + 1]; ++seg) {
             if (s.segment_delay[seg] != 1) return void(why_not_ = "a delay longer than one step");
+            if (s.segment_release[seg] < 1) return void(why_not_ = "stochastic synapses");
             for (std::uint64_t k = s.segment[seg]; k < s.segment[seg + 1]; ++k) {
                 // the model's input index (input_base + local · nr + r) as receptor · n + neuron
                 const std::size_t t = s.target[k];

@@ -141,6 +141,12 @@ void deliver(const brain_model& m, brain_state& s, partition& part, std::uint64_
                         const double y = stdp_trace(m, s, s.trace_post, p.decay_minus_per_step, static_cast<std::size_t>(rule), m.stdp.input_neuron[*t], step);
                         stdp_change(p, s, static_cast<std::size_t>(w - s.weights.data()), stdp_depression(p, *w, y), step);
                     }
+                } else if (const float release = syn.segment_release[seg]; release < 1) {
+                    // each synapse of the segment draws its own crossing, keyed by (synapse, step)
+                    const float* w = syn.weight.data() + first;
+                    const double efficacy = stp < 0 ? 1.0 : s.stp_efficacy[parity][static_cast<std::size_t>(stp)];
+                    for (const std::uint32_t* t = a; t != b; ++t, ++w)
+                        if (core::counter_uniform(syn.release_key, static_cast<std::uint64_t>(w - syn.weight.data()), step) < release) slot[*t] += *w * efficacy;
                 } else if (stp < 0) {
                     const float* w = syn.weight.data() + first;  // static: the model's weights
                     for (const std::uint32_t* t = a; t != b; ++t, ++w) slot[*t] += *w;

@@ -6,6 +6,7 @@
 #include <exception>
 #include <mutex>
 #include <numeric>
+#include <tuple>
 #include <thread>
 #include <utility>
 
@@ -203,7 +204,7 @@ void sort_rows(brain_model& m, const std::vector<plan>& plans, std::vector<std::
     {
         std::vector<std::size_t> by(plans.size());
         std::iota(by.begin(), by.end(), 0);
-        const auto group = [&](std::size_t k) { return std::pair{plans[k].stp_base, plans[k].stdp_rule}; };
+        const auto group = [&](std::size_t k) { return std::tuple{plans[k].stp_base, plans[k].stdp_rule, plans[k].spec->release_probability}; };
         std::stable_sort(by.begin(), by.end(), [&](std::size_t a, std::size_t b) { return group(a) < group(b); });
         for (std::size_t i = 0, r = 0; i < by.size(); ++i) {
             if (i > 0 && group(by[i]) != group(by[i - 1])) ++r;
@@ -300,6 +301,9 @@ synapse_origin connect(const brain_spec& spec, brain_model& m) {
         check_rule(p, *pl.pre, *pl.post);
         pl.stp_base = p.short_term ? add_stp_slots(m.short_term, *p.short_term, pl.pre->size) : -1;
         pl.stdp_rule = p.stdp ? add_stdp_rule(m.stdp, *p.stdp, m.dt_ms) : -1;
+        if (p.stdp && p.release_probability < 1)
+            throw core::input_error(p.loc, fmt::format("projection '{}' is plastic and stochastic", p.name),
+                                    "release_probability with a static or short-term projection, not with stdp");
         origin.stp_base.push_back(pl.stp_base);
         origin.stdp_rule.push_back(pl.stdp_rule);
         plans.push_back(std::move(pl));
@@ -345,17 +349,21 @@ synapse_origin connect(const brain_spec& spec, brain_model& m) {
     });
     sort_rows(m, plans, delay, proj);
 
-    // segments: runs of one delay, short-term slot and STDP rule within a row
+    // segments: runs of one delay, short-term slot, STDP rule and release probability within a row
+    s.release_key = core::stream_key(m.seed, "release");
     std::vector<std::uint64_t> row(m.n_neurons + 1, 0);
     origin.projection.assign(proj.begin(), proj.end());
     for (std::size_t g = 0; g < m.n_neurons; ++g) {
         for (std::uint64_t k = s.row[g]; k < s.row[g + 1]; ++k) {
             const auto& pl = plans[proj[k]];
             const std::int64_t stp = pl.stp_slot(g);
-            if (k == s.row[g] || delay[k] != delay[k - 1] || stp != s.segment_stp.back() || pl.stdp_rule != m.stdp.segment_rule.back()) {
+            const auto release = static_cast<float>(pl.spec->release_probability);
+            if (k == s.row[g] || delay[k] != delay[k - 1] || stp != s.segment_stp.back() || pl.stdp_rule != m.stdp.segment_rule.back() ||
+                release != s.segment_release.back()) {
                 s.segment.push_back(k);
                 s.segment_delay.push_back(delay[k]);
                 s.segment_stp.push_back(stp);
+                s.segment_release.push_back(release);
                 m.stdp.segment_rule.push_back(pl.stdp_rule);
             }
         }

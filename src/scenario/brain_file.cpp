@@ -247,6 +247,7 @@ projection_spec read_projection(const yaml_value& v, double dt_ms) {
         p.weight = read_distribution(v.at("weight_nS"));
     }
     if (p.rule == connect_rule::explicit_list) read_explicit_pairs(v.at("pairs"), p);
+    if (auto release = v.get("release_probability")) p.release_probability = release->as_number(0, 1);
     if (auto sv = v.get("stdp")) {
         stdp_spec s;
         s.loc = sv->loc();

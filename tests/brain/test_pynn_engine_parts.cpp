@@ -147,3 +147,43 @@ projections:
 }
 
 }  // namespace
+
+namespace {
+
+TEST(EngineForPyNN, a_stochastic_projection_crosses_with_its_release_probability) {
+    // one spike every step onto 500 current synapses; the input the cells hold after each step,
+    // against the same projection that always crosses, is the fraction that crossed
+    const auto brain = [](double p) {
+        return R"(
+dt_ms: 0.1
+populations:
+  - {name: src, size: 1, model: poisson, params: {rate_hz: 10000}}
+  - {name: cell, size: 500, model: lif_cond, params: {V_th_mV: 1e6}, receptors: [{name: i, tau_ms: 0.05}]}
+projections:
+  - {from: src, to: cell, receptor: i, rule: all_to_all, weight_pA: 1, delay_ms: 0.1, release_probability: )" +
+               std::to_string(p) + "}\n";
+    };
+    brain_run stochastic(brain(0.3)), always(brain(1.0));
+    double some = 0, all = 0;
+    for (int step = 0; step < 400; ++step) {
+        stochastic.steps(1);
+        always.steps(1);
+        for (std::size_t i = 0; i < 500; ++i) some += stochastic.state.populations[1].g[i], all += always.state.populations[1].g[i];
+    }
+    ASSERT_GT(all, 0.0);
+    EXPECT_NEAR(some / all, 0.3, 0.01);  // σ ≈ 0.001 over 2·10⁵ draws
+}
+
+TEST(EngineForPyNN, a_plastic_projection_cannot_be_stochastic) {
+    EXPECT_THROW(brain_run(R"(
+dt_ms: 0.1
+populations:
+  - {name: a, size: 2, model: poisson}
+  - {name: b, size: 2, model: lif_cond, receptors: [{name: e, tau_ms: 5, e_rev_mV: 0}]}
+projections:
+  - {from: a, to: b, receptor: e, rule: all_to_all, weight_nS: 1, release_probability: 0.5, stdp: {w_max_nS: 2}}
+)"),
+                 neuroloop::core::input_error);
+}
+
+}  // namespace

@@ -45,6 +45,9 @@ struct synapse_table {
     std::vector<float> weight;  ///< [nS] or, onto current receptors, [pA]
     /// per segment: the short-term plasticity slot whose efficacy scales it, or −1
     std::vector<std::int64_t> segment_stp;
+    /// per segment: the probability that a spike crosses each of its synapses (1: always)
+    std::vector<float> segment_release;
+    std::uint64_t release_key = 0;  ///< the counter-based stream of those draws, by (synapse, step)
     std::size_t size() const { return target.size(); }
 };
 

@@ -157,6 +157,8 @@ struct projection_spec {
     bool weight_in_pA = false;  ///< written as weight_pA
     std::optional<short_term_spec> short_term;
     std::optional<stdp_spec> stdp;
+    /// each spike crosses each synapse with this probability (PyNN's SimpleStochasticSynapse)
+    double release_probability = 1;
     distribution delay_ms;
     std::vector<float> weight_matrix;  ///< all_to_all with a weight per pair [pre · n_post + post] (NEF connections)
     source_loc loc, pre_loc, post_loc, receptor_loc;

@@ -70,8 +70,7 @@ def _unavailable(cls, why):
     return Unavailable
 
 
-_STOCHASTIC = "the engine's synapses transmit every spike (no release probability)"
-SimpleStochasticSynapse = _unavailable(synapses.SimpleStochasticSynapse, _STOCHASTIC)
+_STOCHASTIC = "the engine's stochastic synapses release with a fixed probability (SimpleStochasticSynapse), without vesicle depletion or quanta"
 StochasticTsodyksMarkramSynapse = _unavailable(synapses.StochasticTsodyksMarkramSynapse, _STOCHASTIC)
 MultiQuantalSynapse = _unavailable(synapses.MultiQuantalSynapse, _STOCHASTIC)
 ElectricalSynapse = _unavailable(synapses.ElectricalSynapse, "the engine has no gap junctions")
@@ -79,3 +78,11 @@ Vogels2011Rule = _unavailable(synapses.Vogels2011Rule, "the engine's STDP is the
 GutigWeightDependence = _unavailable(synapses.GutigWeightDependence, "the engine's STDP weight dependence is additive or multiplicative")
 AdditivePotentiationMultiplicativeDepression = _unavailable(
     synapses.AdditivePotentiationMultiplicativeDepression, "the engine's STDP weight dependence is additive or multiplicative")
+
+
+class SimpleStochasticSynapse(_MinimumDelay, synapses.SimpleStochasticSynapse):
+    __doc__ = synapses.SimpleStochasticSynapse.__doc__
+    translations = _identity(synapses.SimpleStochasticSynapse)
+
+    def engine(self, p):
+        return {"release_probability": p["p"]}
