@@ -6,7 +6,7 @@ and the connections it makes go to the engine as an explicit list with their wei
 delays. Either way the connections can be read back (`get`, `save`, `connections`)."""
 
 import numpy as np
-from pyNN import common, connectors, errors
+from pyNN import common, connectors
 from pyNN.random import RandomDistribution
 from pyNN.space import Space
 from . import simulator

@@ -1,0 +1,20 @@
+"""PyNN's standard models on the engine: cell types, synapse types, current sources."""
+
+from pyNN import errors
+from pyNN.standardmodels import build_translations
+
+
+def identity_translations(cls):
+    """PyNN's names and units kept as the native ones; `engine()` converts when compiling."""
+    return build_translations(*[(name, name) for name in cls.default_parameters])
+
+
+def unavailable(cls, why):
+    """`cls` as a type that refuses to be made, saying why (PyNN's NoModelAvailableError)."""
+    class Unavailable(cls):
+        __doc__ = cls.__doc__
+
+        def __init__(self, *args, **kwargs):
+            raise errors.NoModelAvailableError(f"{cls.__name__} is not available in pyNN.neuroloop: {why}")
+    Unavailable.__name__ = Unavailable.__qualname__ = cls.__name__
+    return Unavailable

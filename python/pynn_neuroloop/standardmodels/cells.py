@@ -10,12 +10,11 @@ projection's receptor_type names its engine receptor directly.
 import math
 
 from pyNN import errors
-from pyNN.standardmodels import cells, build_translations
+from pyNN.standardmodels import cells
 from ..simulator import state
+from . import identity_translations, unavailable
 
 
-def _identity(cls):
-    return build_translations(*[(name, name) for name in cls.default_parameters])
 
 
 def _conductances(p, kind):
@@ -53,7 +52,7 @@ def _lif_cond(p, kind):
 
 class IF_cond_exp(_StampedAtStepEnd, cells.IF_cond_exp):
     __doc__ = cells.IF_cond_exp.__doc__
-    translations = _identity(cells.IF_cond_exp)
+    translations = identity_translations(cells.IF_cond_exp)
     state = _COND_STATE
 
     def engine(self, p):
@@ -62,7 +61,7 @@ class IF_cond_exp(_StampedAtStepEnd, cells.IF_cond_exp):
 
 class IF_cond_alpha(_StampedAtStepEnd, cells.IF_cond_alpha):
     __doc__ = cells.IF_cond_alpha.__doc__
-    translations = _identity(cells.IF_cond_alpha)
+    translations = identity_translations(cells.IF_cond_alpha)
     state = _COND_STATE
 
     def engine(self, p):
@@ -71,7 +70,7 @@ class IF_cond_alpha(_StampedAtStepEnd, cells.IF_cond_alpha):
 
 class IF_facets_hardware1(_StampedAtStepEnd, cells.IF_facets_hardware1):
     __doc__ = cells.IF_facets_hardware1.__doc__
-    translations = _identity(cells.IF_facets_hardware1)
+    translations = identity_translations(cells.IF_facets_hardware1)
     state = _COND_STATE
 
     def engine(self, p):
@@ -83,7 +82,7 @@ class IF_facets_hardware1(_StampedAtStepEnd, cells.IF_facets_hardware1):
 
 class IF_curr_exp(_StampedAtStepEnd, cells.IF_curr_exp):
     __doc__ = cells.IF_curr_exp.__doc__
-    translations = _identity(cells.IF_curr_exp)
+    translations = identity_translations(cells.IF_curr_exp)
     state = _LIF_STATE
 
     def engine(self, p):
@@ -96,7 +95,7 @@ class IF_curr_exp(_StampedAtStepEnd, cells.IF_curr_exp):
 
 class IF_curr_alpha(_StampedAtStepEnd, cells.IF_curr_alpha):
     __doc__ = cells.IF_curr_alpha.__doc__
-    translations = _identity(cells.IF_curr_alpha)
+    translations = identity_translations(cells.IF_curr_alpha)
     state = _LIF_STATE
 
     def engine(self, p):
@@ -119,7 +118,7 @@ _ADEX_STATE = dict(_COND_STATE, w=("w", 1e-3))
 
 class EIF_cond_exp_isfa_ista(cells.EIF_cond_exp_isfa_ista):
     __doc__ = cells.EIF_cond_exp_isfa_ista.__doc__
-    translations = _identity(cells.EIF_cond_exp_isfa_ista)
+    translations = identity_translations(cells.EIF_cond_exp_isfa_ista)
     state = _ADEX_STATE
 
     def engine(self, p):
@@ -128,7 +127,7 @@ class EIF_cond_exp_isfa_ista(cells.EIF_cond_exp_isfa_ista):
 
 class EIF_cond_alpha_isfa_ista(cells.EIF_cond_alpha_isfa_ista):
     __doc__ = cells.EIF_cond_alpha_isfa_ista.__doc__
-    translations = _identity(cells.EIF_cond_alpha_isfa_ista)
+    translations = identity_translations(cells.EIF_cond_alpha_isfa_ista)
     state = _ADEX_STATE
 
     def engine(self, p):
@@ -137,7 +136,7 @@ class EIF_cond_alpha_isfa_ista(cells.EIF_cond_alpha_isfa_ista):
 
 class HH_cond_exp(_StampedAtStepEnd, cells.HH_cond_exp):
     __doc__ = cells.HH_cond_exp.__doc__
-    translations = _identity(cells.HH_cond_exp)
+    translations = identity_translations(cells.HH_cond_exp)
     state = dict(_COND_STATE, m=("m", 1.0), h=("h", 1.0), n=("n", 1.0))
     area_um2 = 20000.0  # the totals PyNN gives, as densities over this membrane
 
@@ -152,7 +151,7 @@ class HH_cond_exp(_StampedAtStepEnd, cells.HH_cond_exp):
 
 class Izhikevich(_StampedAtStepEnd, cells.Izhikevich):
     __doc__ = cells.Izhikevich.__doc__
-    translations = _identity(cells.Izhikevich)
+    translations = identity_translations(cells.Izhikevich)
     state = {"v": ("v", 1.0), "u": ("u", 1.0)}
     # PyNN's cell is 1 pF: 1 nA is I = 1000 mV/ms, where the engine counts 1 nA as I = 1
     current_scale = 1000.0
@@ -173,7 +172,7 @@ class Izhikevich(_StampedAtStepEnd, cells.Izhikevich):
 
 class SpikeSourcePoisson(cells.SpikeSourcePoisson):
     __doc__ = cells.SpikeSourcePoisson.__doc__
-    translations = _identity(cells.SpikeSourcePoisson)
+    translations = identity_translations(cells.SpikeSourcePoisson)
     state = {}
 
     def engine(self, p):
@@ -182,7 +181,7 @@ class SpikeSourcePoisson(cells.SpikeSourcePoisson):
 
 class SpikeSourcePoissonRefractory(cells.SpikeSourcePoissonRefractory):
     __doc__ = cells.SpikeSourcePoissonRefractory.__doc__
-    translations = _identity(cells.SpikeSourcePoissonRefractory)
+    translations = identity_translations(cells.SpikeSourcePoissonRefractory)
     state = {}
 
     def engine(self, p):
@@ -191,7 +190,7 @@ class SpikeSourcePoissonRefractory(cells.SpikeSourcePoissonRefractory):
 
 class SpikeSourceGamma(cells.SpikeSourceGamma):
     __doc__ = cells.SpikeSourceGamma.__doc__
-    translations = _identity(cells.SpikeSourceGamma)
+    translations = identity_translations(cells.SpikeSourceGamma)
     state = {}
     rate_parameter = "beta"  # the events' rate; every alpha-th is a spike
 
@@ -203,28 +202,20 @@ class SpikeSourceGamma(cells.SpikeSourceGamma):
         return {"model": "poisson", "params": {"rate_hz": 0.0, "gamma_order": int(p["alpha"])}}
 
 
-def _unavailable(cls, why):
-    class Unavailable(cls):
-        __doc__ = cls.__doc__
-
-        def __init__(self, *args, **kwargs):
-            raise errors.NoModelAvailableError(f"{cls.__name__} is not available in pyNN.neuroloop: {why}")
-    Unavailable.__name__ = Unavailable.__qualname__ = cls.__name__
-    return Unavailable
 
 
-IF_curr_delta = _unavailable(cells.IF_curr_delta, "the engine's synapses are exponential, alpha or dual-exponential kernels, "
+IF_curr_delta = unavailable(cells.IF_curr_delta, "the engine's synapses are exponential, alpha or dual-exponential kernels, "
                              "not voltage jumps")
-IF_cond_exp_gsfa_grr = _unavailable(cells.IF_cond_exp_gsfa_grr, "the engine has no model with spike-frequency adaptation "
+IF_cond_exp_gsfa_grr = unavailable(cells.IF_cond_exp_gsfa_grr, "the engine has no model with spike-frequency adaptation "
                                     "and relative-refractory conductances")
-GIF_cond_exp = _unavailable(cells.GIF_cond_exp, "the engine has no generalised integrate-and-fire model (spike-triggered "
+GIF_cond_exp = unavailable(cells.GIF_cond_exp, "the engine has no generalised integrate-and-fire model (spike-triggered "
                             "current, moving threshold, escape noise)")
-SpikeSourceInhGamma = _unavailable(cells.SpikeSourceInhGamma, "the engine's sources have no time-varying gamma shape")
+SpikeSourceInhGamma = unavailable(cells.SpikeSourceInhGamma, "the engine's sources have no time-varying gamma shape")
 
 
 class SpikeSourceArray(cells.SpikeSourceArray):
     __doc__ = cells.SpikeSourceArray.__doc__
-    translations = _identity(cells.SpikeSourceArray)
+    translations = identity_translations(cells.SpikeSourceArray)
     state = {}
 
     def engine(self, p):

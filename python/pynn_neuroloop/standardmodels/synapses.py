@@ -2,9 +2,9 @@
 short-term plasticity (the projection's short_term block) and pair-based STDP with additive or
 multiplicative weight dependence (its stdp block)."""
 
-from pyNN import errors
 from pyNN.standardmodels import synapses, build_translations
 from ..simulator import state
+from . import identity_translations, unavailable
 
 
 class _MinimumDelay:
@@ -12,13 +12,11 @@ class _MinimumDelay:
         return state.dt if state._min_delay == "auto" else state.min_delay
 
 
-def _identity(cls, extra=()):
-    return build_translations(*[(name, name) for name in list(cls.default_parameters) + list(extra)])
 
 
 class StaticSynapse(_MinimumDelay, synapses.StaticSynapse):
     __doc__ = synapses.StaticSynapse.__doc__
-    translations = _identity(synapses.StaticSynapse)
+    translations = identity_translations(synapses.StaticSynapse)
 
     def engine(self, p):
         return {}
@@ -26,7 +24,7 @@ class StaticSynapse(_MinimumDelay, synapses.StaticSynapse):
 
 class TsodyksMarkramSynapse(_MinimumDelay, synapses.TsodyksMarkramSynapse):
     __doc__ = synapses.TsodyksMarkramSynapse.__doc__
-    translations = _identity(synapses.TsodyksMarkramSynapse)
+    translations = identity_translations(synapses.TsodyksMarkramSynapse)
 
     def engine(self, p):
         return {"short_term": {"U": p["U"], "tau_rec_ms": p["tau_rec"], "tau_facil_ms": p["tau_facil"]}}
@@ -34,19 +32,19 @@ class TsodyksMarkramSynapse(_MinimumDelay, synapses.TsodyksMarkramSynapse):
 
 class AdditiveWeightDependence(synapses.AdditiveWeightDependence):
     __doc__ = synapses.AdditiveWeightDependence.__doc__
-    translations = _identity(synapses.AdditiveWeightDependence)
+    translations = identity_translations(synapses.AdditiveWeightDependence)
     rule = "additive"
 
 
 class MultiplicativeWeightDependence(synapses.MultiplicativeWeightDependence):
     __doc__ = synapses.MultiplicativeWeightDependence.__doc__
-    translations = _identity(synapses.MultiplicativeWeightDependence)
+    translations = identity_translations(synapses.MultiplicativeWeightDependence)
     rule = "multiplicative"
 
 
 class SpikePairRule(synapses.SpikePairRule):
     __doc__ = synapses.SpikePairRule.__doc__
-    translations = _identity(synapses.SpikePairRule)
+    translations = identity_translations(synapses.SpikePairRule)
 
 
 class STDPMechanism(_MinimumDelay, synapses.STDPMechanism):
@@ -60,29 +58,21 @@ class STDPMechanism(_MinimumDelay, synapses.STDPMechanism):
                          "w_min": p["w_min"], "w_max": p["w_max"]}}
 
 
-def _unavailable(cls, why):
-    class Unavailable(cls):
-        __doc__ = cls.__doc__
-
-        def __init__(self, *args, **kwargs):
-            raise errors.NoModelAvailableError(f"{cls.__name__} is not available in pyNN.neuroloop: {why}")
-    Unavailable.__name__ = Unavailable.__qualname__ = cls.__name__
-    return Unavailable
 
 
 _STOCHASTIC = "the engine's stochastic synapses release with a fixed probability (SimpleStochasticSynapse), without vesicle depletion or quanta"
-StochasticTsodyksMarkramSynapse = _unavailable(synapses.StochasticTsodyksMarkramSynapse, _STOCHASTIC)
-MultiQuantalSynapse = _unavailable(synapses.MultiQuantalSynapse, _STOCHASTIC)
-ElectricalSynapse = _unavailable(synapses.ElectricalSynapse, "the engine has no gap junctions")
-Vogels2011Rule = _unavailable(synapses.Vogels2011Rule, "the engine's STDP is the pair rule of brains/README.md")
-GutigWeightDependence = _unavailable(synapses.GutigWeightDependence, "the engine's STDP weight dependence is additive or multiplicative")
-AdditivePotentiationMultiplicativeDepression = _unavailable(
+StochasticTsodyksMarkramSynapse = unavailable(synapses.StochasticTsodyksMarkramSynapse, _STOCHASTIC)
+MultiQuantalSynapse = unavailable(synapses.MultiQuantalSynapse, _STOCHASTIC)
+ElectricalSynapse = unavailable(synapses.ElectricalSynapse, "the engine has no gap junctions")
+Vogels2011Rule = unavailable(synapses.Vogels2011Rule, "the engine's STDP is the pair rule of brains/README.md")
+GutigWeightDependence = unavailable(synapses.GutigWeightDependence, "the engine's STDP weight dependence is additive or multiplicative")
+AdditivePotentiationMultiplicativeDepression = unavailable(
     synapses.AdditivePotentiationMultiplicativeDepression, "the engine's STDP weight dependence is additive or multiplicative")
 
 
 class SimpleStochasticSynapse(_MinimumDelay, synapses.SimpleStochasticSynapse):
     __doc__ = synapses.SimpleStochasticSynapse.__doc__
-    translations = _identity(synapses.SimpleStochasticSynapse)
+    translations = identity_translations(synapses.SimpleStochasticSynapse)
 
     def engine(self, p):
         return {"release_probability": p["p"]}
