@@ -285,10 +285,10 @@ PYBIND11_MODULE(_neuroloop, m) {
              })
         .def("stimulus_current",
              [](trial_handle& h, const std::string& name, std::uint64_t first_step, std::uint64_t n) {
-                 const auto& m = h.trial().state().model().brain;
-                 const int k = m.find_stimulus(name);
+                 const auto& brain = h.trial().state().model().brain;
+                 const int k = brain.find_stimulus(name);
                  if (k < 0) throw py::key_error(fmt::format("no stimulus '{}'", name));
-                 const auto& st = m.stimuli[static_cast<std::size_t>(k)];
+                 const auto& st = brain.stimuli[static_cast<std::size_t>(k)];
                  std::vector<double> nA(n, 0.0);
                  for (std::uint64_t i = 0; i < n; ++i)
                      if (!st.probabilistic && st.active(first_step + i)) nA[i] = st.current_pA(first_step + i) / 1000;
