@@ -100,7 +100,7 @@ TEST(iaf_psc_exp, the_scale_compensates_with_the_documented_dc) {
     EXPECT_FLOAT_EQ(m.synapses.weight[0], 200.0f);
 }
 
-TEST(iaf_psc_exp, takes_only_exponential_current_receptors) {
+TEST(iaf_psc_exp, takes_only_exponential_or_alpha_current_receptors) {
     try {
         brain_run::build(R"(
 dt_ms: 0.1
@@ -113,7 +113,7 @@ populations:
         FAIL();
     } catch (const neuroloop::core::input_error& e) {
         EXPECT_NE(std::string(e.what()).find("brain.yaml:7:17"), std::string::npos) << e.what();
-        EXPECT_NE(std::string(e.what()).find("exponential current receptors"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("exponential or alpha current receptors"), std::string::npos) << e.what();
     }
 }
 

@@ -80,17 +80,21 @@ class IF_facets_hardware1(_StampedAtStepEnd, cells.IF_facets_hardware1):
         return _lif_cond(q, "exponential")
 
 
+def _iaf_psc(p, kind):
+    # NEST's exact integration of the same equations (iaf_psc_exp, iaf_psc_alpha)
+    return {"model": "iaf_psc_exp",
+            "params": {"C_pF": p["cm"] * 1e3, "tau_m_ms": p["tau_m"], "E_L_mV": p["v_rest"], "V_th_mV": p["v_thresh"],
+                       "V_reset_mV": p["v_reset"], "t_ref_ms": p["tau_refrac"]},
+            "receptors": _currents(p, kind)}
+
+
 class IF_curr_exp(_StampedAtStepEnd, cells.IF_curr_exp):
     __doc__ = cells.IF_curr_exp.__doc__
     translations = identity_translations(cells.IF_curr_exp)
     state = _LIF_STATE
 
     def engine(self, p):
-        # NEST's exact integration of the same equations (iaf_psc_exp)
-        return {"model": "iaf_psc_exp",
-                "params": {"C_pF": p["cm"] * 1e3, "tau_m_ms": p["tau_m"], "E_L_mV": p["v_rest"], "V_th_mV": p["v_thresh"],
-                           "V_reset_mV": p["v_reset"], "t_ref_ms": p["tau_refrac"]},
-                "receptors": _currents(p, "exponential")}
+        return _iaf_psc(p, "exponential")
 
 
 class IF_curr_alpha(_StampedAtStepEnd, cells.IF_curr_alpha):
@@ -99,9 +103,7 @@ class IF_curr_alpha(_StampedAtStepEnd, cells.IF_curr_alpha):
     state = _LIF_STATE
 
     def engine(self, p):
-        e = _lif_cond(dict(p, e_rev_E=0, e_rev_I=0), "alpha")
-        e["receptors"] = _currents(p, "alpha")
-        return e
+        return _iaf_psc(p, "alpha")
 
 
 def _adex(p, kind):

@@ -1,8 +1,10 @@
-// Current-based leaky integrate-and-fire neuron with exponential postsynaptic currents, NEST's
-// iaf_psc_exp, integrated exactly (Rotter & Diesmann 1999) as NEST does.
+// Current-based leaky integrate-and-fire neuron with exponential or alpha postsynaptic currents,
+// NEST's iaf_psc_exp and iaf_psc_alpha, integrated exactly (Rotter & Diesmann 1999) as NEST does.
 //
 //   C dv/dt = −(C / τ_m)(v − E_L) + Σ_r I_r + I_e + I_ext,     dI_r/dt = −I_r / τ_r
 //   a spike of weight w [pA] onto receptor r: I_r ← I_r + w;  v ≥ V_th → spike, v ← V_reset for t_ref
+//   an alpha receptor: I_r = w (t/τ_r) e^{1 − t/τ_r} after a spike, from dJ/dt = −J/τ, dI/dt = J − I/τ
+//   with J ← J + w e / τ per spike
 //
 // | parameter     | default | unit |
 // |---------------|---------|------|
@@ -17,7 +19,7 @@
 // | bg_weight_pA  | 0       | pA   |
 // | bg_tau_ms     | 0.5     | ms   |
 //
-// Receptors are exponential current receptors (no e_rev_mV), each with its own τ. Every step, as
+// Receptors are exponential or alpha current receptors (no e_rev_mV), each with its own τ. Every step, as
 // NEST's update: v advances over dt with the currents at the step's start (exact propagators), the
 // currents decay, then this step's arriving weights are added, so a spike with a delay of d steps
 // moves v from step d + 1 on. `bg_rate_hz`, `bg_weight_pA` and `bg_tau_ms` give each neuron its
@@ -44,6 +46,14 @@ double current_to_voltage(double tau_m, double tau_s, double c, double h) {
     return tau_m * tau_s / (c * (tau_m - tau_s)) * (std::exp(-h / tau_m) - std::exp(-h / tau_s));
 }
 
+// the same for an alpha current's auxiliary J of 1 pA/ms at the step's start (I = 0 then):
+// e^{−h/τ_m} (1 − e^{−a h}(1 + a h)) / (a² C) with a = 1/τ_s − 1/τ_m, h² e^{−h/τ} / (2C) at a = 0
+double slope_to_voltage(double tau_m, double tau_s, double c, double h) {
+    const double a = 1 / tau_s - 1 / tau_m;
+    if (std::abs(a * h) < 1e-6) return h * h * std::exp(-h / tau_m) / (2 * c);
+    return std::exp(-h / tau_m) * (1 - std::exp(-a * h) * (1 + a * h)) / (a * a * c);
+}
+
 class iaf_psc_exp final : public neuron_model {
 public:
     explicit iaf_psc_exp(const model_args& a) : receptors_(a.receptors), key_(a.rng_key) {
@@ -61,10 +71,16 @@ public:
         p.finish();
         for (std::size_t r = 0; r < a.spec.receptors.size(); ++r) {
             const auto& rs = a.spec.receptors[r];
-            if (rs.e_rev_mV || rs.kind != receptor_spec::shape::exponential)
-                throw core::input_error(rs.loc, fmt::format("iaf_psc_exp takes exponential current receptors; '{}' is not one", rs.name),
-                                        "a receptor with tau_ms only (no e_rev_mV, no kind)");
+            const bool alpha = rs.kind == receptor_spec::shape::alpha;
+            if (rs.e_rev_mV || !(alpha || rs.kind == receptor_spec::shape::exponential))
+                throw core::input_error(rs.loc, fmt::format("iaf_psc_exp takes exponential or alpha current receptors; '{}' is not one", rs.name),
+                                        "a receptor with tau_ms and no e_rev_mV, of kind exponential or alpha");
             to_v_.push_back(current_to_voltage(tau_m, rs.tau_ms, c, a.dt_ms));
+            alpha_.push_back(alpha);
+            slope_to_v_.push_back(alpha ? slope_to_voltage(tau_m, rs.tau_ms, c, a.dt_ms) : 0.0);
+            slope_to_current_.push_back(a.dt_ms * std::exp(-a.dt_ms / rs.tau_ms));
+            kick_.push_back(alpha ? std::exp(1.0) / rs.tau_ms : 1.0);
+            any_alpha_ = any_alpha_ || alpha;
         }
         bg_to_v_ = current_to_voltage(tau_m, bg_tau, c, a.dt_ms);
         bg_decay_ = std::exp(-a.dt_ms / bg_tau);
@@ -84,6 +100,7 @@ public:
     std::vector<double> default_state() const override { return {e_l_, 0}; }
 
     void advance(neuron_block& b) const override {
+        if (any_alpha_) return run<0, true>(b);
         switch (receptors_.size()) {  // the usual counts unrolled
             case 1: return run<1>(b);
             case 2: return run<2>(b);
@@ -92,12 +109,13 @@ public:
     }
 
 private:
-    template <std::size_t FixedR>
+    template <std::size_t FixedR, bool Alpha = false>
     void run(neuron_block& b) const {
         const std::size_t nr = FixedR ? FixedR : receptors_.size();
         double* __restrict v = b.vars[0];
         double* __restrict i_bg = b.vars[1];
         double* __restrict current = b.g;
+        double* __restrict slope = b.g_aux;  // an alpha receptor's J [pA/ms]
         double* __restrict in = b.input;
         const double* __restrict i_ext = b.i_ext;
         std::int32_t* __restrict ref = b.refractory;
@@ -110,9 +128,20 @@ private:
             } else {
                 double dv = (i_e_ + i_ext[i]) * dc_to_v_ + i_bg[i] * bg_to_v_;
                 for (std::size_t r = 0; r < nr; ++r) dv += cur[r] * to_v_[r];
+                if constexpr (Alpha)
+                    for (std::size_t r = 0; r < nr; ++r) dv += slope[i * nr + r] * slope_to_v_[r];
                 v[i] = e_l_ + (v[i] - e_l_) * decay_v_ + dv;
             }
             for (std::size_t r = 0; r < nr; ++r) {
+                if constexpr (Alpha) {
+                    if (alpha_[r]) {  // J feeds I over the step, then the step's spikes kick J
+                        double& j = slope[i * nr + r];
+                        cur[r] = cur[r] * receptors_.decay[r] + j * slope_to_current_[r];
+                        j = j * receptors_.decay[r] + arriving[r] * kick_[r];
+                        arriving[r] = 0;
+                        continue;
+                    }
+                }
                 cur[r] = cur[r] * receptors_.decay[r] + arriving[r];
                 arriving[r] = 0;
             }
@@ -137,6 +166,9 @@ private:
     inline static const std::vector<std::string> names_{"v", "i_bg"};
     const receptor_table receptors_;  // a copy: the model outlives moves of the population list
     std::vector<double> to_v_;        // per receptor: v per pA of current at the step's start
+    std::vector<double> slope_to_v_, slope_to_current_, kick_;  // per alpha receptor: J's propagators, J per pA of weight
+    std::vector<bool> alpha_;
+    bool any_alpha_ = false;
     std::vector<double> bg_cdf_;      // P(count ≤ k) of the background per step; empty without one
     std::uint64_t key_;
     double e_l_, v_th_, v_reset_, i_e_, bg_weight_, bg_to_v_, bg_decay_, decay_v_, dc_to_v_;
