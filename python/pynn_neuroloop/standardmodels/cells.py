@@ -140,6 +140,9 @@ class HH_cond_exp(_StampedAtStepEnd, cells.HH_cond_exp):
     __doc__ = cells.HH_cond_exp.__doc__
     translations = identity_translations(cells.HH_cond_exp)
     state = dict(_COND_STATE, m=("m", 1.0), h=("h", 1.0), n=("n", 1.0))
+    # PyNN declares h = 1, but NEURON's and NEST's models start every gate at 0 ("for
+    # compatibility with NEST", pyNN's hh_traub.mod): so does this backend, unless initialised
+    default_initial_values = dict(cells.HH_cond_exp.default_initial_values, h=0.0)
     area_um2 = 20000.0  # the totals PyNN gives, as densities over this membrane
 
     def engine(self, p):
