@@ -7,10 +7,9 @@ population is one engine population, or several where its cells differ in a mode
 """
 
 import numpy as np
-import neuroloop
 
 from .compiled import Compiled, LONGEST_S
-from .layout import Layout
+from .layout import Layout, rate_parameter
 
 
 def _runs(indices):
@@ -73,6 +72,7 @@ def _population(p, parts, stimuli):
         if type(p.celltype).__name__ == "SpikeSourceArray":
             times = np.asarray(p._parameters["spike_times"])[cells]
             entry["spike_times_ms"] = [np.asarray(getattr(s, "value", s), dtype=float).tolist() for s in times]
+        _uniform_state(p, cells, entry)
         if offsets is not None:
             mine = offsets[cells]
             for amplitude in np.unique(mine[mine != 0]):
@@ -81,6 +81,26 @@ def _population(p, parts, stimuli):
                                     "first": first, "count": count, "amplitude_nA": float(amplitude) * _current_scale(p.celltype)})
         entries.append(entry)
     return entries
+
+
+def _uniform_state(p, cells, entry):
+    """What the cells share of their initial state and rate, in the entry itself: a brain exported
+    for a scene has no Python to write per-cell values after its build (a trial overwrites these)."""
+    init = {}
+    for variable, values in p._initial.items():
+        target = p.celltype.state.get(variable)
+        mine = np.asarray(values, dtype=float)[cells]
+        if target is not None and not target[0].startswith("g_") and mine.size and np.all(mine == mine[0]):
+            init[target[0]] = float(mine[0]) / target[1]
+    if init:
+        entry["init"] = init
+    rate = rate_parameter(p.celltype)
+    if rate in p._parameters and entry.get("model") == "poisson":
+        P = p._parameters
+        mine = np.asarray(P[rate], dtype=float)[cells]
+        always = np.all(np.asarray(P["start"], dtype=float)[cells] <= 0) and np.all(np.asarray(P["duration"], dtype=float)[cells] >= 1e9)
+        if mine.size and np.all(mine == mine[0]) and always:
+            entry.setdefault("params", {})["rate_hz"] = float(mine[0])
 
 
 def _current_source(source, state, layout, stimuli, recorded):
@@ -223,6 +243,7 @@ def _cells_of(state, ids):
 
 
 def build_trial(state, first_step):
+    import neuroloop  # here, so that exporting a brain for a scene loads no engine into Python
     compiled, brain = compile_network(state, first_step)
     scene = {"name": "pynn", "brain": brain, "duration_s": LONGEST_S, "seed": int(state.seed),
              "step_ms": state.dt, "video": False}
