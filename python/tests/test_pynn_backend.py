@@ -197,6 +197,7 @@ import pyNN.neuroloop as sim
 sim.setup(timestep=0.1)
 left = sim.Population(3, sim.IF_cond_exp(i_offset=0.8), label="left eye")
 motor = sim.Population(2, sim.IF_cond_exp(), label="motor")
+drive = sim.Population(5, sim.SpikeSourcePoisson(rate=200.0), label="drive")
 sim.Projection(left, motor, sim.AllToAllConnector(), sim.StaticSynapse(weight=0.05, delay=1.0))
 sim.run(1000.0)
 raise RuntimeError("not reached: export stops at run()")
@@ -214,6 +215,7 @@ def test_a_scene_brain_may_be_a_pynn_script(tmp_path):
     spikes = (tmp_path / "run" / "spikes.csv").read_text().splitlines()
     populations = {line.split(",")[1] for line in spikes[1:]}
     assert "left_eye" in populations and "motor" in populations  # labels as the brain's names
+    assert "drive" in populations  # the source's rate is the brain's, with no Python to set it
 
 
 def test_a_failing_pynn_script_is_refused_at_its_line(tmp_path):
