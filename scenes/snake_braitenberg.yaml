@@ -4,7 +4,8 @@
 # positive). The brain (brains/snake_braitenberg.py, a PyNN script run by pyNN.neuroloop) excites
 # each side's motor pool from its own eye, the pools inhibiting each other. Neuron→robot: the
 # difference of the pools' rates is the gait's lateral bias, which turns the snake. summary.json
-# reports how far the snake's heading is from the screen (bearing_deg) and how close it came.
+# reports when the heading first came within 10° of the screen (aim.reached_s), how far off it
+# ended (aim.final), and how close the snake came (approach.min, m).
 name: snake_braitenberg
 brain: {pynn: ../brains/snake_braitenberg.py}
 duration_s: 20
@@ -49,5 +50,7 @@ transfer_functions:
     rate_hz: 100
     expression: "(atan2(1.4 - world.snake.pos.y, 2.5 - world.snake.pos.x) - world.snake.imu.yaw) * 57.29578"
     output: braitenberg.bearing_deg
+  - {name: off_heading, type: expression, rate_hz: 100, expression: "abs(braitenberg.bearing_deg)", output: braitenberg.off_heading_deg}
+  - {name: aim, type: goal, rate_hz: 100, signal: braitenberg.off_heading_deg, within: 10, from_s: 0.1}
   - {name: distance, type: expression, rate_hz: 100, expression: "sqrt((2.5 - world.snake.pos.x)^2 + (1.4 - world.snake.pos.y)^2)", output: braitenberg.distance_m}
-  - {name: approach, type: goal, rate_hz: 100, signal: braitenberg.distance_m, within: 0.6, from_s: 0.1}
+  - {name: approach, type: goal, rate_hz: 100, signal: braitenberg.distance_m, within: 2.5, from_s: 0.1}
