@@ -45,7 +45,8 @@ def end(*a, **k):
 sim.end = end
 original_setup = sim.setup
 def setup(*a, **k):
-    k.setdefault("rng_seed", seed) if backend == "neuroloop" else None
+    if backend == "neuroloop":  # the engine's own draws from the run's seed too
+        k.setdefault("rng_seed", seed)
     return original_setup(*a, **k)
 sim.setup = setup
 from pyNN import random as _random

@@ -71,8 +71,7 @@ export_result run_exporter(const std::string& python, const std::string& script,
 
 }  // namespace
 
-brain::brain_spec read_pynn_brain(const yaml_value& script_key, const std::string& scene_file) {
-    const std::string script = script_key.as_input_file(scene_file, "PyNN script", core::max_text_bytes);
+brain::brain_spec read_pynn_brain(const yaml_value& script_key, const std::string& script) {
 #ifdef NEUROLOOP_FUZZING
     script_key.fail("PyNN scripts are not run in a fuzzing build", "a brain file");
 #endif

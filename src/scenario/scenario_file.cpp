@@ -158,7 +158,7 @@ scenario_spec read_root(const yaml_value& root, const std::string& file) {
         for (const auto& m : motor->named_items("motor program")) s.motor.push_back(read_motor_program(m, file));
     root.finish();
     if (brain && brain->is_map())
-        s.brain = brain->has("pynn") ? read_pynn_brain(brain->at("pynn"), file) : read_brain(*brain);
+        s.brain = brain->has("pynn") ? read_pynn_brain(brain->at("pynn"), s.brain_files.at(0)) : read_brain(*brain);
     else if (!s.brain_files.empty())
         s.brain = read_brain_files(s.brain_files);
     if (brain_scale) {

@@ -32,9 +32,9 @@ void apply_overrides(YAML::Node root, const std::string& overrides, const std::s
 /// A brain given as a map: its keys as a brain file's (the whole brain in the scene).
 brain::brain_spec read_brain(const yaml_value& root);
 
-/// `brain: {pynn: script.py}`: the brain the PyNN script builds, run through pyNN.neuroloop's
-/// exporter in Python; the script's errors are located in it.
-brain::brain_spec read_pynn_brain(const yaml_value& script_key, const std::string& scene_file);
+/// `brain: {pynn: script.py}`: the brain the PyNN script (found at `script`) builds, run through
+/// pyNN.neuroloop's exporter in Python; the script's errors are located in it.
+brain::brain_spec read_pynn_brain(const yaml_value& script_key, const std::string& script);
 
 /// `video: false`, or `video: {camera, inset, enabled}`.
 void read_video(const yaml_value& v, scenario_spec& s);

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -133,3 +134,42 @@ projections:
         EXPECT_NE(std::string(e.what()).find("mean_rate_hz"), std::string::npos) << e.what();
     }
 }
+
+namespace {
+
+// v of a leaky membrane after one alpha current w (t/τ_s) e^{1 − t/τ_s} from t = 0, in closed form
+double alpha_psp(double t, double w, double tau_s, double tau_m, double c) {
+    const double a = 1 / tau_s - 1 / tau_m;
+    return w * std::exp(1.0) / tau_s / c * std::exp(-t / tau_m) * (1 - std::exp(-a * t) * (1 + a * t)) / (a * a);
+}
+
+TEST(iaf_psc_exp, an_alpha_current_moves_v_exactly_as_its_closed_form) {
+    brain_run b(R"(
+dt_ms: 0.1
+populations:
+  - {name: source, size: 1, model: spike_generator, spike_times_ms: [[1.0]]}
+  - name: cell
+    size: 1
+    model: iaf_psc_exp
+    params: {C_pF: 250, tau_m_ms: 10, E_L_mV: 0, V_th_mV: 1000, V_reset_mV: 0}
+    receptors: [{name: exc, kind: alpha, tau_ms: 0.5}]
+projections:
+  - {from: source, to: cell, receptor: exc, rule: all_to_all, weight_pA: 100, delay_ms: 0.1}
+)");
+    std::vector<double> v;
+    for (int k = 0; k < 300; ++k) {
+        b.steps(1);
+        v.push_back(b.var("cell", "v", 0));
+    }
+    // the spike of step 10 arrives after its one-step delay, at the end of step 11: v moves from there
+    const double t0 = 1.2;
+    double peak = 0;
+    for (std::size_t k = 0; k < v.size(); ++k) {
+        const double t = static_cast<double>(k + 1) * 0.1 - t0;  // v[k] is v at the end of step k
+        EXPECT_NEAR(v[k], t <= 0 ? 0.0 : alpha_psp(t, 100, 0.5, 10, 250), 1e-12) << "step " << k;
+        peak = std::max(peak, v[k]);
+    }
+    EXPECT_GT(peak, 0.1);
+}
+
+}  // namespace

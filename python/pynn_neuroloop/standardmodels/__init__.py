@@ -9,6 +9,18 @@ def identity_translations(cls):
     return build_translations(*[(name, name) for name in cls.default_parameters])
 
 
+class AsPyNN:
+    """A backend class that keeps its PyNN model's docs, names and units: mixed in before the
+    PyNN class (`class IF_cond_exp(AsPyNN, cells.IF_cond_exp)`), it takes that class's __doc__ and
+    identity translations, so that `engine()` alone says how the model runs here."""
+
+    def __init_subclass__(cls, **kwargs):
+        super().__init_subclass__(**kwargs)
+        pynn = next(base for base in cls.__mro__[1:] if base.__module__.startswith("pyNN.standardmodels"))
+        cls.__doc__ = pynn.__doc__
+        cls.translations = identity_translations(pynn)
+
+
 def unavailable(cls, why):
     """`cls` as a type that refuses to be made, saying why (PyNN's NoModelAvailableError)."""
     class Unavailable(cls):

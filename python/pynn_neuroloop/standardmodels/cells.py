@@ -12,7 +12,7 @@ import math
 from pyNN import errors
 from pyNN.standardmodels import cells
 from ..simulator import state
-from . import identity_translations, unavailable
+from . import AsPyNN, unavailable
 
 
 
@@ -50,27 +50,21 @@ def _lif_cond(p, kind):
             "receptors": _conductances(p, kind)}
 
 
-class IF_cond_exp(_StampedAtStepEnd, cells.IF_cond_exp):
-    __doc__ = cells.IF_cond_exp.__doc__
-    translations = identity_translations(cells.IF_cond_exp)
+class IF_cond_exp(AsPyNN, _StampedAtStepEnd, cells.IF_cond_exp):
     state = _COND_STATE
 
     def engine(self, p):
         return _lif_cond(p, "exponential")
 
 
-class IF_cond_alpha(_StampedAtStepEnd, cells.IF_cond_alpha):
-    __doc__ = cells.IF_cond_alpha.__doc__
-    translations = identity_translations(cells.IF_cond_alpha)
+class IF_cond_alpha(AsPyNN, _StampedAtStepEnd, cells.IF_cond_alpha):
     state = _COND_STATE
 
     def engine(self, p):
         return _lif_cond(p, "alpha")
 
 
-class IF_facets_hardware1(_StampedAtStepEnd, cells.IF_facets_hardware1):
-    __doc__ = cells.IF_facets_hardware1.__doc__
-    translations = identity_translations(cells.IF_facets_hardware1)
+class IF_facets_hardware1(AsPyNN, _StampedAtStepEnd, cells.IF_facets_hardware1):
     state = _COND_STATE
 
     def engine(self, p):
@@ -88,18 +82,14 @@ def _iaf_psc(p, kind):
             "receptors": _currents(p, kind)}
 
 
-class IF_curr_exp(_StampedAtStepEnd, cells.IF_curr_exp):
-    __doc__ = cells.IF_curr_exp.__doc__
-    translations = identity_translations(cells.IF_curr_exp)
+class IF_curr_exp(AsPyNN, _StampedAtStepEnd, cells.IF_curr_exp):
     state = _LIF_STATE
 
     def engine(self, p):
         return _iaf_psc(p, "exponential")
 
 
-class IF_curr_alpha(_StampedAtStepEnd, cells.IF_curr_alpha):
-    __doc__ = cells.IF_curr_alpha.__doc__
-    translations = identity_translations(cells.IF_curr_alpha)
+class IF_curr_alpha(AsPyNN, _StampedAtStepEnd, cells.IF_curr_alpha):
     state = _LIF_STATE
 
     def engine(self, p):
@@ -118,27 +108,21 @@ def _adex(p, kind):
 _ADEX_STATE = dict(_COND_STATE, w=("w", 1e-3))
 
 
-class EIF_cond_exp_isfa_ista(cells.EIF_cond_exp_isfa_ista):
-    __doc__ = cells.EIF_cond_exp_isfa_ista.__doc__
-    translations = identity_translations(cells.EIF_cond_exp_isfa_ista)
+class EIF_cond_exp_isfa_ista(AsPyNN, cells.EIF_cond_exp_isfa_ista):
     state = _ADEX_STATE
 
     def engine(self, p):
         return _adex(p, "exponential")
 
 
-class EIF_cond_alpha_isfa_ista(cells.EIF_cond_alpha_isfa_ista):
-    __doc__ = cells.EIF_cond_alpha_isfa_ista.__doc__
-    translations = identity_translations(cells.EIF_cond_alpha_isfa_ista)
+class EIF_cond_alpha_isfa_ista(AsPyNN, cells.EIF_cond_alpha_isfa_ista):
     state = _ADEX_STATE
 
     def engine(self, p):
         return _adex(p, "alpha")
 
 
-class HH_cond_exp(_StampedAtStepEnd, cells.HH_cond_exp):
-    __doc__ = cells.HH_cond_exp.__doc__
-    translations = identity_translations(cells.HH_cond_exp)
+class HH_cond_exp(AsPyNN, _StampedAtStepEnd, cells.HH_cond_exp):
     state = dict(_COND_STATE, m=("m", 1.0), h=("h", 1.0), n=("n", 1.0))
     # PyNN declares h = 1, but NEURON's and NEST's models start every gate at 0 ("for
     # compatibility with NEST", pyNN's hh_traub.mod): so does this backend, unless initialised
@@ -154,9 +138,7 @@ class HH_cond_exp(_StampedAtStepEnd, cells.HH_cond_exp):
                 "receptors": _conductances(p, "exponential")}
 
 
-class Izhikevich(_StampedAtStepEnd, cells.Izhikevich):
-    __doc__ = cells.Izhikevich.__doc__
-    translations = identity_translations(cells.Izhikevich)
+class Izhikevich(AsPyNN, _StampedAtStepEnd, cells.Izhikevich):
     state = {"v": ("v", 1.0), "u": ("u", 1.0)}
     # PyNN's cell is 1 pF: 1 nA is I = 1000 mV/ms, where the engine counts 1 nA as I = 1
     current_scale = 1000.0
@@ -175,27 +157,21 @@ class Izhikevich(_StampedAtStepEnd, cells.Izhikevich):
                               {"name": "inhibitory", "kind": "exponential", "tau_ms": self.synapse_tau_ms}]}
 
 
-class SpikeSourcePoisson(cells.SpikeSourcePoisson):
-    __doc__ = cells.SpikeSourcePoisson.__doc__
-    translations = identity_translations(cells.SpikeSourcePoisson)
+class SpikeSourcePoisson(AsPyNN, cells.SpikeSourcePoisson):
     state = {}
 
     def engine(self, p):
         return {"model": "poisson", "params": {"rate_hz": 0.0}}
 
 
-class SpikeSourcePoissonRefractory(cells.SpikeSourcePoissonRefractory):
-    __doc__ = cells.SpikeSourcePoissonRefractory.__doc__
-    translations = identity_translations(cells.SpikeSourcePoissonRefractory)
+class SpikeSourcePoissonRefractory(AsPyNN, cells.SpikeSourcePoissonRefractory):
     state = {}
 
     def engine(self, p):
         return {"model": "poisson", "params": {"rate_hz": 0.0, "dead_time_ms": p["tau_refrac"]}}
 
 
-class SpikeSourceGamma(cells.SpikeSourceGamma):
-    __doc__ = cells.SpikeSourceGamma.__doc__
-    translations = identity_translations(cells.SpikeSourceGamma)
+class SpikeSourceGamma(AsPyNN, cells.SpikeSourceGamma):
     state = {}
     rate_parameter = "beta"  # the events' rate; every alpha-th is a spike
 
@@ -218,9 +194,7 @@ GIF_cond_exp = unavailable(cells.GIF_cond_exp, "the engine has no generalised in
 SpikeSourceInhGamma = unavailable(cells.SpikeSourceInhGamma, "the engine's sources have no time-varying gamma shape")
 
 
-class SpikeSourceArray(cells.SpikeSourceArray):
-    __doc__ = cells.SpikeSourceArray.__doc__
-    translations = identity_translations(cells.SpikeSourceArray)
+class SpikeSourceArray(AsPyNN, cells.SpikeSourceArray):
     state = {}
 
     def engine(self, p):

@@ -7,8 +7,9 @@ stimulus covers a range of neurons). A StepCurrentSource is a step per interval;
 
 import numpy as np
 from pyNN.parameters import ParameterSpace
-from pyNN.standardmodels import electrodes, build_translations
+from pyNN.standardmodels import electrodes
 from ..simulator import state
+from . import AsPyNN
 
 
 class _CurrentSource:
@@ -75,18 +76,14 @@ class _CurrentSource:
         return float(np.rint(t / state.dt) * state.dt)
 
 
-class DCSource(_CurrentSource, electrodes.DCSource):
-    __doc__ = electrodes.DCSource.__doc__
-    translations = build_translations(("amplitude", "amplitude"), ("start", "start"), ("stop", "stop"))
+class DCSource(AsPyNN, _CurrentSource, electrodes.DCSource):
 
     def pieces(self):
         return [{"kind": "step", "amplitude_nA": float(self._value("amplitude")),
                  "start_ms": self._round(self._value("start")), "stop_ms": self._round(self._value("stop"))}]
 
 
-class StepCurrentSource(_CurrentSource, electrodes.StepCurrentSource):
-    __doc__ = electrodes.StepCurrentSource.__doc__
-    translations = build_translations(("amplitudes", "amplitudes"), ("times", "times"))
+class StepCurrentSource(AsPyNN, _CurrentSource, electrodes.StepCurrentSource):
 
     def _normalise(self):
         times = np.asarray(self._value("times"), dtype=float).reshape(-1)
@@ -107,9 +104,7 @@ class StepCurrentSource(_CurrentSource, electrodes.StepCurrentSource):
                 for k, (t, a) in enumerate(zip(times, amplitudes))]
 
 
-class ACSource(_CurrentSource, electrodes.ACSource):
-    __doc__ = electrodes.ACSource.__doc__
-    translations = build_translations(*[(n, n) for n in electrodes.ACSource.default_parameters])
+class ACSource(AsPyNN, _CurrentSource, electrodes.ACSource):
 
     def pieces(self):
         return [{"kind": "sine", "amplitude_nA": float(self._value("amplitude")), "offset_nA": float(self._value("offset")),
@@ -117,9 +112,7 @@ class ACSource(_CurrentSource, electrodes.ACSource):
                  "start_ms": self._round(self._value("start")), "stop_ms": self._round(self._value("stop"))}]
 
 
-class NoisyCurrentSource(_CurrentSource, electrodes.NoisyCurrentSource):
-    __doc__ = electrodes.NoisyCurrentSource.__doc__
-    translations = build_translations(*[(n, n) for n in electrodes.NoisyCurrentSource.default_parameters])
+class NoisyCurrentSource(AsPyNN, _CurrentSource, electrodes.NoisyCurrentSource):
 
     def pieces(self):
         return [{"kind": "noise", "mean_nA": float(self._value("mean")), "stdev_nA": float(self._value("stdev")),

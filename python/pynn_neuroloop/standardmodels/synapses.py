@@ -4,7 +4,7 @@ multiplicative weight dependence (its stdp block)."""
 
 from pyNN.standardmodels import synapses, build_translations
 from ..simulator import state
-from . import identity_translations, unavailable
+from . import AsPyNN, unavailable
 
 
 class _MinimumDelay:
@@ -14,37 +14,28 @@ class _MinimumDelay:
 
 
 
-class StaticSynapse(_MinimumDelay, synapses.StaticSynapse):
-    __doc__ = synapses.StaticSynapse.__doc__
-    translations = identity_translations(synapses.StaticSynapse)
+class StaticSynapse(AsPyNN, _MinimumDelay, synapses.StaticSynapse):
 
     def engine(self, p):
         return {}
 
 
-class TsodyksMarkramSynapse(_MinimumDelay, synapses.TsodyksMarkramSynapse):
-    __doc__ = synapses.TsodyksMarkramSynapse.__doc__
-    translations = identity_translations(synapses.TsodyksMarkramSynapse)
+class TsodyksMarkramSynapse(AsPyNN, _MinimumDelay, synapses.TsodyksMarkramSynapse):
 
     def engine(self, p):
         return {"short_term": {"U": p["U"], "tau_rec_ms": p["tau_rec"], "tau_facil_ms": p["tau_facil"]}}
 
 
-class AdditiveWeightDependence(synapses.AdditiveWeightDependence):
-    __doc__ = synapses.AdditiveWeightDependence.__doc__
-    translations = identity_translations(synapses.AdditiveWeightDependence)
+class AdditiveWeightDependence(AsPyNN, synapses.AdditiveWeightDependence):
     rule = "additive"
 
 
-class MultiplicativeWeightDependence(synapses.MultiplicativeWeightDependence):
-    __doc__ = synapses.MultiplicativeWeightDependence.__doc__
-    translations = identity_translations(synapses.MultiplicativeWeightDependence)
+class MultiplicativeWeightDependence(AsPyNN, synapses.MultiplicativeWeightDependence):
     rule = "multiplicative"
 
 
-class SpikePairRule(synapses.SpikePairRule):
-    __doc__ = synapses.SpikePairRule.__doc__
-    translations = identity_translations(synapses.SpikePairRule)
+class SpikePairRule(AsPyNN, synapses.SpikePairRule):
+    pass  # its parameters are the engine's stdp block's, read by STDPMechanism.engine
 
 
 class STDPMechanism(_MinimumDelay, synapses.STDPMechanism):
@@ -70,9 +61,7 @@ AdditivePotentiationMultiplicativeDepression = unavailable(
     synapses.AdditivePotentiationMultiplicativeDepression, "the engine's STDP weight dependence is additive or multiplicative")
 
 
-class SimpleStochasticSynapse(_MinimumDelay, synapses.SimpleStochasticSynapse):
-    __doc__ = synapses.SimpleStochasticSynapse.__doc__
-    translations = identity_translations(synapses.SimpleStochasticSynapse)
+class SimpleStochasticSynapse(AsPyNN, _MinimumDelay, synapses.SimpleStochasticSynapse):
 
     def engine(self, p):
         return {"release_probability": p["p"]}
