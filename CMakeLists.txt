@@ -67,6 +67,8 @@ set(revision_cpp ${PROJECT_BINARY_DIR}/generated/revision.cpp)
 set(write_revision ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${revision_cpp} -P ${PROJECT_SOURCE_DIR}/src/loop/revision.cmake)
 execute_process(COMMAND ${write_revision})
 add_custom_target(neuroloop_revision COMMAND ${write_revision} BYPRODUCTS ${revision_cpp} VERBATIM)
+# a browser's camera frames are decoded by libjpeg-turbo itself, strictly: corrupt data is an error, not a warning on stderr
+find_package(JPEG REQUIRED)
 # the trial video is written with FFmpeg's own libraries: OpenCV's writer takes no muxer options
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libavutil)
 
@@ -118,7 +120,7 @@ target_include_directories(neuroloop_engine PUBLIC include PRIVATE src)
 target_compile_definitions(neuroloop_engine PUBLIC NEUROLOOP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(neuroloop_engine
   PUBLIC fmt::fmt Threads::Threads Eigen3::Eigen PkgConfig::ODE ${OpenCV_LIBS}
-  PRIVATE neuroloop_warnings yaml-cpp nlohmann_json::nlohmann_json muparser::muparser PkgConfig::URDFDOM sdformat12::sdformat12 PkgConfig::OSMESA PkgConfig::EGL PkgConfig::LIBAV assimp::assimp OpenSSL::Crypto PkgConfig::HTTPLIB HDF5::HDF5)
+  PRIVATE neuroloop_warnings yaml-cpp nlohmann_json::nlohmann_json muparser::muparser PkgConfig::URDFDOM sdformat12::sdformat12 PkgConfig::OSMESA PkgConfig::EGL PkgConfig::LIBAV assimp::assimp OpenSSL::Crypto PkgConfig::HTTPLIB HDF5::HDF5 JPEG::JPEG)
 target_include_directories(neuroloop_engine SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 if(NEUROLOOP_MPI)
   target_link_libraries(neuroloop_engine PRIVATE MPI::MPI_CXX)

@@ -17,7 +17,7 @@ packages=(
   ffmpeg
   python3-brian python3-numpy python3-matplotlib python3-yaml
   python3-dev pybind11-dev python3-pytest python3-pandas python3-setuptools python3-wheel python3-pip python3-venv
-  libcpp-httplib-dev chromium chromium-driver python3-selenium python3-pil sox espeak-ng
+  libcpp-httplib-dev libjpeg62-turbo-dev chromium chromium-driver python3-selenium python3-pil sox espeak-ng
   libhdf5-dev python3-h5py libsdformat-dev
   openmpi-bin libopenmpi-dev
   python3-pynn python3-scipy neuron-dev
@@ -42,5 +42,7 @@ cmake --build build -j"$(nproc)"
 # `import neuroloop` wherever Python runs: the package folder on the path of Python 3's
 # user site-packages (as `pip install -e` would; `pip install .` copies it instead)
 site=$(/usr/bin/python3 -m site --user-site)
-# and `import pyNN.neuroloop` (the PyNN backend): the .pth's import line registers its finder
-mkdir -p "$site" && printf '%s\nimport pynn_path\n' "$PWD/python" > "$site/neuroloop.pth"
+# and `import pyNN.neuroloop` (the PyNN backend): the .pth's import line registers its finder.
+# Every Python 3.11 on the machine reads this site folder, and the clone may move or go: the
+# import is skipped then, so no interpreter starts with a traceback.
+mkdir -p "$site" && printf '%s\nimport sys; exec("try: import pynn_path\\nexcept ImportError: pass")\n' "$PWD/python" > "$site/neuroloop.pth"

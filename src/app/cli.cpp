@@ -93,9 +93,12 @@ int main(int argc, char** argv) {
     run->add_flag("--no-video", r.no_video, "do not render video.mp4");
     run->add_flag("--overwrite", r.overwrite, "--out may hold an earlier run: delete what it wrote first (nothing else)");
     run->add_option("--serve", r.serve,
-                    "watch and drive the trial in a web page served at [HOST:]PORT while it runs (host 127.0.0.1 unless named; port 0: any free one, printed)");
+                    "watch and drive the trial in a web page served at [HOST:]PORT while it runs (host 127.0.0.1 unless named; port 0: any free one); "
+                    "the address printed carries the token the page needs");
+    run->add_flag("--serve-remote", r.serve_remote, "let --serve listen on an address other machines reach (its controls and cameras then are theirs too, with the token)");
     run->add_option("--camera", r.camera,
-                    "feed a video file or camera device (a number) to the robot's camera instead of rendering it; NAME=SOURCE picks the camera");
+                    "feed a video file, a camera device (a number) or `browser` (the live page's webcam, with --serve) to the robot's camera instead of "
+                    "rendering it; NAME=SOURCE picks the camera");
     run->add_option("--export", r.exports, "also write the run in the field's formats: nwb (run.nwb), sonata (spikes.h5); comma-separated or repeated")
         ->delimiter(',')
         ->check(CLI::IsMember({"nwb", "sonata"}));

@@ -25,6 +25,7 @@ struct run_args {
     std::vector<std::string> argv;  ///< the whole command line, for summary.json
     std::string camera;  ///< "SOURCE" or "CAMERA=SOURCE": live input in place of a rendered camera
     std::string serve;   ///< "[HOST:]PORT": serve the live page there while the trial runs
+    bool serve_remote = false;  ///< --serve may listen on an address other than loopback
     std::vector<std::string> exports;  ///< "nwb", "sonata": the run also written in those formats
 };
 

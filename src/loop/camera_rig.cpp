@@ -36,7 +36,13 @@ camera_rig::camera_rig(std::vector<render::camera_spec> cameras, const world::wo
         cam.mount.linear() = (Eigen::AngleAxisd(c.rpy_rad[2], Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(c.rpy_rad[1], Eigen::Vector3d::UnitY()) *
                               Eigen::AngleAxisd(c.rpy_rad[0], Eigen::Vector3d::UnitX()))
                                  .toRotationMatrix();
-        if (!c.source.empty()) cam.live = std::make_unique<sense::video_input>(sense::video_spec{c.source, c.width, c.height, false, c.source_loc});
+        if (c.source == render::camera_spec::browser_source) {
+            auto inbox = std::make_unique<sense::frame_inbox>(cv::Size(c.width, c.height));
+            cam.inbox = inbox.get();
+            cam.live = std::move(inbox);
+        } else if (!c.source.empty()) {
+            cam.live = std::make_unique<sense::video_input>(sense::video_spec{c.source, c.width, c.height, false, c.source_loc});
+        }
         cams_.push_back(std::move(cam));
     }
     for (std::size_t l = 0; l < lane_count; ++l) {
@@ -115,12 +121,15 @@ bool camera_rig::take(core::tick t, const world::world& w) {
         // frame k at the first step at or after k / rate: a 60 Hz camera in 1 ms steps takes 16 or 17 ms
         const auto frame_at = [&](core::tick u) { return std::floor(core::to_s(u) * c.spec.rate_hz + 1e-9); };
         c.fresh = c.lane < lane_count && (t == 0 || frame_at(t) != frame_at(t - c.step));
+        if (c.fresh && c.lane == 1 && filming_held_) c.fresh = false, ++filmed_skipped_;
         any |= c.fresh;
         if (!c.fresh) continue;
         if (c.live) {
             // a file plays at its own rate, whatever the camera's: the frame due at t, and at
             // the end of a file the last frame stays
-            c.live->read_at(core::to_s(t), c.image);
+            // a browser's frames come when the network brings them: a camera due before the next
+            // one has nothing new to deliver, and its sensors wait for it as for a slow device's
+            if (!c.live->read_at(core::to_s(t), c.image) && c.inbox) continue;
             c.ready = true, c.taken_t = t;
             read_frame(c, t, live_reading_s_);
             continue;

@@ -16,6 +16,7 @@
 #include "neuroloop/loop/sensor.hpp"
 #include "neuroloop/render/camera.hpp"
 #include "neuroloop/render/renderer.hpp"
+#include "neuroloop/sense/frame_inbox.hpp"
 #include "neuroloop/sense/video_input.hpp"
 #include "neuroloop/world/world.hpp"
 #include "robot_framing.hpp"
@@ -74,6 +75,11 @@ public:
     /// are paid while the trial is set up, not by the first steps, which would wait for them.
     /// Not counted in render_seconds().
     void warm_up(const world::world& w);
+    /// While held, cameras only filmed take no frames (a paced run that has fallen behind the
+    /// wall clock films less, so that its sensors' frames stay on time).
+    void hold_filming(bool held) { filming_held_ = held; }
+    /// Frames of filmed-only cameras not taken while filming was held.
+    std::size_t filmed_skipped() const { return filmed_skipped_; }
     std::optional<std::size_t> find(const std::string& name) const;
     const render::camera_spec& spec(std::size_t i) const { return cams_[i].spec; }
     const cv::Mat& image(std::size_t i) const { return cams_[i].image; }
@@ -84,6 +90,8 @@ public:
     const std::optional<cv::Rect2d>& robot_box(std::size_t i) const { return cams_[i].box; }
     /// Whether camera i reads a video file or device instead of rendering.
     bool live(std::size_t i) const { return cams_[i].live != nullptr; }
+    /// Where camera i takes a browser's frames from, or nothing for another camera.
+    sense::frame_inbox* inbox(std::size_t i) const { return cams_[i].inbox; }
     /// Due at the last take().
     bool fresh(std::size_t i) const { return cams_[i].fresh; }
     /// Camera i's image became ready since the last begin_render(); delivered_at(i) is when it was taken.
@@ -109,7 +117,8 @@ private:
         bool clock = false;  ///< never drawn: its frames are due, blank
         std::size_t lane = 1;  ///< 0: delivered after its latency, 1: when replaced, lane_count: ignored
         core::tick taken_t = 0, delivered_t = 0;
-        std::unique_ptr<sense::video_input> live;  ///< reads frames instead of rendering
+        std::unique_ptr<sense::frame_source> live;  ///< reads frames instead of rendering
+        sense::frame_inbox* inbox = nullptr;         ///< live, when a browser sends its frames
         world::transform mount = world::transform::Identity();  ///< the camera in its link's frame
         std::optional<robot_outline> outline;  ///< the robot tracked
         std::vector<Eigen::Vector3d> corners;  ///< its bounds at the last take
@@ -149,8 +158,9 @@ private:
     /// Moves a following camera after its robot and notes where the robot falls in its frame.
     static void frame_robot(camera& c, core::tick t, const world::world& w);
     bool idle() const { return lanes_[0].state == batch::idle && lanes_[1].state == batch::idle; }
-    std::size_t rendered_ = 0;
+    std::size_t rendered_ = 0, filmed_skipped_ = 0;
     double live_reading_s_ = 0;
+    bool filming_held_ = false;
 };
 
 }  // namespace neuroloop::loop

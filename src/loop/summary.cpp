@@ -17,6 +17,20 @@ double peak_resident_bytes() {
     ::getrusage(RUSAGE_SELF, &u);
     return 1024.0 * static_cast<double>(u.ru_maxrss);
 }
+
+// what the live page cost (snapshots published, those a client polled too slowly for), what its
+// server refused, and what became of the frames browsers sent
+nlohmann::json live_json(const live_stats& l) {
+    auto cameras = nlohmann::json::object();
+    for (const auto& c : l.cameras) {
+        const auto& f = c.frames;
+        cameras[c.name] = {{"accepted", f.accepted}, {"read", f.read}, {"replaced_unread", f.replaced}, {"refused_busy", c.refused_busy},
+                           {"dropped", {{"too_large", f.too_large}, {"not_jpeg", f.not_jpeg}, {"wrong_size", f.wrong_size}, {"undecodable", f.undecodable}}}};
+    }
+    return {{"published", l.published}, {"dropped_snapshots", l.dropped}, {"max_clients", l.max_clients}, {"paused_s", l.paused_s},
+            {"forbidden_requests", l.forbidden}, {"connections_evicted", l.connections_evicted}, {"connections_refused", l.connections_refused},
+            {"browser_cameras", cameras}};
+}
 }  // namespace
 
 std::string run_status(const run_profile& p) {
@@ -94,14 +108,17 @@ void write_summary(const std::string& path, const trial_state& state, const reco
         {"deadline_misses", p.deadline_misses},
         {"max_lag_ms", p.max_lag_ms},
         {"realtime", p.realtime},
+        // how far each paced step ended behind the wall clock, and what was dropped for it
+        {"realtime_lag_ms", p.lag.steps() == 0 ? nlohmann::json(nullptr)
+                                               : nlohmann::json{{"median", p.lag.quantile_ms(0.5)}, {"p99", p.lag.quantile_ms(0.99)},
+                                                                {"p99_9", p.lag.quantile_ms(0.999)}, {"max", p.lag.max_ms()},
+                                                                {"steps", p.lag.steps()}, {"over_5ms", p.lag.over(5)}, {"over_20ms", p.lag.over(20)},
+                                                                {"fell_behind", p.fell_behind}, {"filmed_frames_skipped", p.filmed_skipped}}},
         {"spikes", spikes},
         {"rates_hz", rates},
         {"interrupted", p.interrupted},
         {"stopped", p.stopped},
-        // what the live page cost: snapshots published, those a client polled too slowly for
-        {"live", p.live ? nlohmann::json{{"published", p.live->published}, {"dropped_snapshots", p.live->dropped},
-                                         {"max_clients", p.live->max_clients}, {"paused_s", p.live->paused_s}}
-                        : nlohmann::json(nullptr)},
+        {"live", p.live ? live_json(*p.live) : nlohmann::json(nullptr)},
         {"failure", p.failure},
         {"metrics", metrics},
         {"error", p.error},

@@ -13,6 +13,7 @@
 #include "neuroloop/loop/trial_state.hpp"
 #include "neuroloop/scenario/scenario.hpp"
 #include "provenance.hpp"
+#include "realtime_lag.hpp"
 #include "recorder.hpp"
 
 namespace neuroloop::loop {
@@ -26,6 +27,9 @@ struct run_profile {
     stage_times stages;
     double world_ode_s = 0, encode_s = 0;  ///< inside ODE itself; on the video encoder's thread
     double max_lag_ms = 0;  ///< --realtime: how far the loop fell behind the wall clock at worst
+    realtime_lag lag;       ///< --realtime: each step's lag
+    bool fell_behind = false;  ///< --realtime: some step ended past realtime_lag::bound_ms
+    std::size_t filmed_skipped = 0;  ///< filmed frames not taken while behind
     std::size_t render_frames = 0;
     struct video_info {
         std::string path, codec, error;  ///< error: the first encoding or writing failure

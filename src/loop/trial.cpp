@@ -162,6 +162,7 @@ void trial::impl::fill_profile() {
     prof.stages.sense_read = p.rig->reading_seconds();
     prof.world_ode_s = p.world.ode_seconds();
     prof.render_frames = p.rig->frames_rendered();
+    prof.filmed_skipped = p.rig->filmed_skipped();
     if (video) prof.encode_s = video->writer().encode_seconds();
 }
 
@@ -169,12 +170,19 @@ void trial::impl::pace(core::tick t_end) {
     if (!paced) t_pace = clock_type::now() - std::chrono::microseconds(t_end - state.model().step), paced = true;
     const auto deadline = t_pace + std::chrono::microseconds(t_end);
     const auto now = clock_type::now();
-    prof.max_lag_ms = std::max(prof.max_lag_ms, std::chrono::duration<double, std::milli>(now - deadline).count());
-    if (now > deadline + std::chrono::microseconds(state.model().step)) {
-        if (++prof.deadline_misses <= 10) rec->event(core::to_ms(t_end), "loop", "deadline_miss", "behind the wall clock by more than one step");
-    } else {
-        std::this_thread::sleep_until(deadline);
-    }
+    const double lag_ms = std::chrono::duration<double, std::milli>(now - deadline).count();
+    prof.max_lag_ms = std::max(prof.max_lag_ms, lag_ms);
+    prof.lag.add(lag_ms);
+    const bool behind = lag_ms > realtime_lag::bound_ms;
+    // said once: a loaded machine would otherwise fill events.csv
+    if (behind && !prof.fell_behind)
+        rec->event(core::to_ms(t_end), "loop", "behind_real_time",
+                   fmt::format("{:.1f} ms behind the wall clock (the bound is {} ms): while behind, filmed frames are dropped; sensor frames never are",
+                               lag_ms, realtime_lag::bound_ms));
+    prof.fell_behind |= behind;
+    state.engine().rig->hold_filming(behind);
+    if (now > deadline + std::chrono::microseconds(state.model().step)) ++prof.deadline_misses;
+    else std::this_thread::sleep_until(deadline);
 }
 
 void trial::impl::start(run_log* log) {
@@ -227,9 +235,9 @@ bool trial::impl::advance() {
         for (auto& [camera, sensor] : p.sensors) sensor->flush();
     }
     if (live ? live->realtime() : opt.realtime) pace(t_end);
-    else paced = false;
+    else paced = false, p.rig->hold_filming(false);
     progress->update(core::to_s(t_end), m.duration_ms() / 1000, seconds_since(t_run));
-    if (live) switch (live->between_steps(state)) {
+    if (live) switch (live->between_steps(state, prof.lag)) {
         case live_view::verdict::stop: return stopped = true, false;
         case live_view::verdict::held: paced = false; break;
         case live_view::verdict::go: break;
@@ -255,7 +263,6 @@ run_result trial::impl::finish() {
     if (prof.stopped) rec->event(sim_ms, "loop", "stopped", "stopped from the live page; outputs flushed");
     if (prof.interrupted) rec->event(sim_ms, "loop", "interrupted", opt.interrupt && (opt.interrupt->load() || core::pending_signal().load() != 0) ? "stopped by signal; outputs flushed" : "ended before its duration; outputs flushed");
     if (!failure.empty()) rec->event(sim_ms, "loop", "numerical_failure", failure);
-    if (prof.deadline_misses > 10) rec->event(sim_ms, "loop", "deadline_misses", fmt::format("{} in all", prof.deadline_misses));
     rec->event(sim_ms, "loop", "end", fmt::format("{} steps", p.steps_done));
     // the video first: a video the disk or encoder refused fails the run, whose CSVs then stay .part
     if (video) {

@@ -160,14 +160,23 @@ TEST(cli, realtime_paces_to_the_wall_clock) {
     // paced, the loop sleeps most of the wall time away: its CPU time says so
     EXPECT_GT(s["run_cpu_s"].get<double>(), 0.0);
     EXPECT_LT(s["run_cpu_s"].get<double>(), 0.8 * s["run_wall_s"].get<double>());
-    const std::string events = read_file(d / "r" + "/events.csv");
-    std::size_t listed = 0;
-    for (std::size_t p = 0; (p = events.find(",deadline_miss,", p)) != std::string::npos; ++p) ++listed;
-    EXPECT_EQ(listed, std::min<std::size_t>(s["deadline_misses"].get<std::size_t>(), 10));  // the first ten are listed
     // a miss is a lag beyond one 1 ms step, so misses imply the worst lag says so
     const double lag = s["max_lag_ms"].get<double>();
     EXPECT_TRUE(s["deadline_misses"].get<std::size_t>() == 0 || lag > 1.0) << lag;
     EXPECT_LT(lag, 500.0);
+    // the distribution has every step, ordered quantiles, the same maximum
+    const auto& q = s["realtime_lag_ms"];
+    EXPECT_EQ(q["steps"].get<std::size_t>(), 500u);
+    EXPECT_LE(q["median"].get<double>(), q["p99"].get<double>());
+    EXPECT_LE(q["p99"].get<double>(), q["p99_9"].get<double>());
+    EXPECT_LE(q["p99_9"].get<double>(), q["max"].get<double>());
+    EXPECT_NEAR(q["max"].get<double>(), std::max(0.0, lag), 1e-9);
+    // falling behind the 5 ms bound is said once in events.csv, and only when it happened
+    const std::string events = read_file(d / "r" + "/events.csv");
+    std::size_t said = 0;
+    for (std::size_t p = 0; (p = events.find(",behind_real_time,", p)) != std::string::npos; ++p) ++said;
+    EXPECT_EQ(said, q["max"].get<double>() > 5 ? 1u : 0u) << events;
+    EXPECT_EQ(q["fell_behind"].get<bool>(), said == 1);
 }
 
 TEST(cli, set_overrides_scene_keys_as_if_written_in_the_scene) {

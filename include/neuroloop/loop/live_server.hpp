@@ -4,7 +4,9 @@
 // but in files of its own, so that the engine's half never sees HTTP. Only the page's routes
 // exist (any other path is 404, nothing is read from disk: the page is built into the binary),
 // it listens on loopback unless a host is named, and it serves at most max_clients pages at
-// once (more get 503).
+// once (more get 503). Only the owner's page may use it: each request needs this server's own
+// address as its Host (and Origin, if it has one), and every /api/ route the token printed with
+// the address; controls and camera frames are POSTs.
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -29,11 +31,16 @@ public:
 
     int port() const;
     const std::string& host() const;
+    /// The page's address with the token that opens it (page_access.hpp): what the run prints.
+    std::string url() const;
 
 private:
     struct impl;
     std::unique_ptr<impl> impl_;
 };
+
+/// Whether `host` is a loopback address or name (127.x.y.z, ::1, localhost).
+bool loopback_address(const std::string& host);
 
 /// Parses `[HOST:]PORT` (the host defaults to 127.0.0.1); throws core::input_error at `loc`.
 std::pair<std::string, int> parse_serve_address(const std::string& text, const core::source_loc& loc);

@@ -23,10 +23,20 @@
 #include <opencv2/core/mat.hpp>
 
 #include "neuroloop/loop/trial_state.hpp"
+#include "neuroloop/sense/frame_inbox.hpp"
 
 namespace neuroloop::loop {
 
 struct sound_library;
+class browser_cameras;
+class realtime_lag;
+
+/// A camera a browser drives: what became of the frames it sent.
+struct browser_camera_stats {
+    std::string name;
+    sense::frame_inbox::counts frames;
+    std::uint64_t refused_busy = 0;  ///< frames from a second page while another drove the camera
+};
 
 /// What summary.json says about a served run.
 struct live_stats {
@@ -35,6 +45,9 @@ struct live_stats {
     std::size_t max_clients = 0;  ///< most clients at once
     double paused_s = 0;          ///< wall seconds the loop was held
     bool stopped = false;         ///< ended from the page
+    std::uint64_t forbidden = 0;  ///< requests refused for their Host, Origin or missing token
+    std::uint64_t connections_evicted = 0, connections_refused = 0;  ///< to make room for others; when all were busy
+    std::vector<browser_camera_stats> cameras;
 };
 
 class live_view {
@@ -46,12 +59,14 @@ public:
 
     /// Before the trial starts: keeps the events of each dvs sensor, to be drawn by polarity.
     live_view(trial_state& s, bool realtime, const std::atomic<bool>* interrupt);
+    ~live_view();
 
     // ---- the loop thread
     enum class verdict { go, held, stop };
     /// Called once after each step: publishes if due, then holds the loop while paused.
-    /// `held`: the loop waited (real-time pacing starts afresh); `stop`: end the run.
-    verdict between_steps(trial_state& s);
+    /// `held`: the loop waited (real-time pacing starts afresh); `stop`: end the run. `lag`:
+    /// the paced steps' lag so far, for the page.
+    verdict between_steps(trial_state& s, const realtime_lag& lag);
     /// An events.csv row as it is written.
     void event(double t_ms, std::string_view source, std::string_view what, std::string_view detail);
     /// The run is over: readers see it, and a held loop is released for good.
@@ -82,6 +97,11 @@ public:
     /// nothing: the page plays it when an event that sounds arrives.
     std::optional<std::string> sound_wav(std::size_t i) const;
     std::size_t panes() const { return panes_.size(); }
+    /// The cameras a browser's frames feed (live_server's camera route).
+    browser_cameras& cameras() { return *cameras_; }
+    /// A request the server refused for who sent it; connections it closed or refused for lack of room.
+    void note_forbidden() { ++forbidden_; }
+    void note_shed(bool evicted) { ++(evicted ? evicted_ : refused_); }
     live_stats stats() const;
 
 private:
@@ -97,8 +117,8 @@ private:
         int sound;  ///< the clip it plays, or -1
     };
     void collect(trial_state::parts& p);
-    void publish(trial_state::parts& p, double wall_s);
-    void hold(trial_state::parts& p);
+    void publish(trial_state::parts& p, double wall_s, const realtime_lag* lag);
+    void hold(trial_state::parts& p, const realtime_lag& lag);
     bool watched(double wall_s) const;
 
     const std::atomic<bool>* interrupt_;
@@ -106,6 +126,7 @@ private:
     std::string info_;
     std::shared_ptr<const sound_library> sounds_;
     std::vector<std::string> wavs_;  ///< each clip of sounds_, as a WAV file
+    std::unique_ptr<browser_cameras> cameras_;
 
     // loop thread only
     std::vector<cv::Mat> fresh_;     ///< per pane, the latest frame since the last publish
@@ -118,6 +139,7 @@ private:
     mutable std::mutex m_;
     std::uint64_t seq_ = 0;
     double t_s_ = 0, rtf_ = 0;
+    double lag_median_ms_ = 0, lag_p99_ms_ = 0, lag_p99_9_ms_ = 0, lag_max_ms_ = 0;
     std::uint64_t steps_ = 0;
     std::vector<cv::Mat> frames_;
     std::vector<std::uint64_t> frame_seq_;
@@ -140,7 +162,7 @@ private:
     std::atomic<bool> held_{false};  ///< the loop waits, and the snapshot is of the step it waits at
 
     std::atomic<std::int64_t> last_client_ns_{-1};
-    std::atomic<std::uint64_t> dropped_{0}, published_{0};
+    std::atomic<std::uint64_t> dropped_{0}, published_{0}, forbidden_{0}, evicted_{0}, refused_{0};
     std::atomic<std::size_t> max_clients_{0}, clients_{0};
     double paused_s_ = 0;  ///< loop thread
 };

@@ -23,7 +23,9 @@ struct camera_spec {
     double hfov_deg = 60;
     double rate_hz = 10;
     bool floor = true;
-    std::string source;                  ///< a video file or device number instead of rendering
+    std::string source;                  ///< a video file, device number or browser_source instead of rendering
+    /// The source of a camera whose frames a browser sends to the live page's server.
+    static constexpr const char* browser_source = "browser";
     core::source_loc loc, robot_loc, rate_loc, source_loc;
 };
 

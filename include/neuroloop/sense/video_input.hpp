@@ -5,17 +5,18 @@
 
 #include <opencv2/core.hpp>
 
+#include "neuroloop/sense/frame_source.hpp"
 #include "neuroloop/sense/sense_spec.hpp"
 
 namespace neuroloop::sense {
 
-class video_input {
+class video_input final : public frame_source {
 public:
     /// Opens spec.source: all digits name a camera device ("0"), anything else a file. Throws
     /// core::input_error at spec.loc (or at the source itself when loc is empty), naming the
     /// source, if it cannot be opened.
     explicit video_input(const video_spec& spec);
-    ~video_input();
+    ~video_input() override;
     video_input(video_input&&) noexcept;
     video_input& operator=(video_input&&) noexcept;
 
@@ -28,7 +29,7 @@ public:
     /// undecoded into pixels. False, and `frame` untouched, when that is still the frame
     /// returned last (or the file has ended). A camera device, or a file that declares no
     /// rate, gives its next frame as read() does.
-    bool read_at(double t_s, cv::Mat& frame);
+    bool read_at(double t_s, cv::Mat& frame) override;
 
     /// Size of the frames read() returns.
     cv::Size frame_size() const;

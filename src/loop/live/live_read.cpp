@@ -9,6 +9,7 @@
 
 #include "../trial_parts.hpp"
 #include "../trial_sound.hpp"
+#include "browser_cameras.hpp"
 #include "neuroloop/loop/live_view.hpp"
 
 namespace neuroloop::loop {
@@ -56,6 +57,7 @@ nlohmann::json number(double x) { return std::isfinite(x) ? nlohmann::json(x) : 
 
 live_view::live_view(trial_state& s, bool realtime, const std::atomic<bool>* interrupt) : interrupt_(interrupt), realtime_(realtime) {
     auto& p = s.engine();
+    cameras_ = std::make_unique<browser_cameras>(*p.rig);
     const auto& m = *p.model;
     // the observer first, then the cameras something reads: the others are never rendered
     std::vector<std::size_t> cams;
@@ -100,9 +102,12 @@ live_view::live_view(trial_state& s, bool realtime, const std::atomic<bool>* int
                            {"panes", panes},
                            {"signals", p.bus.names()},
                            {"default_signals", default_signals(p.bus)},
-                           {"sounds", sounds}}
+                           {"sounds", sounds},
+                           {"browser_cameras", cameras_->describe()}}
                 .dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
+
+live_view::~live_view() = default;
 
 std::string live_view::info_json() const { return info_; }
 
@@ -119,6 +124,7 @@ std::string live_view::state_json(double spikes_after_ms, std::int64_t events_af
             if (e.id > events_after) events.push_back({e.id, e.t_ms, e.source, e.what, e.detail, e.sound});
         for (double v : signals_) signals.push_back(number(v));
         j["rates_hz"] = rates_hz_;
+        j["lag_ms"] = {{"median", lag_median_ms_}, {"p99", lag_p99_ms_}, {"p99_9", lag_p99_9_ms_}, {"max", lag_max_ms_}};
     }
     j["spikes"] = std::move(spikes);
     j["events"] = std::move(events);

@@ -1,25 +1,31 @@
 // Routes of the live page. A client is a page, named by the random id it sends with every
 // request; one unseen for client_timeout_s is gone. The server counts, per client, the
-// snapshots published between two it took: those it dropped.
+// snapshots published between two it took: those it dropped. Who may ask is page_access's
+// rule, applied to every request before its route; guarded_server keeps slow clients from
+// holding connections.
 #include "neuroloop/loop/live_server.hpp"
 
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include <fmt/format.h>
-#include <httplib.h>
 
+#include "browser_cameras.hpp"
+#include "guarded_server.hpp"
 #include "live_page.hpp"
+#include "page_access.hpp"
 
 namespace neuroloop::loop {
 
 namespace {
 using clock_type = std::chrono::steady_clock;
 constexpr double client_timeout_s = 3;
-// one thread per client's request in flight, and a few over for those refused
-constexpr std::size_t server_threads = live_server::max_clients + 4;
+constexpr const char* token_header = "X-NeuroLoop-Token";
 
 bool valid_client_id(const std::string& id) {
     return !id.empty() && id.size() <= 32 && id.find_first_not_of("0123456789abcdefghijklmnopqrstuvwxyz") == std::string::npos;
@@ -30,7 +36,8 @@ struct live_server::impl {
     live_view& view;
     std::string host;
     int port = 0;
-    httplib::Server svr;
+    guarded_server svr{guarded_server::limits{}};
+    std::optional<page_access> access;  ///< once the port is known
     std::thread thread;
 
     struct client {
@@ -44,8 +51,27 @@ struct live_server::impl {
 
     /// Registers or refreshes the request's client; false when it is new and the page is full.
     bool admit(const httplib::Request& req, std::string* id_out = nullptr, bool page = false);
+    /// Refuses a request from anyone but the owner's page (page_access.hpp).
+    httplib::Server::HandlerResponse screen(const httplib::Request& req, httplib::Response& res);
     void routes();
 };
+
+httplib::Server::HandlerResponse live_server::impl::screen(const httplib::Request& req, httplib::Response& res) {
+    const auto refuse = [&](const std::string& why) {
+        view.note_forbidden();
+        res.status = 403;
+        res.set_content(why + "\n", "text/plain");
+        // its body, if it sent one, is left unread: the connection cannot carry another request
+        guarded_server::close_after_response();
+        return httplib::Server::HandlerResponse::Handled;
+    };
+    if (!access->host_allowed(req.get_header_value("Host"))) return refuse("this server answers to its own address only");
+    if (!access->origin_allowed(req.get_header_value("Origin"))) return refuse("requests from other sites' pages are refused");
+    const bool api = req.path.starts_with("/api/");
+    if (api && !access->token_matches(req.get_header_value("Cookie"), req.get_header_value(token_header), req.get_param_value("token")))
+        return refuse("this run's page needs its token: open the address the run printed");
+    return httplib::Server::HandlerResponse::Unhandled;
+}
 
 bool live_server::impl::admit(const httplib::Request& req, std::string* id_out, bool page) {
     const auto now = clock_type::now();
@@ -77,6 +103,9 @@ void live_server::impl::routes() {
         for (char c : a.path) route += c == '.' ? std::string("\\.") : std::string(1, c);
         svr.Get(route, [this, a, refuse](const httplib::Request& req, httplib::Response& res) {
             if (a.path == "/" && !admit(req, nullptr, true)) return refuse(res);
+            // the address the run printed carries the token: the page keeps it as a cookie
+            if (a.path == "/" && access->token_matches("", "", req.get_param_value("token"))) res.set_header("Set-Cookie", access->set_cookie());
+            res.set_header("Cache-Control", "no-store");
             res.set_content(a.body.data(), a.body.size(), std::string(a.type).c_str());
         });
     }
@@ -129,22 +158,41 @@ void live_server::impl::routes() {
     control("/api/step", [this](const httplib::Request&) { view.step_once(); });
     control("/api/stop", [this](const httplib::Request&) { view.stop(); });
     control("/api/realtime", [this](const httplib::Request& req) { view.set_realtime(req.get_param_value("on") == "1"); });
-    svr.set_error_handler([](const httplib::Request&, httplib::Response& res) {
-        if (res.body.empty()) res.set_content(fmt::format("{}\n", res.status == 404 ? "not found" : "error"), "text/plain");
+    // a frame of a browser's camera: the JPEG is the body, the page's time stamp of it `t`
+    svr.Post(R"(/api/camera/([A-Za-z0-9_.-]{1,64}))", [this, refuse](const httplib::Request& req, httplib::Response& res) {
+        std::string id;
+        if (!admit(req, &id)) return refuse(res);
+        double media_s = -1;
+        try {
+            media_s = req.has_param("t") ? std::stod(req.get_param_value("t")) : -1;
+        } catch (const std::exception&) {
+        }
+        switch (view.cameras().post(req.matches[1].str(), id, req.body, media_s)) {
+            case browser_cameras::result::accepted: res.set_content("{\"frame\": \"accepted\"}", "application/json"); return;
+            case browser_cameras::result::dropped: res.status = 422, res.set_content("{\"frame\": \"dropped\"}", "application/json"); return;
+            case browser_cameras::result::busy: res.status = 409, res.set_content("{\"frame\": \"another page drives this camera\"}", "application/json"); return;
+            case browser_cameras::result::unknown: res.status = 404; return;
+        }
+    });
+    svr.set_error_handler([this](const httplib::Request& req, httplib::Response& res) {
+        // a body over the limit is refused before any route sees it: its camera counts it
+        if (res.status == 413 && req.path.starts_with("/api/camera/")) view.cameras().note_too_large(req.path.substr(std::strlen("/api/camera/")));
+        if (res.body.empty()) res.set_content(fmt::format("{}\n", res.status == 404 ? "not found" : res.status == 413 ? "too large" : "error"), "text/plain");
     });
 }
 
 live_server::live_server(live_view& view, const std::string& host, int port) : impl_(std::make_unique<impl>(view, host)) {
     auto& s = impl_->svr;
-    s.new_task_queue = [] { return new httplib::ThreadPool(server_threads); };
-    // a client that stops reading holds a thread for this long at most
-    s.set_read_timeout(5, 0);
-    s.set_write_timeout(2, 0);
-    s.set_keep_alive_timeout(2);
-    s.set_payload_max_length(1 << 16);
+    s.set_payload_max_length(sense::frame_inbox::max_bytes);
+    s.on_shed([&view](bool evicted) { view.note_shed(evicted); });
+    s.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) { return impl_->screen(req, res); });
     impl_->routes();
+    errno = 0;
     impl_->port = port == 0 ? s.bind_to_any_port(host) : (s.bind_to_port(host, port) ? port : -1);
-    if (impl_->port <= 0) throw core::input_error({"--serve"}, fmt::format("cannot listen on {}:{}", host, port), "a free port on an address of this machine");
+    if (impl_->port <= 0)
+        throw core::input_error({"--serve"}, fmt::format("cannot listen on {}:{}{}", host, port, errno ? fmt::format(" ({})", std::strerror(errno)) : ""),
+                                "a free port on an address of this machine");
+    impl_->access.emplace(host, impl_->port);
     impl_->thread = std::thread([this] { impl_->svr.listen_after_bind(); });
     // stop() does nothing to a server not yet listening, whose thread would then never end
     for (int i = 0; i < 2000 && !s.is_running(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
@@ -157,6 +205,9 @@ live_server::~live_server() {
 
 int live_server::port() const { return impl_->port; }
 const std::string& live_server::host() const { return impl_->host; }
+std::string live_server::url() const { return impl_->access->url(); }
+
+bool loopback_address(const std::string& host) { return page_access::loopback(host); }
 
 std::pair<std::string, int> parse_serve_address(const std::string& text, const core::source_loc& loc) {
     const auto colon = text.rfind(':');

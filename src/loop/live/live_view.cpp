@@ -9,7 +9,9 @@
 #include <opencv2/core.hpp>
 
 #include "../trial_parts.hpp"
+#include "../realtime_lag.hpp"
 #include "../trial_sound.hpp"
+#include "browser_cameras.hpp"
 
 namespace neuroloop::loop {
 
@@ -50,7 +52,7 @@ bool live_view::watched(double wall_s) const {
     return last >= 0 && wall_s - static_cast<double>(last) * 1e-9 < watch_timeout_s;
 }
 
-void live_view::publish(trial_state::parts& p, double wall_s) {
+void live_view::publish(trial_state::parts& p, double wall_s, const realtime_lag* lag) {
     const auto& m = *p.model;
     const double t_s = core::to_s(static_cast<core::tick>(p.steps_done) * m.step);
     std::vector<double> rates(m.brain.populations.size(), 0.0);
@@ -77,6 +79,7 @@ void live_view::publish(trial_state::parts& p, double wall_s) {
         while (!spikes_.empty() && (spikes_.size() > max_spikes || spikes_.front().first < oldest)) spikes_.pop_front();
         rates_hz_ = std::move(rates);
         signals_ = std::move(signals);
+        if (lag && lag->steps()) lag_median_ms_ = lag->quantile_ms(0.5), lag_p99_ms_ = lag->quantile_ms(0.99), lag_p99_9_ms_ = lag->quantile_ms(0.999), lag_max_ms_ = lag->max_ms();
     }
     // the swapped-out buffers hold older frames: each pane's next frame overwrites its buffer whole
     std::fill(fresh_new_.begin(), fresh_new_.end(), false);
@@ -87,31 +90,32 @@ void live_view::publish(trial_state::parts& p, double wall_s) {
     next_publish_ = wall_s + 1 / publish_hz;
 }
 
-live_view::verdict live_view::between_steps(trial_state& s) {
+live_view::verdict live_view::between_steps(trial_state& s, const realtime_lag& lag) {
     auto& p = s.engine();
+    cameras_->note_reads(core::to_ms(p.world_until), [&](double t_ms, const std::string& source, const char* what, const std::string& detail) { p.log(t_ms, source, what, detail); });
     const double wall_s = wall_now_s();
     const bool watching = watched(wall_s);
     if (watching) collect(p);
     // the kept DVS events are the live view's alone: read or not, they go
     for (auto& [sensor, events] : p.kept_events) events->clear();
-    if (watching && wall_s >= next_publish_) publish(p, wall_s);
+    if (watching && wall_s >= next_publish_) publish(p, wall_s, &lag);
     else if (!watching) new_spikes_.clear(), last_publish_wall_ = -1;
     {
         std::lock_guard lk(ctl_m_);
         if (stop_) return verdict::stop;
         if (!paused_) return verdict::go;
     }
-    hold(p);
+    hold(p, lag);
     std::lock_guard lk(ctl_m_);
     return stop_ ? verdict::stop : verdict::held;
 }
 
-void live_view::hold(trial_state::parts& p) {
+void live_view::hold(trial_state::parts& p, const realtime_lag& lag) {
     const double t0 = wall_now_s();
     // the page shows the very step the loop holds at
     if (watched(t0)) {
         collect(p);
-        publish(p, t0);
+        publish(p, t0, &lag);
     }
     held_ = true;
     {
@@ -186,6 +190,8 @@ void live_view::note_clients(std::size_t n) {
     }
 }
 
-live_stats live_view::stats() const { return {published_.load(), dropped_.load(), max_clients_.load(), paused_s_, stopped_.load()}; }
+live_stats live_view::stats() const {
+    return {published_.load(), dropped_.load(), max_clients_.load(), paused_s_, stopped_.load(), forbidden_.load(), evicted_.load(), refused_.load(), cameras_->stats()};
+}
 
 }  // namespace neuroloop::loop

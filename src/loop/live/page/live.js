@@ -19,6 +19,13 @@ let primed = false;              // the events from before the page opened are i
 
 const $ = (id) => document.getElementById(id);
 const api = (path) => `/api/${path}${path.includes('?') ? '&' : '?'}client=${client}`;
+// the address the run printed carries the token; the server also keeps it in a cookie for the
+// images and sounds, which a page cannot give headers
+const token = new URLSearchParams(location.search).get('token') || '';
+const nativeFetch = window.fetch.bind(window);
+window.fetch = (url, init = {}) => nativeFetch(url, { ...init, headers: { ...(init.headers || {}), 'X-NeuroLoop-Token': token } });
+const refusal = (status) => status === 403 ? 'refused: open the address the run printed (it has the token)'
+  : status === 503 ? 'too many pages open on this run' : `server says ${status}`;
 
 async function control(what) {
   const r = await fetch(api(what), { method: 'POST' });
@@ -65,6 +72,7 @@ function setUp() {
   $('realtime').onchange = (e) => control(`realtime?on=${e.target.checked ? 1 : 0}`);
   info.sounds.forEach((s, i) => { sounds.push(new Audio(api(`sound/${i}.wav`))); });
   $('sound').disabled = !info.sounds.length;
+  setUpWebcams(info, api);
 }
 
 function picked() {
@@ -81,6 +89,8 @@ function update(s) {
   $('rtf').textContent = s.paused || s.over ? '–' : s.rtf.toFixed(2);
   $('dropped').textContent = s.dropped;
   $('clients').textContent = s.clients;
+  const lag = s.lag_ms;
+  $('lag').textContent = s.realtime ? `${lag.median.toFixed(1)} / ${lag.p99.toFixed(1)} / ${lag.max.toFixed(1)} ms` : 'not paced';
   const status = $('status');
   status.textContent = s.over ? (s.stopped ? 'stopped' : 'over') : s.paused ? 'paused' : 'running';
   status.className = s.over ? 'over' : s.paused ? 'paused' : '';
@@ -122,6 +132,10 @@ function addEvents(events) {
   // the rows from before the page opened stay silent; a browser may refuse to play before a click
   for (const [, tMs, source, what, detail, sound] of events) {
     if (live && sound >= 0) sounds[sound].cloneNode().play().catch(() => {});
+    if (what === 'sequence') {
+      $('behaviour').textContent = detail;
+      $('behaviour').dataset.sequence = detail;
+    }
     const tr = body.insertRow(0);
     for (const x of [tMs.toFixed(1), source, what, detail]) tr.insertCell().textContent = x;
   }
@@ -182,7 +196,7 @@ async function poll() {
       update(s);
       over = s.over;
     } else {
-      $('status').textContent = `server says ${r.status}`;
+      $('status').textContent = refusal(r.status);
     }
   } catch (e) {
     // the run ended and its server with it
@@ -195,7 +209,7 @@ async function poll() {
 (async () => {
   const r = await fetch(api('info'));
   if (!r.ok) {
-    $('status').textContent = r.status === 503 ? 'too many pages open on this run' : `server says ${r.status}`;
+    $('status').textContent = refusal(r.status);
     return;
   }
   info = await r.json();
