@@ -8,7 +8,7 @@ import urllib.request
 
 from conftest import BINARY, REPO
 
-ADDRESS = re.compile(r"serving \S+ live at (http://\S+)/")
+ADDRESS = re.compile(r"serving \S+ live at (http://\S+)/\?token=([0-9a-f]+)")
 
 
 class LiveRun:
@@ -20,27 +20,38 @@ class LiveRun:
         if serve:
             cmd += ["--serve", serve]
         self.proc = subprocess.Popen(cmd, cwd=REPO, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-        self.url = None
+        self.url = self.token = None
         if serve:
             line = self.proc.stdout.readline()
             m = ADDRESS.search(line)
             if not m:
                 self.proc.kill()
                 raise AssertionError(f"no address printed: {line!r} {self.proc.stderr.read()}")
-            self.url = m.group(1)
+            self.url, self.token = m.group(1), m.group(2)
+
+    @property
+    def page(self):
+        """The address the run printed: the page, with its token."""
+        return f"{self.url}/?token={self.token}"
+
+    @property
+    def port(self):
+        return int(self.url.rsplit(":", 1)[1])
+
+    def request(self, path, client="test", data=None, headers=None):
+        sep = "&" if "?" in path else "?"
+        h = {"X-NeuroLoop-Token": self.token, **(headers or {})}
+        return urllib.request.Request(f"{self.url}{path}{sep}client={client}", data=data, headers=h, method="GET" if data is None else "POST")
 
     def get(self, path, client="test"):
-        sep = "&" if "?" in path else "?"
-        with urllib.request.urlopen(f"{self.url}{path}{sep}client={client}", timeout=10) as r:
+        with urllib.request.urlopen(self.request(path, client), timeout=10) as r:
             return r.read()
 
     def state(self, client="test"):
         return json.loads(self.get("/api/state", client))
 
-    def post(self, what, client="test"):
-        sep = "&" if "?" in what else "?"
-        req = urllib.request.Request(f"{self.url}/api/{what}{sep}client={client}", data=b"", method="POST")
-        with urllib.request.urlopen(req, timeout=10) as r:
+    def post(self, what, client="test", data=b"", headers=None):
+        with urllib.request.urlopen(self.request(f"/api/{what}", client, data, headers), timeout=10) as r:
             return r.read()
 
     def wait(self, timeout=120):
@@ -64,9 +75,11 @@ def until(condition, timeout=20, every=0.05):
     raise AssertionError(f"not within {timeout} s: {condition}")
 
 
-def http_status(url):
+def http_status(url, token=None):
+    """The status of a GET of url (a Request is sent as it is), with the token as a header if given."""
+    req = url if isinstance(url, urllib.request.Request) else urllib.request.Request(url, headers={"X-NeuroLoop-Token": token} if token else {})
     try:
-        with urllib.request.urlopen(url, timeout=10) as r:
+        with urllib.request.urlopen(req, timeout=10) as r:
             return r.status
     except urllib.error.HTTPError as e:
         return e.code

@@ -40,7 +40,7 @@ def differs(a, b):
 
 def test_page_shows_the_trial_and_drives_it(served, browser):
     browser.set_window_size(1400, 1300)  # the whole page in its screenshots
-    browser.get(served.url + "/")
+    browser.get(served.page)
     until(lambda: sim_time(browser)[0] > 1.0)
     until(lambda: browser.find_elements(By.CSS_SELECTOR, "#events tbody tr"))
     os.makedirs(SHOTS, exist_ok=True)
@@ -75,13 +75,13 @@ def test_page_shows_the_trial_and_drives_it(served, browser):
 
 def test_other_paths_are_404(served):
     for path in ("/etc/passwd", "/../CMakeLists.txt", "/index.html", "/live.js.map", "/api/nothing", "/api/pane/99.jpg?client=t", "/src/loop/live/page/live.js"):
-        conn = http.client.HTTPConnection("127.0.0.1", int(served.url.rsplit(":", 1)[1]), timeout=10)
-        conn.request("GET", path)
+        conn = http.client.HTTPConnection("127.0.0.1", served.port, timeout=10)
+        conn.request("GET", path, headers={"X-NeuroLoop-Token": served.token})
         assert conn.getresponse().status == 404, path
         conn.close()
     assert http_status(served.url + "/live.js") == 200
     # a control is a POST: reading its address changes nothing
-    assert http_status(served.url + "/api/stop?client=t") == 404
+    assert http_status(served.url + "/api/stop?client=t", served.token) == 404
 
 
 def test_the_scene_sounds_are_served_from_memory(served):
@@ -90,16 +90,16 @@ def test_the_scene_sounds_are_served_from_memory(served):
     assert "bark" in keys and "growl" in keys, keys
     wav = served.get(f"/api/sound/{keys.index('bark')}.wav")
     assert wav[:4] == b"RIFF" and wav[8:16] == b"WAVEfmt " and int.from_bytes(wav[24:28], "little") == 22050
-    assert http_status(f"{served.url}/api/sound/{len(keys)}.wav?client=test") == 404
+    assert http_status(f"{served.url}/api/sound/{len(keys)}.wav?client=test", served.token) == 404
 
 
 def test_at_most_eight_clients(served):
-    codes = [http_status(f"{served.url}/api/info?client=extra{i}") for i in range(12)]
+    codes = [http_status(f"{served.url}/api/info?client=extra{i}", served.token) for i in range(12)]
     # the clients of the tests before may still count for a few seconds
     n_ok = codes.count(200)
     assert 4 <= n_ok <= 8 and codes == [200] * n_ok + [503] * (12 - n_ok), codes
     assert json.loads(served.get("/api/state", "extra0"))["clients"] == 8
-    assert http_status(served.url + "/api/info") == 503, "a request without a client id"
+    assert http_status(served.url + "/api/info", served.token) == 503, "a request without a client id"
 
 
 def listening_addresses(port):
@@ -115,7 +115,7 @@ def listening_addresses(port):
 
 
 def test_listens_on_loopback_only(served):
-    port = int(served.url.rsplit(":", 1)[1])
+    port = served.port
     assert listening_addresses(port) == ["0100007F"]  # 127.0.0.1, little-endian hex
     ips = [ip for ip in subprocess.run(["hostname", "-I"], capture_output=True, text=True).stdout.split() if ":" not in ip and not ip.startswith("127.")]
     if not ips:
@@ -169,10 +169,18 @@ def test_watching_and_pausing_change_nothing(tmp_path):
     assert summary["status"] == "completed" and summary["live"]["paused_s"] > 0
 
 
-def test_listens_where_a_host_is_named(tmp_path):
-    run = LiveRun("closed_loop_demo.yaml", tmp_path / "run", "--realtime", "--duration-s", "20", serve="0.0.0.0:0")
+def test_listens_where_a_host_is_named_only_when_meant(tmp_path):
+    refused = subprocess.run([BINARY, "run", str(REPO / "scenes" / "closed_loop_demo.yaml"), "--out", str(tmp_path / "refused"), "--serve", "0.0.0.0:0"],
+                             capture_output=True, text=True, timeout=60)
+    assert refused.returncode == 2 and "--serve: '0.0.0.0:0' would open the trial's controls and cameras to other machines" in refused.stderr, refused.stderr
+    assert not (tmp_path / "refused").exists()
+    run = LiveRun("closed_loop_demo.yaml", tmp_path / "run", "--realtime", "--duration-s", "20", "--serve-remote", serve="0.0.0.0:0")
     try:
-        assert listening_addresses(int(run.url.rsplit(":", 1)[1])) == ["00000000"]
+        assert listening_addresses(run.port) == ["00000000"]
+        assert run.url.startswith("http://127.0.0.1:"), "the address printed is one this machine's browser opens"
+        assert json.loads(run.get("/api/info"))["name"] == "closed_loop_demo"
+        run.proc.kill()
+        assert "warning: serving on 0.0.0.0" in run.proc.communicate()[1]
     finally:
         run.close()
 

@@ -89,13 +89,15 @@ public:
         }
         return false;
     }
-    void start_request() { deadline_ = clock::now() + seconds(limits_.request_s); }
+    void start_request() { deadline_ = clock::now() + seconds(limits_.request_s), timed_out_ = false; }
+    /// The request ran past its deadline.
+    bool timed_out() const { return timed_out_; }
 
     bool is_readable() const override { return off_ < len_ || wait_for(sock_, POLLIN, deadline_); }
     bool is_writable() const override { return wait_for(sock_, POLLOUT, clock::now() + seconds(limits_.write_s)); }
     ssize_t read(char* ptr, size_t size) override {
         if (off_ == len_) {
-            if (!wait_for(sock_, POLLIN, deadline_)) return -1;
+            if (!wait_for(sock_, POLLIN, deadline_)) return timed_out_ = true, -1;
             if (size >= sizeof buf_) return ::recv(sock_, ptr, size, 0);
             const auto r = ::recv(sock_, buf_, sizeof buf_, 0);
             if (r <= 0) return r;
@@ -121,6 +123,7 @@ private:
     clock::time_point deadline_ = clock::now();
     char buf_[4096];
     std::size_t off_ = 0, len_ = 0;
+    bool timed_out_ = false;
 };
 
 }  // namespace
@@ -130,6 +133,11 @@ guarded_server::guarded_server(const limits& l) : limits_(l) {
     set_socket_options([](socket_t sock) {
         int yes = 1;
         ::setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+    });
+    // a request that could not be read whole leaves the connection mid-stream: its next bytes
+    // would be read as a request of their own
+    set_logger([](const httplib::Request&, const httplib::Response& res) {
+        if (res.status == 400 || res.status == 413 || res.status == 414) close_after_response();
     });
 }
 
@@ -186,7 +194,7 @@ bool guarded_server::process_and_close_socket(socket_t sock) {
             if (!req.has_header("Content-Length") && !req.has_header("Transfer-Encoding")) req.set_header("Content-Length", "0");
         });
         set_busy(self, false);
-        if (!ok || closed || closing_after_response) break;
+        if (!ok || closed || closing_after_response || strm.timed_out()) break;
     }
     {
         std::lock_guard lk(m_);
