@@ -51,6 +51,11 @@ promptness run_this_thread_promptly() {
     return got;
 }
 
+void run_this_thread_plainly() {
+    sched_attributes a;
+    (void)syscall(SYS_sched_setattr, 0, &a, 0);
+}
+
 const char* prompt_threads_scheduling() {
     switch (last_promptness.load(std::memory_order_relaxed)) {
         case promptness::realtime: return "SCHED_FIFO 1";

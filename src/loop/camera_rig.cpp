@@ -39,6 +39,7 @@ camera_rig::camera_rig(std::vector<render::camera_spec> cameras, const world::wo
         if (c.source == render::camera_spec::browser_source) {
             auto inbox = std::make_unique<sense::frame_inbox>(cv::Size(c.width, c.height));
             cam.inbox = inbox.get();
+            cam.min_gap = static_cast<core::tick>(std::llround(core::ticks_per_s / (2 * c.rate_hz)));
             cam.live = std::move(inbox);
         } else if (!c.source.empty()) {
             cam.live = std::make_unique<sense::video_input>(sense::video_spec{c.source, c.width, c.height, false, c.source_loc});
@@ -120,8 +121,14 @@ bool camera_rig::take(core::tick t, const world::world& w) {
     for (auto& c : cams_) {
         // frame k at the first step at or after k / rate: a 60 Hz camera in 1 ms steps takes 16 or 17 ms
         const auto frame_at = [&](core::tick u) { return std::floor(core::to_s(u) * c.spec.rate_hz + 1e-9); };
-        c.fresh = c.lane < lane_count && (t == 0 || frame_at(t) != frame_at(t - c.step));
-        if (c.fresh && c.lane == 1 && filming_held_) c.fresh = false, ++filmed_skipped_;
+        // a browser's frame is taken at the first step after it arrives, as a device's would be:
+        // waiting for the camera's clock would add up to a period to what the person sees the
+        // robot answer; a page sending faster than twice the rate only has its frames replaced
+        const bool arrived = c.inbox ? c.inbox->waiting() && (!c.taken_any || t - c.taken_t >= c.min_gap) : t == 0 || frame_at(t) != frame_at(t - c.step);
+        c.fresh = c.lane < lane_count && arrived;
+        // a paced run never waits for a filmed frame: one whose last frame is still drawing skips this one
+        if (c.fresh && c.lane == 1 && (filming_held_ || (film_unwaited_ && lanes_[1].state == batch::posted && lanes_[1].renderer->busy())))
+            c.fresh = false, ++filmed_skipped_;
         any |= c.fresh;
         if (!c.fresh) continue;
         if (c.live) {
@@ -130,7 +137,7 @@ bool camera_rig::take(core::tick t, const world::world& w) {
             // a browser's frames come when the network brings them: a camera due before the next
             // one has nothing new to deliver, and its sensors wait for it as for a slow device's
             if (!c.live->read_at(core::to_s(t), c.image) && c.inbox) continue;
-            c.ready = true, c.taken_t = t;
+            c.ready = true, c.taken_t = t, c.taken_any = true;
             read_frame(c, t, live_reading_s_);
             continue;
         }

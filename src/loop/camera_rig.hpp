@@ -78,7 +78,10 @@ public:
     /// While held, cameras only filmed take no frames (a paced run that has fallen behind the
     /// wall clock films less, so that its sensors' frames stay on time).
     void hold_filming(bool held) { filming_held_ = held; }
-    /// Frames of filmed-only cameras not taken while filming was held.
+    /// When set, a filmed-only camera skips a frame rather than wait for its last one to be
+    /// drawn (a paced run, whose loop must keep to the wall clock).
+    void film_without_waiting(bool on) { film_unwaited_ = on; }
+    /// Frames of filmed-only cameras not taken while filming was held or its renderer busy.
     std::size_t filmed_skipped() const { return filmed_skipped_; }
     std::optional<std::size_t> find(const std::string& name) const;
     const render::camera_spec& spec(std::size_t i) const { return cams_[i].spec; }
@@ -119,6 +122,8 @@ private:
         core::tick taken_t = 0, delivered_t = 0;
         std::unique_ptr<sense::frame_source> live;  ///< reads frames instead of rendering
         sense::frame_inbox* inbox = nullptr;         ///< live, when a browser sends its frames
+        core::tick min_gap = 0;                      ///< an inbox's frames are taken at most this often
+        bool taken_any = false;
         world::transform mount = world::transform::Identity();  ///< the camera in its link's frame
         std::optional<robot_outline> outline;  ///< the robot tracked
         std::vector<Eigen::Vector3d> corners;  ///< its bounds at the last take
@@ -160,7 +165,7 @@ private:
     bool idle() const { return lanes_[0].state == batch::idle && lanes_[1].state == batch::idle; }
     std::size_t rendered_ = 0, filmed_skipped_ = 0;
     double live_reading_s_ = 0;
-    bool filming_held_ = false;
+    bool filming_held_ = false, film_unwaited_ = false;
 };
 
 }  // namespace neuroloop::loop

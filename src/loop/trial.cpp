@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "neuroloop/core/interrupt.hpp"
+#include "neuroloop/core/thread_roles.hpp"
 #include "neuroloop/io/report_html.hpp"
 #include "neuroloop/loop/live_view.hpp"
 #include "progress.hpp"
@@ -57,6 +58,7 @@ struct trial::impl {
     // when the live view switches it on
     clock_type::time_point t_pace;
     bool paced = false;
+    bool prompt = false;  ///< the loop's thread is scheduled promptly (thread_roles.hpp) while paced
     std::string failure;
     bool finished = false, stopped = false;
     live_view* live = nullptr;
@@ -234,7 +236,15 @@ bool trial::impl::advance() {
         rec->flush();
         for (auto& [camera, sensor] : p.sensors) sensor->flush();
     }
-    if (live ? live->realtime() : opt.realtime) pace(t_end);
+    const bool pacing = live ? live->realtime() : opt.realtime;
+    if (pacing != prompt) {
+        // a paced step is late by however long its thread waits for a core once woken: on
+        // cores shared with a browser, the encoder and the renderers, that is the lag's tail
+        prompt = pacing;
+        prompt ? (void)core::run_this_thread_promptly() : core::run_this_thread_plainly();
+    }
+    p.rig->film_without_waiting(pacing);
+    if (pacing) pace(t_end);
     else paced = false, p.rig->hold_filming(false);
     progress->update(core::to_s(t_end), m.duration_ms() / 1000, seconds_since(t_run));
     if (live) switch (live->between_steps(state, prof.lag)) {
@@ -247,6 +257,7 @@ bool trial::impl::advance() {
 
 run_result trial::impl::finish() {
     if (!rec) throw std::logic_error(finished ? "the trial is over" : "the trial was not started");
+    if (prompt) core::run_this_thread_plainly(), prompt = false;  // what follows (figures, exports) is not paced
     auto& p = state.engine();
     const auto& m = *p.model;
     if (failure.empty()) finish_frames(state);

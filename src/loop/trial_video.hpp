@@ -3,8 +3,8 @@
 // clear of the robot; a DVS eye as its events, ON and OFF in two colours), labels for the
 // robot's behaviour and the actor's action, and the spike-raster strip, handed to the encoder
 // thread (or, on one thread, encoded at once). Without --realtime the loop waits for a free slot
-// so every frame is kept; with it, a frame that finds the queue full for longer than the budget
-// is dropped and counted. With the scene's sounds (trial_sound.hpp), close() gives the file a
+// so every frame is kept; with it, a frame that finds the queue full is dropped and counted: a
+// paced loop never waits for the encoder. With the scene's sounds (trial_sound.hpp), close() gives the file a
 // sound track whose time 0 is the first frame's: the file's frames are evenly spaced at the
 // camera's rate, so the track keeps time with the trial unless frames were dropped.
 #include <optional>
@@ -22,7 +22,7 @@ namespace neuroloop::loop {
 
 class trial_video {
 public:
-    static constexpr double realtime_budget_ms = 5;
+    static constexpr double realtime_budget_ms = 0;
     /// The DVS inset's colours (BGR): ON events green, OFF events red, on dark grey.
     static inline const cv::Vec3b event_on{60, 230, 60}, event_off{60, 60, 230}, event_background{40, 40, 40};
 

@@ -1,5 +1,7 @@
 #include "neuroloop/sense/frame_inbox.hpp"
 
+#include <chrono>
+#include <cmath>
 #include <csetjmp>
 #include <cstdio>
 
@@ -56,7 +58,7 @@ frame_inbox::verdict decode(std::string_view bytes, cv::Size size, cv::Mat& out)
 
 }  // namespace
 
-frame_inbox::verdict frame_inbox::post(std::string_view jpeg, double media_time_s) {
+frame_inbox::verdict frame_inbox::post(std::string_view jpeg, double media_time_s, double captured_unix_ms) {
     cv::Mat frame;
     verdict v = verdict::too_large;
     if (jpeg.size() <= max_bytes) v = jpeg.size() < 3 || jpeg[0] != '\xff' || jpeg[1] != '\xd8' ? verdict::not_jpeg : decode(jpeg, size_, frame);
@@ -70,7 +72,8 @@ frame_inbox::verdict frame_inbox::post(std::string_view jpeg, double media_time_
     }
     if (fresh_) ++counts_.replaced;
     cv::swap(newest_, frame);
-    fresh_ = true, newest_media_s_ = media_time_s;
+    fresh_ = true, newest_media_s_ = media_time_s, newest_captured_ms_ = captured_unix_ms;
+    waiting_.store(true, std::memory_order_release);
     ++counts_.accepted;
     return v;
 }
@@ -81,8 +84,11 @@ bool frame_inbox::read_at(double, cv::Mat& frame) {
     // the loop's buffer goes to the inbox, which the next post replaces: no copy, no allocation here
     cv::swap(newest_, frame);
     fresh_ = false;
+    waiting_.store(false, std::memory_order_release);
     ++counts_.read;
     media_time_read_ = newest_media_s_;
+    const double now_ms = std::chrono::duration<double, std::milli>(std::chrono::system_clock::now().time_since_epoch()).count();
+    age_at_read_ms_ = newest_captured_ms_ > 0 ? now_ms - newest_captured_ms_ : std::nan("");
     return true;
 }
 

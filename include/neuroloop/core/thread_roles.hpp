@@ -40,6 +40,9 @@ promptness run_this_thread_promptly();
 /// cost more than the brain itself (vnr_dog unfilmed: 0.077 s of hand-overs for a 0.033 s brain).
 promptness run_this_thread_with_short_slices();
 
+/// Back to the kernel's defaults (SCHED_OTHER, nice 0): for a thread run promptly only for a while.
+void run_this_thread_plainly();
+
 /// What the last call of run_this_thread_promptly got, in words, for the bench.
 const char* prompt_threads_scheduling();
 

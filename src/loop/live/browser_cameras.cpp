@@ -1,5 +1,7 @@
 #include "browser_cameras.hpp"
 
+#include <cmath>
+
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
@@ -12,7 +14,8 @@ browser_cameras::browser_cameras(const camera_rig& rig) {
         if (auto* inbox = rig.inbox(i)) cams_.push_back({rig.spec(i).name, inbox, rig.spec(i).rate_hz});
 }
 
-browser_cameras::result browser_cameras::post(std::string_view name, const std::string& client, std::string_view jpeg, double media_time_s) {
+browser_cameras::result browser_cameras::post(std::string_view name, const std::string& client, std::string_view jpeg, double media_time_s,
+                                              double captured_unix_ms) {
     auto it = std::find_if(cams_.begin(), cams_.end(), [&](const camera& c) { return c.name == name; });
     if (it == cams_.end()) return result::unknown;
     {
@@ -24,7 +27,7 @@ browser_cameras::result browser_cameras::post(std::string_view name, const std::
         }
         driver_ = client, driver_seen_ = now;
     }
-    return it->inbox->post(jpeg, media_time_s) == sense::frame_inbox::verdict::accepted ? result::accepted : result::dropped;
+    return it->inbox->post(jpeg, media_time_s, captured_unix_ms) == sense::frame_inbox::verdict::accepted ? result::accepted : result::dropped;
 }
 
 void browser_cameras::note_too_large(std::string_view name) {
@@ -40,7 +43,9 @@ nlohmann::json browser_cameras::describe() const {
 
 std::string browser_cameras::first_read_detail(const camera& c) {
     // the sender's stamp ties the page's own timing (a video it plays, a gesture it saw) to the trial's
-    return fmt::format("first frame from the browser read; the page stamped it {:.3f} s", c.inbox->media_time_read());
+    const double age = c.inbox->age_at_read_ms();
+    return fmt::format("first frame from the browser read; the page stamped it {:.3f} s{}", c.inbox->media_time_read(),
+                       std::isnan(age) ? "" : fmt::format(", and its camera took it {:.1f} ms before", age));
 }
 
 std::vector<browser_camera_stats> browser_cameras::stats() const {

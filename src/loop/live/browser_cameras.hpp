@@ -28,8 +28,8 @@ public:
 
     enum class result { accepted, dropped, busy, unknown };
     /// From the server's threads: a JPEG frame for camera `name` from page `client`, with the
-    /// page's time stamp of it.
-    result post(std::string_view name, const std::string& client, std::string_view jpeg, double media_time_s);
+    /// page's time stamp of it and when its camera took it (frame_inbox::post).
+    result post(std::string_view name, const std::string& client, std::string_view jpeg, double media_time_s, double captured_unix_ms);
     /// A frame for camera `name` refused before it reached post(), for its size.
     void note_too_large(std::string_view name);
     /// What a page needs to send frames: each camera's name, size and rate.

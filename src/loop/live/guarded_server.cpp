@@ -1,5 +1,7 @@
 #include "guarded_server.hpp"
 
+#include "neuroloop/core/thread_roles.hpp"
+
 #include <arpa/inet.h>
 #include <poll.h>
 #include <sys/socket.h>
@@ -28,6 +30,9 @@ public:
             ++running_;
         }
         std::thread([this, fn = std::move(fn)] {
+            // the page's answers can wait a millisecond; the loop's steps cannot
+            core::name_this_thread("nl-serve");
+            core::run_this_thread_in_background();
             fn();
             std::lock_guard lk(m_);
             if (--running_ == 0) cv_.notify_all();

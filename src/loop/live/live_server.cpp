@@ -6,6 +6,7 @@
 #include "neuroloop/loop/live_server.hpp"
 
 #include <cerrno>
+#include <cmath>
 #include <chrono>
 #include <cstring>
 #include <map>
@@ -26,6 +27,16 @@ namespace {
 using clock_type = std::chrono::steady_clock;
 constexpr double client_timeout_s = 3;
 constexpr const char* token_header = "X-NeuroLoop-Token";
+
+/// A query parameter's number, or `fallback` when it is missing, not a number or not finite.
+double number(const httplib::Request& req, const char* key, double fallback) {
+    try {
+        const double x = req.has_param(key) ? std::stod(req.get_param_value(key)) : fallback;
+        return std::isfinite(x) ? x : fallback;
+    } catch (const std::exception&) {
+        return fallback;
+    }
+}
 
 bool valid_client_id(const std::string& id) {
     return !id.empty() && id.size() <= 32 && id.find_first_not_of("0123456789abcdefghijklmnopqrstuvwxyz") == std::string::npos;
@@ -116,15 +127,8 @@ void live_server::impl::routes() {
     svr.Get("/api/state", [this, refuse](const httplib::Request& req, httplib::Response& res) {
         std::string id;
         if (!admit(req, &id)) return refuse(res);
-        const auto number = [&](const char* key, double fallback) {
-            try {
-                return req.has_param(key) ? std::stod(req.get_param_value(key)) : fallback;
-            } catch (const std::exception&) {
-                return fallback;
-            }
-        };
         std::uint64_t seq = 0;
-        res.set_content(view.state_json(number("spikes_after", -1), static_cast<std::int64_t>(number("events_after", -1)), seq), "application/json");
+        res.set_content(view.state_json(number(req, "spikes_after", -1), static_cast<std::int64_t>(number(req, "events_after", -1)), seq), "application/json");
         std::lock_guard lk(clients_m);
         if (auto it = clients.find(id); it != clients.end()) {
             if (it->second.seq && seq > it->second.seq + 1) view.note_dropped(seq - it->second.seq - 1);
@@ -162,12 +166,7 @@ void live_server::impl::routes() {
     svr.Post(R"(/api/camera/([A-Za-z0-9_.-]{1,64}))", [this, refuse](const httplib::Request& req, httplib::Response& res) {
         std::string id;
         if (!admit(req, &id)) return refuse(res);
-        double media_s = -1;
-        try {
-            media_s = req.has_param("t") ? std::stod(req.get_param_value("t")) : -1;
-        } catch (const std::exception&) {
-        }
-        switch (view.cameras().post(req.matches[1].str(), id, req.body, media_s)) {
+        switch (view.cameras().post(req.matches[1].str(), id, req.body, number(req, "t", -1), number(req, "captured", 0))) {
             case browser_cameras::result::accepted: res.set_content("{\"frame\": \"accepted\"}", "application/json"); return;
             case browser_cameras::result::dropped: res.status = 422, res.set_content("{\"frame\": \"dropped\"}", "application/json"); return;
             case browser_cameras::result::busy: res.status = 409, res.set_content("{\"frame\": \"another page drives this camera\"}", "application/json"); return;

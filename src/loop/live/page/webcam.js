@@ -12,7 +12,7 @@ class Webcam {
     this.api = api;
     this.sent = 0; this.accepted = 0; this.dropped = 0; this.refused = 0;
     this.inFlight = false;
-    this.lastSentS = -Infinity;
+    this.nextDueS = -Infinity;
     const fig = document.createElement('figure');
     this.button = document.createElement('button');
     this.button.type = 'button';
@@ -22,6 +22,7 @@ class Webcam {
     this.video = document.createElement('video');
     this.video.muted = true;
     this.video.playsInline = true;
+    this.video.hidden = true;
     this.canvas = document.createElement('canvas');
     this.canvas.width = cam.width;
     this.canvas.height = cam.height;
@@ -29,7 +30,7 @@ class Webcam {
     this.status = document.createElement('figcaption');
     this.status.id = `webcam-status-${cam.name}`;
     this.status.textContent = `${cam.name}: ${cam.width}×${cam.height} at ${cam.rate_hz} Hz, waiting for your camera`;
-    fig.append(this.button, this.canvas, this.status);
+    fig.append(this.button, this.video, this.canvas, this.status);
     box.append(fig);
   }
 
@@ -45,31 +46,35 @@ class Webcam {
     this.video.srcObject = this.stream;
     await this.video.play();
     this.button.textContent = `Sending to “${this.cam.name}”`;
+    // the camera's own capture time where the browser has it, on the wall clock the run reads too
     const onFrame = (now, meta) => {
-      this.frame(meta ? meta.mediaTime : this.video.currentTime);
+      this.frame(meta.mediaTime, performance.timeOrigin + (meta.captureTime ?? now));
       this.video.requestVideoFrameCallback(onFrame);
     };
     if ('requestVideoFrameCallback' in this.video) this.video.requestVideoFrameCallback(onFrame);
-    else setInterval(() => this.frame(this.video.currentTime), 1000 / (2 * this.cam.rate_hz));
+    else setInterval(() => this.frame(this.video.currentTime, Date.now()), 1000 / (2 * this.cam.rate_hz));
   }
 
   // a new video frame: sent when the robot camera's period is up and none is in flight
-  frame(mediaS) {
-    if (this.inFlight || mediaS - this.lastSentS < 0.999 / this.cam.rate_hz) return;
+  frame(mediaS, capturedMs) {
+    // on a grid of the robot camera's period, a quarter period early at most, so that a video
+    // whose frames jitter keeps the rate; after a stall the grid starts afresh
+    const period = 1 / this.cam.rate_hz;
+    if (this.inFlight || mediaS < this.nextDueS - period / 4) return;
     const v = this.video, w = this.cam.width, h = this.cam.height;
     if (!v.videoWidth) return;
-    this.lastSentS = mediaS;
+    this.nextDueS = mediaS - this.nextDueS > period ? mediaS + period : this.nextDueS + period;
     // the largest centred part of the video with the robot camera's shape
     const scale = Math.min(v.videoWidth / w, v.videoHeight / h);
     const sw = w * scale, sh = h * scale;
     this.canvas.getContext('2d').drawImage(v, (v.videoWidth - sw) / 2, (v.videoHeight - sh) / 2, sw, sh, 0, 0, w, h);
     this.inFlight = true;
-    this.canvas.toBlob((blob) => this.send(blob, mediaS), 'image/jpeg', 0.85);
+    this.canvas.toBlob((blob) => this.send(blob, mediaS, capturedMs), 'image/jpeg', 0.85);
   }
 
-  async send(blob, mediaS) {
+  async send(blob, mediaS, capturedMs) {
     try {
-      const r = await fetch(this.api(`camera/${encodeURIComponent(this.cam.name)}?t=${mediaS.toFixed(4)}`),
+      const r = await fetch(this.api(`camera/${encodeURIComponent(this.cam.name)}?t=${mediaS.toFixed(4)}&captured=${capturedMs.toFixed(1)}`),
         { method: 'POST', body: blob, headers: { 'Content-Type': 'image/jpeg' } });
       this.sent++;
       if (r.status === 200) this.accepted++;
