@@ -28,10 +28,10 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "tests" / "web")
 from live_run import LiveRun  # noqa: E402
 
 
-def stalled_client(url, stop):
+def stalled_client(run, stop):
     """Sends requests for pane 0 on one connection, ten a second, and never reads."""
-    host, port = url.split("//")[1].split(":")
-    request = b"GET /api/pane/0.jpg?client=stalled HTTP/1.1\r\nHost: x\r\n\r\n"
+    host, port = run.url.split("//")[1].split(":")
+    request = f"GET /api/pane/0.jpg?client=stalled HTTP/1.1\r\nHost: {host}:{port}\r\nX-NeuroLoop-Token: {run.token}\r\n\r\n".encode()
     while not stop.is_set():
         try:
             s = socket.create_connection((host, int(port)), timeout=1)
@@ -63,7 +63,7 @@ def one(scene, duration, realtime, served, tmp, extra, with_reader):
     run = LiveRun(scene, out, *args, serve="127.0.0.1:0" if served else None)
     stop = threading.Event()
     if served:
-        threading.Thread(target=stalled_client, args=(run.url, stop), daemon=True).start()
+        threading.Thread(target=stalled_client, args=(run, stop), daemon=True).start()
         if with_reader:
             threading.Thread(target=reader, args=(run, stop), daemon=True).start()
     code, _, err = run.wait(timeout=600)

@@ -10,6 +10,7 @@ import socket
 import subprocess
 import threading
 import time
+import urllib.error
 
 import numpy as np
 import pytest
@@ -19,6 +20,7 @@ from conftest import BINARY, REPO
 from live_run import LiveRun, until
 
 API_GETS = ("/api/info", "/api/state", "/api/pane/0.jpg", "/api/sound/0.wav")
+ACCEPTED = []  # frames the tests before the fuzzing had taken: summary.json counts the whole run's
 API_POSTS = ("/api/pause", "/api/resume", "/api/step", "/api/realtime?on=1", "/api/stop", "/api/camera/nose")
 
 
@@ -141,6 +143,31 @@ def test_slow_connections_do_not_lock_the_page_out(served):
     goes_on(served)
 
 
+def test_one_page_drives_a_camera_at_a_time(served):
+    frame = np.zeros((160, 160, 3), np.uint8)
+    frame[:, 20:40] = 200
+    good = jpeg(frame)
+    assert json.loads(served.post("camera/nose", "driver", good))["frame"] == "accepted"
+    ACCEPTED.append(1)
+    with pytest.raises(urllib.error.HTTPError) as refused:
+        served.post("camera/nose", "watcher", good)
+    assert refused.value.code == 409
+    # a watcher still watches
+    assert not served.state("watcher")["over"]
+    # once the driver has sent nothing for 2 s, another page may take the camera over
+    time.sleep(2.2)
+    assert json.loads(served.post("camera/nose", "watcher", good))["frame"] == "accepted"
+    ACCEPTED.append(1)
+    time.sleep(2.2)
+
+
+def test_a_browser_camera_needs_the_page(tmp_path):
+    r = subprocess.run([BINARY, "run", str(REPO / "scenes" / "vnr_dog.yaml"), "--out", str(tmp_path / "r"), "--camera", "nose=browser"],
+                       capture_output=True, text=True, timeout=60)
+    assert r.returncode == 2 and "--camera: camera 'nose' takes its frames from a browser, which needs the live page (expected --serve" in r.stderr, r.stderr
+    assert not (tmp_path / "r").exists()
+
+
 def test_oversized_and_fuzzed_frames_are_dropped_and_counted(served):
     assert json.loads(served.get("/api/info"))["browser_cameras"] == [{"name": "nose", "width": 160, "height": 160, "rate_hz": 10.0}]
     frame = np.zeros((160, 160, 3), np.uint8)
@@ -185,7 +212,8 @@ def test_oversized_and_fuzzed_frames_are_dropped_and_counted(served):
     assert nose["dropped"]["too_large"] == 1
     assert nose["dropped"]["wrong_size"] >= kinds["wrong_size"]
     # every fuzzed frame is either dropped and counted, or decoded whole at the camera's size
-    assert dropped - 1 == codes.count(422) and nose["accepted"] == 1 + codes.count(200), nose
+    assert dropped - 1 == codes.count(422) and nose["accepted"] == len(ACCEPTED) + 1 + codes.count(200), nose
+    assert nose["refused_busy"] == 1
     assert codes.count(422) >= 900, nose
     assert summary["live"]["forbidden_requests"] > 20
     assert summary["live"]["connections_evicted"] > 0
