@@ -1,6 +1,7 @@
 find_package(GTest REQUIRED)
 file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS *.cpp)
 list(FILTER test_sources EXCLUDE REGEX "/fuzz/")  # libFuzzer targets, built by NEUROLOOP_FUZZ
+list(FILTER test_sources EXCLUDE REGEX "/ros2/")  # a DDS peer process, built below
 add_executable(neuroloop_tests ${test_sources})
 target_include_directories(neuroloop_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(neuroloop_tests PRIVATE neuroloop_engine GTest::gtest GTest::gtest_main
@@ -37,4 +38,13 @@ if(NEUROLOOP_MPI AND NOT NEUROLOOP_SANITIZE AND NOT NEUROLOOP_TSAN)
   add_test(NAME mpi_ranks COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/mpi)
   set_tests_properties(mpi_ranks PROPERTIES
     ENVIRONMENT "NEUROLOOP_BINARY=$<TARGET_FILE:neuroloop>;NEUROLOOP_MPIRUN=${MPIEXEC_EXECUTABLE}" WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TIMEOUT 600)
+endif()
+
+# the ROS 2 bridge against a peer process written on Cyclone DDS alone, as a ROS 2 node would be
+if(NEUROLOOP_ROS2 AND NOT NEUROLOOP_SANITIZE AND NOT NEUROLOOP_TSAN)
+  add_executable(ros2_peer ros2/ros2_peer.cpp)
+  target_link_libraries(ros2_peer PRIVATE neuroloop_ros2_types CycloneDDS::ddsc)
+  add_test(NAME ros2_bridge COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/ros2)
+  set_tests_properties(ros2_bridge PROPERTIES
+    ENVIRONMENT "NEUROLOOP_BINARY=$<TARGET_FILE:neuroloop>;NEUROLOOP_ROS2_PEER=$<TARGET_FILE:ros2_peer>" WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TIMEOUT 300)
 endif()

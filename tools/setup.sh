@@ -21,6 +21,7 @@ packages=(
   libhdf5-dev python3-h5py libsdformat-dev
   openmpi-bin libopenmpi-dev
   python3-pynn python3-scipy neuron-dev
+  cyclonedds-dev cyclonedds-tools
 )
 
 missing=()

@@ -95,6 +95,7 @@ int main(int argc, char** argv) {
     run->add_option("--serve", r.serve,
                     "watch and drive the trial in a web page served at [HOST:]PORT while it runs (host 127.0.0.1 unless named; port 0: any free one); "
                     "the address printed carries the token the page needs");
+    run->add_flag("--ros2", r.ros2, "publish the trial's clock, joint states and /tf as ROS 2 topics and take joint commands (the scene's ros2: section, or its defaults)");
     run->add_flag("--serve-remote", r.serve_remote, "let --serve listen on an address other machines reach (its controls and cameras then are theirs too, with the token)");
     run->add_option("--camera", r.camera,
                     "feed a video file, a camera device (a number) or `browser` (the live page's webcam, with --serve) to the robot's camera instead of "

@@ -26,6 +26,7 @@ struct run_args {
     std::string camera;  ///< "SOURCE" or "CAMERA=SOURCE": live input in place of a rendered camera
     std::string serve;   ///< "[HOST:]PORT": serve the live page there while the trial runs
     bool serve_remote = false;  ///< --serve may listen on an address other than loopback
+    bool ros2 = false;          ///< --ros2: the scene's ros2: section, or its defaults
     std::vector<std::string> exports;  ///< "nwb", "sonata": the run also written in those formats
 };
 

@@ -119,6 +119,9 @@ void write_summary(const std::string& path, const trial_state& state, const reco
         {"interrupted", p.interrupted},
         {"stopped", p.stopped},
         {"live", p.live ? live_json(*p.live) : nlohmann::json(nullptr)},
+        {"ros2", p.ros2 ? nlohmann::json{{"published", p.ros2->published}, {"commands_taken", p.ros2->commands_taken},
+                                         {"commands_dropped", p.ros2->commands_dropped}, {"commands_replaced", p.ros2->commands_replaced}}
+                        : nlohmann::json(nullptr)},
         {"failure", p.failure},
         {"metrics", metrics},
         {"error", p.error},

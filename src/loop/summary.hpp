@@ -11,6 +11,7 @@
 #include "neuroloop/brain/brain_state.hpp"
 #include "neuroloop/loop/live_view.hpp"
 #include "neuroloop/loop/trial_state.hpp"
+#include "neuroloop/ros2/plugin_api.hpp"
 #include "neuroloop/scenario/scenario.hpp"
 #include "provenance.hpp"
 #include "realtime_lag.hpp"
@@ -30,6 +31,7 @@ struct run_profile {
     realtime_lag lag;       ///< --realtime: each step's lag
     bool fell_behind = false;  ///< --realtime: some step ended past realtime_lag::bound_ms
     std::size_t filmed_skipped = 0;  ///< filmed frames not taken while behind
+    std::optional<neuroloop_ros2_counts> ros2;  ///< with a ros2: section
     std::size_t render_frames = 0;
     struct video_info {
         std::string path, codec, error;  ///< error: the first encoding or writing failure

@@ -16,6 +16,7 @@
 #include "neuroloop/io/report_html.hpp"
 #include "neuroloop/loop/live_view.hpp"
 #include "progress.hpp"
+#include "ros2_bridge.hpp"
 #include "provenance.hpp"
 #include "run_directory.hpp"
 #include "summary.hpp"
@@ -62,10 +63,13 @@ struct trial::impl {
     std::string failure;
     bool finished = false, stopped = false;
     live_view* live = nullptr;
+    std::unique_ptr<ros2_bridge> ros2;
 
     impl(const scenario::scenario_spec& s, const run_options& o)
         : opt(o),
           state(build_trial(s, {o.duration_s, o.seed, o.video}), o.threads) {
+        // before the traced signals are chosen: its command channels are outputs the wiring shows
+        if (s.ros2) ros2 = std::make_unique<ros2_bridge>(*s.ros2, state);
         recorder::traced_signals(state.model().spec, state.signals());  // a pattern that matches nothing is bad input now, not at the start
     }
 
@@ -165,6 +169,7 @@ void trial::impl::fill_profile() {
     prof.world_ode_s = p.world.ode_seconds();
     prof.render_frames = p.rig->frames_rendered();
     prof.filmed_skipped = p.rig->filmed_skipped();
+    if (ros2) prof.ros2 = ros2->counts();
     if (video) prof.encode_s = video->writer().encode_seconds();
 }
 
@@ -236,6 +241,7 @@ bool trial::impl::advance() {
         rec->flush();
         for (auto& [camera, sensor] : p.sensors) sensor->flush();
     }
+    if (ros2) ros2->between_steps(state);
     const bool pacing = live ? live->realtime() : opt.realtime;
     if (pacing != prompt) {
         // a paced step is late by however long its thread waits for a core once woken: on

@@ -141,6 +141,22 @@ scenario_spec read_root(const yaml_value& root, const std::string& file) {
         s.trace_signals.emplace();
         for (const auto& pattern : traced->items()) s.trace_signals->emplace_back(pattern.as_string(), pattern.loc());
     }
+    if (const auto ros2 = root.get("ros2")) {
+        // `ros2: true` for the defaults, or a map of them
+        ros2_spec r;
+        r.loc = ros2->loc();
+        if (ros2->is_map()) {
+            r.domain_id = static_cast<std::uint32_t>(ros2->number("domain_id", 0, 0, 232));
+            r.ns = ros2->string("namespace", "");
+            if (!r.ns.empty() && (r.ns.front() != '/' || r.ns.back() == '/' || r.ns.find_first_not_of("/abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_") != std::string::npos))
+                ros2->at("namespace").fail(fmt::format("'{}' is not a ROS 2 namespace", r.ns), "/name, of letters, digits, _ and /");
+            r.rate_hz = ros2->number("rate_hz", r.rate_hz, 0.1, 1000);
+            ros2->finish();
+        } else if (!ros2->as_bool()) {
+            r.loc = {};
+        }
+        if (!r.loc.file.empty()) s.ros2 = r;
+    }
     if (const auto figure = root.get("figure")) {
         // a kind by name, drawn by the project's own script: a scene never names a program to run
         s.figure = figure->as_string();

@@ -16,6 +16,14 @@
 
 namespace neuroloop::scenario {
 
+/// The scene's `ros2:` section: its sensors and motors as ROS 2 topics (src/loop/ros2_bridge.hpp).
+struct ros2_spec {
+    std::uint32_t domain_id = 0;  ///< ROS_DOMAIN_ID
+    std::string ns;               ///< "" or "/name": what the robots' topics are put under
+    double rate_hz = 50;          ///< how often each topic is published, in simulated time
+    core::source_loc loc;
+};
+
 struct scenario_spec {
     std::string file;   ///< as given
     /// the scene as read, when that is not the file's content (given as text, or with
@@ -44,6 +52,7 @@ struct scenario_spec {
     /// the signals traces.csv records, as glob patterns (`world.dog.*`) with where each was
     /// written; nullopt: every signal
     std::optional<std::vector<std::pair<std::string, core::source_loc>>> trace_signals;
+    std::optional<ros2_spec> ros2;
 };
 
 /// Reads a scenario and the brain file it names; throws core::input_error with file:line:col.

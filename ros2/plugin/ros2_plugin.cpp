@@ -1,0 +1,191 @@
+// The DDS side of the ROS 2 bridge, on Eclipse Cyclone DDS, the DDS of ROS 2 Humble and Jazzy
+// (rmw_cyclonedds). Topics and types are named as ROS 2 maps its own onto DDS: topic /x is the
+// DDS topic rt/x, message pkg/msg/T the type pkg::msg::dds_::T_ (ros2/idl/), serialized as XCDR1;
+// the QoS are the profiles ROS 2 nodes use for the same topics, so that `ros2 topic echo`, rviz2
+// and `ros2 bag record` see them with their defaults.
+#include <dds/dds.h>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "neuroloop/ros2/plugin_api.hpp"
+#include "rosgraph_msgs.h"
+#include "sensor_msgs.h"
+#include "std_msgs.h"
+#include "tf2_msgs.h"
+
+namespace {
+
+/// rmw_qos_profile_default: reliable, volatile, keep last `depth`.
+dds_qos_t* ros_default_qos(int32_t depth) {
+    dds_qos_t* q = dds_create_qos();
+    dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_MSECS(100));
+    dds_qset_durability(q, DDS_DURABILITY_VOLATILE);
+    dds_qset_history(q, DDS_HISTORY_KEEP_LAST, depth);
+    return q;
+}
+
+struct robot {
+    std::string name;
+    std::vector<std::string> joints, commanded, frames;
+    std::vector<char*> joint_names;  ///< into `joints`, for the message's sequence
+    dds_entity_t states = 0, tf = 0, commands = 0;
+    std::vector<geometry_msgs_msg_dds__TransformStamped_> transforms;
+};
+
+struct bridge {
+    dds_entity_t participant = 0, clock = 0, tf_topic = 0, tf = 0;
+    std::string ns;
+    std::vector<std::unique_ptr<robot>> robots;
+    neuroloop_ros2_counts counts;
+    std::string world_frame = "world";
+};
+
+builtin_interfaces_msg_dds__Time_ ros_time(std::int64_t t_ns) {
+    return {static_cast<int32_t>(t_ns / 1000000000), static_cast<uint32_t>(t_ns % 1000000000)};
+}
+
+dds_entity_t writer(dds_entity_t participant, const dds_topic_descriptor_t* type, const std::string& topic, int32_t depth) {
+    const dds_entity_t t = dds_create_topic(participant, type, ("rt" + topic).c_str(), nullptr, nullptr);
+    if (t < 0) return t;
+    dds_qos_t* q = ros_default_qos(depth);
+    const dds_entity_t w = dds_create_writer(participant, t, q, nullptr);
+    dds_delete_qos(q);
+    return w;
+}
+
+void* open(std::uint32_t domain_id, const char* ns, char* error, std::size_t error_size) {
+    auto b = std::make_unique<bridge>();
+    b->ns = ns ? ns : "";
+    b->participant = dds_create_participant(domain_id, nullptr, nullptr);
+    if (b->participant < 0) {
+        std::snprintf(error, error_size, "cannot join DDS domain %u: %s", domain_id, dds_strretcode(b->participant));
+        return nullptr;
+    }
+    // sim time for every node that sets use_sim_time; rclcpp reads it best effort, depth 1
+    b->clock = writer(b->participant, &rosgraph_msgs_msg_dds__Clock__desc, "/clock", 1);
+    // tf2_ros's dynamic broadcaster: reliable, volatile, depth 100
+    b->tf = writer(b->participant, &tf2_msgs_msg_dds__TFMessage__desc, "/tf", 100);
+    if (b->clock < 0 || b->tf < 0) {
+        std::snprintf(error, error_size, "cannot create the /clock and /tf writers: %s", dds_strretcode(b->clock < 0 ? b->clock : b->tf));
+        dds_delete(b->participant);
+        return nullptr;
+    }
+    return b.release();
+}
+
+int add_robot(void* p, const char* name, const char* const* joints, std::size_t n_joints, const char* const* commanded, std::size_t n_commanded,
+              const char* const* links, std::size_t n_links) {
+    auto& b = *static_cast<bridge*>(p);
+    auto r = std::make_unique<robot>();
+    r->name = name;
+    r->joints.assign(joints, joints + n_joints);
+    r->commanded.assign(commanded, commanded + n_commanded);
+    for (std::size_t i = 0; i < n_links; ++i) r->frames.push_back(r->name + "/" + links[i]);
+    for (auto& j : r->joints) r->joint_names.push_back(j.data());
+    const std::string base = b.ns + "/" + r->name;
+    r->states = writer(b.participant, &sensor_msgs_msg_dds__JointState__desc, base + "/joint_states", 10);
+    if (!r->commanded.empty()) {
+        // as ros2_control's forward command controllers take them: one value per joint, in order
+        const dds_entity_t t = dds_create_topic(b.participant, &std_msgs_msg_dds__Float64MultiArray__desc, ("rt" + base + "/joint_commands").c_str(), nullptr, nullptr);
+        dds_qos_t* q = ros_default_qos(10);
+        r->commands = t < 0 ? t : dds_create_reader(b.participant, t, q, nullptr);
+        dds_delete_qos(q);
+    }
+    if (r->states < 0 || r->commands < 0) return -1;
+    r->transforms.resize(r->frames.size());
+    for (std::size_t i = 0; i < r->frames.size(); ++i) {
+        auto& tf = r->transforms[i];
+        tf = {};
+        tf.header.frame_id = b.world_frame.data();
+        tf.child_frame_id = r->frames[i].data();
+    }
+    b.robots.push_back(std::move(r));
+    return static_cast<int>(b.robots.size() - 1);
+}
+
+void publish_clock(void* p, std::int64_t t_ns) {
+    auto& b = *static_cast<bridge*>(p);
+    rosgraph_msgs_msg_dds__Clock_ c{ros_time(t_ns)};
+    if (dds_write(b.clock, &c) == DDS_RETCODE_OK) ++b.counts.published;
+}
+
+void publish_joint_state(void* p, int i, std::int64_t t_ns, const double* q, const double* v, const double* effort) {
+    auto& b = *static_cast<bridge*>(p);
+    auto& r = *b.robots[static_cast<std::size_t>(i)];
+    const auto n = static_cast<uint32_t>(r.joints.size());
+    sensor_msgs_msg_dds__JointState_ s{};
+    s.header.stamp = ros_time(t_ns);
+    s.header.frame_id = const_cast<char*>("");
+    s.name = {n, n, r.joint_names.data(), false};
+    s.position = {n, n, const_cast<double*>(q), false};
+    s.velocity = {n, n, const_cast<double*>(v), false};
+    // no effort where the run measures none: ROS 2 allows the empty array
+    const uint32_t ne = effort ? n : 0;
+    s.effort = {ne, ne, const_cast<double*>(effort), false};
+    if (dds_write(r.states, &s) == DDS_RETCODE_OK) ++b.counts.published;
+}
+
+void publish_tf(void* p, int i, std::int64_t t_ns, const double* poses) {
+    auto& b = *static_cast<bridge*>(p);
+    auto& r = *b.robots[static_cast<std::size_t>(i)];
+    for (std::size_t k = 0; k < r.transforms.size(); ++k) {
+        auto& tf = r.transforms[k];
+        const double* x = poses + 7 * k;
+        tf.header.stamp = ros_time(t_ns);
+        tf.transform.translation = {x[0], x[1], x[2]};
+        tf.transform.rotation = {x[3], x[4], x[5], x[6]};
+    }
+    const auto n = static_cast<uint32_t>(r.transforms.size());
+    tf2_msgs_msg_dds__TFMessage_ m{{n, n, r.transforms.data(), false}};
+    if (dds_write(b.tf, &m) == DDS_RETCODE_OK) ++b.counts.published;
+}
+
+int take_commands(void* p, int i, double* out) {
+    auto& b = *static_cast<bridge*>(p);
+    auto& r = *b.robots[static_cast<std::size_t>(i)];
+    if (r.commanded.empty()) return 0;
+    constexpr int batch = 16;
+    void* samples[batch] = {};
+    dds_sample_info_t infos[batch];
+    int got = 0;
+    // everything that came since the last step: the newest valid one counts, the others are replaced
+    for (;;) {
+        const dds_return_t n = dds_take(r.commands, samples, infos, batch, batch);
+        if (n <= 0) break;
+        for (int k = 0; k < n; ++k) {
+            if (!infos[k].valid_data) continue;
+            const auto& m = *static_cast<const std_msgs_msg_dds__Float64MultiArray_*>(samples[k]);
+            bool ok = m.data._length == r.commanded.size();
+            for (uint32_t j = 0; ok && j < m.data._length; ++j) ok = std::isfinite(m.data._buffer[j]);
+            if (!ok) {
+                ++b.counts.commands_dropped;
+                continue;
+            }
+            if (got) ++b.counts.commands_replaced;
+            for (uint32_t j = 0; j < m.data._length; ++j) out[j] = m.data._buffer[j];
+            got = 1;
+        }
+        dds_return_loan(r.commands, samples, n);
+        if (n < batch) break;
+    }
+    b.counts.commands_taken += static_cast<std::uint64_t>(got);
+    return got;
+}
+
+void counts(void* p, neuroloop_ros2_counts* out) { *out = static_cast<bridge*>(p)->counts; }
+
+void close(void* p) {
+    auto* b = static_cast<bridge*>(p);
+    dds_delete(b->participant);
+    delete b;
+}
+
+const neuroloop_ros2_api api = {neuroloop_ros2_api_version, open, add_robot, publish_clock, publish_joint_state, publish_tf, take_commands, counts, close};
+
+}  // namespace
+
+extern "C" __attribute__((visibility("default"))) const neuroloop_ros2_api* neuroloop_ros2(void) { return &api; }

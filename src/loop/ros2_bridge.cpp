@@ -1,0 +1,90 @@
+#include "ros2_bridge.hpp"
+
+#include <dlfcn.h>
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "trial_parts.hpp"
+
+namespace neuroloop::loop {
+
+ros2_bridge::ros2_bridge(const scenario::ros2_spec& spec, trial_state& state) : rate_hz_(spec.rate_hz) {
+    lib_ = ::dlopen(NEUROLOOP_ROS2_PLUGIN, RTLD_NOW | RTLD_LOCAL);
+    if (!lib_) throw core::input_error(spec.loc, fmt::format("ROS 2 needs the bridge plugin, which did not load: {}", ::dlerror()), "a build with Cyclone DDS (tools/setup.sh installs cyclonedds-dev)");
+    const auto entry = reinterpret_cast<const neuroloop_ros2_api* (*)()>(::dlsym(lib_, "neuroloop_ros2"));
+    api_ = entry ? entry() : nullptr;
+    if (!api_ || api_->version != neuroloop_ros2_api_version) throw core::input_error(spec.loc, "the ROS 2 bridge plugin is of another version", "the plugin built with this neuroloop");
+    char error[256] = {};
+    bridge_ = api_->open(spec.domain_id, spec.ns.c_str(), error, sizeof error);
+    if (!bridge_) throw core::input_error(spec.loc, fmt::format("ROS 2: {}", error), "a machine where DDS can open its sockets");
+    auto& p = state.engine();
+    const auto who = p.bus.declare_component("ros2 bridge", spec.loc, spec.rate_hz);
+    for (const auto& name : p.world.robot_names()) {
+        const auto* m = p.world.robot_model_of(name);
+        robot r;
+        r.name = name;
+        std::vector<std::string> joints, commanded;
+        for (const auto& j : m->joints) {
+            const auto angle = p.bus.find(fmt::format("world.{}.{}.angle", name, j.name));
+            if (!j.actuated() || !angle) continue;
+            joints.push_back(j.name);
+            r.angle.push_back(*angle);
+            r.velocity.push_back(*p.bus.find(fmt::format("world.{}.{}.velocity", name, j.name)));
+            if (const auto cmd = p.bus.find(fmt::format("cmd.{}.{}", name, j.name))) {
+                commanded.push_back(j.name);
+                r.command.push_back(p.bus.declare_output(fmt::format("cmd.{}.{}", name, j.name), who, p.bus.read(*cmd), spec.loc));
+            }
+        }
+        for (const auto& l : m->links) r.links.push_back(l.name);
+        const auto cstrs = [](const std::vector<std::string>& v) {
+            std::vector<const char*> out;
+            for (const auto& s : v) out.push_back(s.c_str());
+            return out;
+        };
+        const auto j = cstrs(joints), c = cstrs(commanded), l = cstrs(r.links);
+        r.index = api_->add_robot(bridge_, name.c_str(), j.data(), j.size(), c.data(), c.size(), l.data(), l.size());
+        if (r.index < 0) throw core::input_error(spec.loc, fmt::format("ROS 2: cannot create the topics of robot '{}'", name), "robot names that are ROS 2 names");
+        r.q.resize(joints.size()), r.v.resize(joints.size()), r.poses.resize(7 * r.links.size()), r.received.resize(commanded.size());
+        robots_.push_back(std::move(r));
+    }
+}
+
+ros2_bridge::~ros2_bridge() {
+    if (bridge_) api_->close(bridge_);
+    if (lib_) ::dlclose(lib_);
+}
+
+void ros2_bridge::between_steps(trial_state& state) {
+    auto& p = state.engine();
+    const core::tick t = p.world_until, step = p.model->step;
+    // commands first: what came during the step drives the next one
+    for (auto& r : robots_)
+        if (!r.command.empty() && api_->take_commands(bridge_, r.index, r.received.data()))
+            for (std::size_t k = 0; k < r.command.size(); ++k) p.bus.set(r.command[k], r.received[k]);
+    const auto frame_at = [&](core::tick u) { return std::floor(core::to_s(u) * rate_hz_ + 1e-9); };
+    if (t != step && frame_at(t) == frame_at(t - step)) return;
+    const std::int64_t t_ns = static_cast<std::int64_t>(t) * 1000;  // ticks are µs
+    api_->publish_clock(bridge_, t_ns);
+    for (auto& r : robots_) {
+        // what the world published at the end of this step: traces.csv's values for it
+        for (std::size_t k = 0; k < r.angle.size(); ++k) r.q[k] = p.bus.read(r.angle[k]), r.v[k] = p.bus.read(r.velocity[k]);
+        api_->publish_joint_state(bridge_, r.index, t_ns, r.q.data(), r.v.data(), nullptr);
+        for (std::size_t k = 0; k < r.links.size(); ++k) {
+            const auto pose = p.world.link_pose(r.name, r.links[k]);
+            const Eigen::Quaterniond q(pose.rotation());
+            const double x[7] = {pose.translation().x(), pose.translation().y(), pose.translation().z(), q.x(), q.y(), q.z(), q.w()};
+            std::copy(x, x + 7, r.poses.begin() + static_cast<std::ptrdiff_t>(7 * k));
+        }
+        api_->publish_tf(bridge_, r.index, t_ns, r.poses.data());
+    }
+}
+
+neuroloop_ros2_counts ros2_bridge::counts() const {
+    neuroloop_ros2_counts c;
+    api_->counts(bridge_, &c);
+    return c;
+}
+
+}  // namespace neuroloop::loop

@@ -1,0 +1,48 @@
+#pragma once
+// A trial's `ros2:` section (or `run --ros2`): between loop steps, at the section's rate in
+// simulated time, /clock, each robot's /<robot>/joint_states and /tf of its links go out as
+// ROS 2 topics; /<robot>/joint_commands (std_msgs/Float64MultiArray, one value per commanded
+// joint, in joint_states' order of them) comes in and sets the robot's joint commands, which hold
+// until the next message. The DDS side is a plugin (include/neuroloop/ros2/plugin_api.hpp)
+// loaded here, so that a trial without the section loads no DDS.
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "neuroloop/loop/trial_state.hpp"
+#include "neuroloop/ros2/plugin_api.hpp"
+#include "neuroloop/scenario/scenario.hpp"
+
+namespace neuroloop::loop {
+
+class ros2_bridge {
+public:
+    /// Loads the plugin, joins the domain and claims the commanded joints' command channels
+    /// (a scene whose motor program writes them already is bad input). Throws input_error at
+    /// the section when the plugin or DDS is not there.
+    ros2_bridge(const scenario::ros2_spec& spec, trial_state& state);
+    ~ros2_bridge();
+    ros2_bridge(const ros2_bridge&) = delete;
+    ros2_bridge& operator=(const ros2_bridge&) = delete;
+
+    /// After each loop step: publishes what is due and applies the commands that came.
+    void between_steps(trial_state& state);
+    neuroloop_ros2_counts counts() const;
+
+private:
+    struct robot {
+        std::string name;
+        int index = -1;  ///< the plugin's
+        std::vector<std::size_t> angle, velocity, command;  ///< bus channels
+        std::vector<std::string> links;
+        std::vector<double> q, v, poses, received;
+    };
+    void* lib_ = nullptr;
+    const neuroloop_ros2_api* api_ = nullptr;
+    void* bridge_ = nullptr;
+    double rate_hz_;
+    std::vector<robot> robots_;
+};
+
+}  // namespace neuroloop::loop
