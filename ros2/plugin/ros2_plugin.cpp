@@ -5,6 +5,7 @@
 // and `ros2 bag record` see them with their defaults.
 #include <dds/dds.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -36,10 +37,18 @@ struct robot {
     std::vector<geometry_msgs_msg_dds__TransformStamped_> transforms;
 };
 
+struct camera {
+    std::string frame;
+    dds_entity_t image = 0, info = 0;
+    sensor_msgs_msg_dds__CameraInfo_ calibration{};
+    std::uint32_t width = 0, height = 0;
+};
+
 struct bridge {
     dds_entity_t participant = 0, clock = 0, tf_topic = 0, tf = 0;
     std::string ns;
     std::vector<std::unique_ptr<robot>> robots;
+    std::vector<std::unique_ptr<camera>> cameras;
     neuroloop_ros2_counts counts;
     std::string world_frame = "world";
 };
@@ -105,6 +114,44 @@ int add_robot(void* p, const char* name, const char* const* joints, std::size_t 
     }
     b.robots.push_back(std::move(r));
     return static_cast<int>(b.robots.size() - 1);
+}
+
+int add_camera(void* p, const char* name, const char* frame, std::uint32_t width, std::uint32_t height, double f_px) {
+    auto& b = *static_cast<bridge*>(p);
+    auto c = std::make_unique<camera>();
+    c->frame = frame, c->width = width, c->height = height;
+    const std::string base = b.ns + "/" + name;
+    // image_transport's raw topics, with rmw_qos_profile_default as image_transport publishes them
+    c->image = writer(b.participant, &sensor_msgs_msg_dds__Image__desc, base + "/image_raw", 10);
+    c->info = writer(b.participant, &sensor_msgs_msg_dds__CameraInfo__desc, base + "/camera_info", 10);
+    if (c->image < 0 || c->info < 0) return -1;
+    auto& k = c->calibration;
+    k.header.frame_id = c->frame.data();
+    k.width = width, k.height = height;
+    k.distortion_model = const_cast<char*>("plumb_bob");
+    k.d = {0, 0, nullptr, false};
+    const double cx = (width - 1) / 2.0, cy = (height - 1) / 2.0;
+    const double K[9] = {f_px, 0, cx, 0, f_px, cy, 0, 0, 1}, R[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1}, P[12] = {f_px, 0, cx, 0, 0, f_px, cy, 0, 0, 0, 1, 0};
+    std::copy(K, K + 9, k.k), std::copy(R, R + 9, k.r), std::copy(P, P + 12, k.p);
+    b.cameras.push_back(std::move(c));
+    return static_cast<int>(b.cameras.size() - 1);
+}
+
+void publish_image(void* p, int i, std::int64_t t_ns, const unsigned char* rgb) {
+    auto& b = *static_cast<bridge*>(p);
+    auto& c = *b.cameras[static_cast<std::size_t>(i)];
+    sensor_msgs_msg_dds__Image_ m{};
+    m.header.stamp = ros_time(t_ns);
+    m.header.frame_id = c.frame.data();
+    m.height = c.height, m.width = c.width;
+    m.encoding = const_cast<char*>("rgb8");
+    m.is_bigendian = 0;
+    m.step = 3 * c.width;
+    const uint32_t n = m.step * c.height;
+    m.data = {n, n, const_cast<unsigned char*>(rgb), false};
+    if (dds_write(c.image, &m) == DDS_RETCODE_OK) ++b.counts.published;
+    c.calibration.header.stamp = m.header.stamp;
+    if (dds_write(c.info, &c.calibration) == DDS_RETCODE_OK) ++b.counts.published;
 }
 
 void publish_clock(void* p, std::int64_t t_ns) {
@@ -184,7 +231,7 @@ void close(void* p) {
     delete b;
 }
 
-const neuroloop_ros2_api api = {neuroloop_ros2_api_version, open, add_robot, publish_clock, publish_joint_state, publish_tf, take_commands, counts, close};
+const neuroloop_ros2_api api = {neuroloop_ros2_api_version, open, add_robot, publish_clock, publish_joint_state, publish_tf, add_camera, publish_image, take_commands, counts, close};
 
 }  // namespace
 

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include <fmt/format.h>
+#include <opencv2/imgproc.hpp>
 
 #include "trial_parts.hpp"
 
@@ -32,7 +33,8 @@ ros2_bridge::ros2_bridge(const scenario::ros2_spec& spec, trial_state& state) : 
             joints.push_back(j.name);
             r.angle.push_back(*angle);
             r.velocity.push_back(*p.bus.find(fmt::format("world.{}.{}.velocity", name, j.name)));
-            if (const auto cmd = p.bus.find(fmt::format("cmd.{}.{}", name, j.name))) {
+            // a joint a motor program or transfer function drives keeps its driver: ROS 2 commands the others
+            if (const auto cmd = p.bus.find(fmt::format("cmd.{}.{}", name, j.name)); cmd && !p.bus.writer(*cmd)) {
                 commanded.push_back(j.name);
                 r.command.push_back(p.bus.declare_output(fmt::format("cmd.{}.{}", name, j.name), who, p.bus.read(*cmd), spec.loc));
             }
@@ -49,6 +51,16 @@ ros2_bridge::ros2_bridge(const scenario::ros2_spec& spec, trial_state& state) : 
         r.q.resize(joints.size()), r.v.resize(joints.size()), r.poses.resize(7 * r.links.size()), r.received.resize(commanded.size());
         robots_.push_back(std::move(r));
     }
+    for (std::size_t i = 0; i < p.rig->size(); ++i) {
+        const auto& c = p.rig->spec(i);
+        if (c.robot.empty()) continue;  // the robots' eyes; the observer films
+        p.rig->deliver_to_sensors(i);    // drawn, and delivered after its latency, even where no sensor reads it
+        const double f_px = c.width / 2.0 / std::tan(c.hfov_deg * M_PI / 360);
+        const int k = api_->add_camera(bridge_, c.name.c_str(), fmt::format("{}/{}", c.robot, c.link).c_str(), static_cast<std::uint32_t>(c.width),
+                                       static_cast<std::uint32_t>(c.height), f_px);
+        if (k < 0) throw core::input_error(spec.loc, fmt::format("ROS 2: cannot create the topics of camera '{}'", c.name), "camera names that are ROS 2 names");
+        cameras_.push_back({i, k, cv::Mat(c.height, c.width, CV_8UC3)});
+    }
 }
 
 ros2_bridge::~ros2_bridge() {
@@ -63,6 +75,12 @@ void ros2_bridge::between_steps(trial_state& state) {
     for (auto& r : robots_)
         if (!r.command.empty() && api_->take_commands(bridge_, r.index, r.received.data()))
             for (std::size_t k = 0; k < r.command.size(); ++k) p.bus.set(r.command[k], r.received[k]);
+    // a frame as the sensors get it, stamped with when it was taken
+    for (auto& c : cameras_)
+        if (p.rig->delivered(c.rig_index)) {
+            cv::cvtColor(p.rig->image(c.rig_index), c.rgb, cv::COLOR_BGR2RGB);
+            api_->publish_image(bridge_, c.index, static_cast<std::int64_t>(p.rig->delivered_at(c.rig_index)) * 1000, c.rgb.data);
+        }
     const auto frame_at = [&](core::tick u) { return std::floor(core::to_s(u) * rate_hz_ + 1e-9); };
     if (t != step && frame_at(t) == frame_at(t - step)) return;
     const std::int64_t t_ns = static_cast<std::int64_t>(t) * 1000;  // ticks are µs

@@ -1,14 +1,18 @@
 #pragma once
 // A trial's `ros2:` section (or `run --ros2`): between loop steps, at the section's rate in
 // simulated time, /clock, each robot's /<robot>/joint_states and /tf of its links go out as
-// ROS 2 topics; /<robot>/joint_commands (std_msgs/Float64MultiArray, one value per commanded
+// ROS 2 topics, and each robot camera's frames as /<camera>/image_raw with its camera_info as
+// they are delivered; /<robot>/joint_commands (std_msgs/Float64MultiArray, one value per commanded
 // joint, in joint_states' order of them) comes in and sets the robot's joint commands, which hold
-// until the next message. The DDS side is a plugin (include/neuroloop/ros2/plugin_api.hpp)
+// until the next message. A joint that a motor program or transfer function drives is not
+// commanded from ROS 2. The DDS side is a plugin (include/neuroloop/ros2/plugin_api.hpp)
 // loaded here, so that a trial without the section loads no DDS.
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include <opencv2/core/mat.hpp>
 
 #include "neuroloop/loop/trial_state.hpp"
 #include "neuroloop/ros2/plugin_api.hpp"
@@ -18,9 +22,8 @@ namespace neuroloop::loop {
 
 class ros2_bridge {
 public:
-    /// Loads the plugin, joins the domain and claims the commanded joints' command channels
-    /// (a scene whose motor program writes them already is bad input). Throws input_error at
-    /// the section when the plugin or DDS is not there.
+    /// Loads the plugin, joins the domain and claims the command channels no other component
+    /// writes. Throws input_error at the section when the plugin or DDS is not there.
     ros2_bridge(const scenario::ros2_spec& spec, trial_state& state);
     ~ros2_bridge();
     ros2_bridge(const ros2_bridge&) = delete;
@@ -43,6 +46,12 @@ private:
     void* bridge_ = nullptr;
     double rate_hz_;
     std::vector<robot> robots_;
+    struct camera {
+        std::size_t rig_index;
+        int index = -1;
+        cv::Mat rgb;
+    };
+    std::vector<camera> cameras_;
 };
 
 }  // namespace neuroloop::loop

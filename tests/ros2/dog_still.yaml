@@ -14,3 +14,5 @@ world:
   objects:
     - {name: floor, kind: ground}
 ros2: {domain_id: 0, rate_hz: 100}
+cameras:
+  - {name: nose, robot: dog, link: nose_camera, width: 64, height: 48, fov_deg: 60, rate_hz: 10}

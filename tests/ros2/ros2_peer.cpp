@@ -1,8 +1,11 @@
 // A ROS 2 node's view of a running trial, written against Cyclone DDS alone (a separate process,
 // as a ROS 2 node on rmw_cyclonedds would be), for tests/ros2:
-//   ros2_peer listen DOMAIN SECONDS ROBOT OUT    what /clock, /ROBOT/joint_states and /tf carry,
+//   ros2_peer listen DOMAIN SECONDS ROBOT OUT [CAMERA]
+//                                                 what /clock, /ROBOT/joint_states and /tf carry,
 //                                                 as rows of OUT, and the serialized bytes of the
-//                                                 first sample of each
+//                                                 first sample of each; with CAMERA, its
+//                                                 image_raw and camera_info too, and its last
+//                                                 image as OUT.ppm
 //   ros2_peer command DOMAIN SECONDS ROBOT J=V..  publishes /ROBOT/joint_commands at 50 Hz: the
 //                                                 named joints at V, the others where the first
 //                                                 joint_states put them
@@ -64,15 +67,19 @@ std::string first_bytes(dds_entity_t raw) {
 
 std::int64_t ns(const builtin_interfaces_msg_dds__Time_& t) { return static_cast<std::int64_t>(t.sec) * 1000000000 + t.nanosec; }
 
-int listen(dds_entity_t pp, double seconds, const std::string& robot, const char* out_path) {
+int listen(dds_entity_t pp, double seconds, const std::string& robot, const char* out_path, const char* camera) {
     const auto clock = reader(pp, &rosgraph_msgs_msg_dds__Clock__desc, "/clock", 1000);
     const auto clock_raw = reader(pp, &rosgraph_msgs_msg_dds__Clock__desc, "/clock", 1);
     const auto states = reader(pp, &sensor_msgs_msg_dds__JointState__desc, "/" + robot + "/joint_states", 1000);
     const auto states_raw = reader(pp, &sensor_msgs_msg_dds__JointState__desc, "/" + robot + "/joint_states", 1);
     const auto tf = reader(pp, &tf2_msgs_msg_dds__TFMessage__desc, "/tf", 1000);
+    const auto images = camera ? reader(pp, &sensor_msgs_msg_dds__Image__desc, std::string("/") + camera + "/image_raw", 100) : 0;
+    const auto infos_r = camera ? reader(pp, &sensor_msgs_msg_dds__CameraInfo__desc, std::string("/") + camera + "/camera_info", 100) : 0;
     FILE* out = std::fopen(out_path, "w");
     if (!out) return 1;
     std::string clock_hex, states_hex;
+    std::vector<unsigned char> last_image;
+    std::uint32_t last_w = 0, last_h = 0;
     const auto end = clock_type::now() + std::chrono::duration<double>(seconds);
     void* samples[64] = {};
     dds_sample_info_t infos[64];
@@ -97,12 +104,33 @@ int listen(dds_entity_t pp, double seconds, const std::string& robot, const char
                 std::fprintf(out, "tf,%lld,%u,%s,%s,%.17g,%.17g,%.17g\n", static_cast<long long>(ns(t0.header.stamp)), m.transforms._length, t0.header.frame_id,
                              t0.child_frame_id, t0.transform.translation.x, t0.transform.translation.y, t0.transform.translation.z);
             }
+        if (camera) {
+            for (int n; (n = dds_take(images, samples, infos, 64, 64)) > 0; dds_return_loan(images, samples, n))
+                for (int k = 0; k < n; ++k) {
+                    if (!infos[k].valid_data) continue;
+                    const auto& m = *static_cast<sensor_msgs_msg_dds__Image_*>(samples[k]);
+                    std::fprintf(out, "image,%lld,%u,%u,%s,%u,%s\n", static_cast<long long>(ns(m.header.stamp)), m.width, m.height, m.encoding, m.step, m.header.frame_id);
+                    last_image.assign(m.data._buffer, m.data._buffer + m.data._length), last_w = m.width, last_h = m.height;
+                }
+            for (int n; (n = dds_take(infos_r, samples, infos, 64, 64)) > 0; dds_return_loan(infos_r, samples, n))
+                for (int k = 0; k < n; ++k) {
+                    if (!infos[k].valid_data) continue;
+                    const auto& m = *static_cast<sensor_msgs_msg_dds__CameraInfo_*>(samples[k]);
+                    std::fprintf(out, "camera_info,%lld,%u,%u,%.17g,%.17g,%.17g\n", static_cast<long long>(ns(m.header.stamp)), m.width, m.height, m.k[0], m.k[2], m.k[5]);
+                }
+        }
         if (clock_hex.empty()) clock_hex = first_bytes(clock_raw);
         if (states_hex.empty()) states_hex = first_bytes(states_raw);
         std::this_thread::sleep_for(std::chrono::milliseconds(2));
     }
     std::fprintf(out, "bytes,clock,%s\nbytes,joint_states,%s\n", clock_hex.c_str(), states_hex.c_str());
     std::fclose(out);
+    if (!last_image.empty()) {
+        FILE* ppm = std::fopen((std::string(out_path) + ".ppm").c_str(), "wb");
+        std::fprintf(ppm, "P6\n%u %u\n255\n", last_w, last_h);
+        std::fwrite(last_image.data(), 1, last_image.size(), ppm);
+        std::fclose(ppm);
+    }
     return 0;
 }
 
@@ -205,7 +233,7 @@ int main(int argc, char** argv) {
     if (pp < 0) return std::fprintf(stderr, "no participant: %s\n", dds_strretcode(pp)), 1;
     const double seconds = std::atof(argv[3]);
     int r = 2;
-    if (mode == "listen" && argc == 6) r = listen(pp, seconds, argv[4], argv[5]);
+    if (mode == "listen" && (argc == 6 || argc == 7)) r = listen(pp, seconds, argv[4], argv[5], argc == 7 ? argv[6] : nullptr);
     else if (mode == "command") r = command(pp, seconds, argv[4], argc - 5, argv + 5, false);
     else if (mode == "flood") r = command(pp, seconds, argv[4], 0, nullptr, true);
     else if (mode == "discover") r = discover(pp, seconds, argv[4]);

@@ -199,3 +199,30 @@ def test_a_trial_without_ros2_loads_no_dds(tmp_path):
     maps = open(f"/proc/{q.pid}/maps").read()
     q.communicate(timeout=60)
     assert "libneuroloop_ros2" in maps and "libddsc" in maps
+
+
+def test_a_camera_frame_goes_out_as_its_image(tmp_path):
+    # the nose camera reads a picture the test draws, so the frame its sensors get is known pixel for pixel
+    import numpy as np
+    from PIL import Image
+    rng = np.random.default_rng(3)
+    picture = np.kron(rng.integers(0, 256, (6, 8, 3), dtype=np.uint8), np.ones((8, 8, 1), np.uint8))  # 48 x 64 blocks
+    Image.fromarray(picture).save(tmp_path / "seen.png")
+    # as an uncompressed video, which the camera reads without loss
+    subprocess.run(["ffmpeg", "-loglevel", "error", "-y", "-i", str(tmp_path / "seen.png"), "-vcodec", "rawvideo", "-pix_fmt", "bgr24", "-f", "avi",
+                    str(tmp_path / "seen.avi")], check=True)
+    d = domain()
+    listen = subprocess.Popen([PEER, "listen", str(d), "4", "dog", str(tmp_path / "peer.csv"), "nose"])
+    trial = run_trial(tmp_path / "run", d, 3, "--camera", f"nose={tmp_path / 'seen.avi'}")
+    listen.wait(timeout=30)
+    assert trial.returncode == 0, trial.stderr
+    rows = [line.rstrip("\n").split(",") for line in open(tmp_path / "peer.csv")]
+    images = [r for r in rows if r[0] == "image"]
+    assert len(images) >= 20, len(images)  # 10 a second
+    assert all(r[2:] == ["64", "48", "rgb8", "192", "dog/nose_camera"] for r in images), images[0]
+    assert all(int(r[1]) % 100_000_000 == 0 for r in images), "stamped when the 10 Hz camera took them"
+    info = next(r for r in rows if r[0] == "camera_info")
+    f = 32 / np.tan(np.radians(30))
+    assert [float(x) for x in info[4:]] == pytest.approx([f, 31.5, 23.5])
+    got = np.asarray(Image.open(str(tmp_path / "peer.csv") + ".ppm"))
+    assert got.shape == picture.shape and (got == picture).all()

@@ -29,6 +29,11 @@ struct neuroloop_ros2_api {
     void (*publish_joint_state)(void* bridge, int robot, std::int64_t t_ns, const double* q, const double* v, const double* effort);
     /// poses: x y z qx qy qz qw of each link, in the world frame.
     void (*publish_tf)(void* bridge, int robot, std::int64_t t_ns, const double* poses);
+    /// A camera: /<camera>/image_raw (sensor_msgs/Image, rgb8) and /<camera>/camera_info, whose
+    /// pinhole model has focal length `f_px` and its centre in the middle; frame `frame`.
+    int (*add_camera)(void* bridge, const char* camera, const char* frame, std::uint32_t width, std::uint32_t height, double f_px);
+    /// rgb: height rows of width x 3 bytes.
+    void (*publish_image)(void* bridge, int camera, std::int64_t t_ns, const unsigned char* rgb);
     /// The newest valid command since the last call, one value per commanded joint, into `out`;
     /// 0 when none came.
     int (*take_commands)(void* bridge, int robot, double* out);
@@ -36,7 +41,7 @@ struct neuroloop_ros2_api {
     void (*close)(void* bridge);
 };
 
-inline constexpr int neuroloop_ros2_api_version = 1;
+inline constexpr int neuroloop_ros2_api_version = 2;
 /// The plugin's one exported symbol.
 const neuroloop_ros2_api* neuroloop_ros2(void);
 }
