@@ -2,6 +2,7 @@
 
 #include <dlfcn.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -53,10 +54,13 @@ ros2_bridge::ros2_bridge(const scenario::ros2_spec& spec, trial_state& state) : 
     }
     for (std::size_t i = 0; i < p.rig->size(); ++i) {
         const auto& c = p.rig->spec(i);
-        if (c.robot.empty()) continue;  // the robots' eyes; the observer films
-        p.rig->deliver_to_sensors(i);    // drawn, and delivered after its latency, even where no sensor reads it
+        // the robots' eyes and what sensors read (seed 000's eye stands beside the dog); not what is only filmed
+        const bool sensed = std::any_of(p.sensors.begin(), p.sensors.end(), [&](const auto& s) { return s.first == i; });
+        if (c.robot.empty() && !sensed) continue;
+        p.rig->deliver_to_sensors(i);  // drawn, and delivered after its latency, even where no sensor reads it
         const double f_px = c.width / 2.0 / std::tan(c.hfov_deg * M_PI / 360);
-        const int k = api_->add_camera(bridge_, c.name.c_str(), fmt::format("{}/{}", c.robot, c.link).c_str(), static_cast<std::uint32_t>(c.width),
+        const std::string frame = c.robot.empty() ? c.name : fmt::format("{}/{}", c.robot, c.link);
+        const int k = api_->add_camera(bridge_, c.name.c_str(), frame.c_str(), static_cast<std::uint32_t>(c.width),
                                        static_cast<std::uint32_t>(c.height), f_px);
         if (k < 0) throw core::input_error(spec.loc, fmt::format("ROS 2: cannot create the topics of camera '{}'", c.name), "camera names that are ROS 2 names");
         cameras_.push_back({i, k, cv::Mat(c.height, c.width, CV_8UC3)});
