@@ -49,6 +49,7 @@ struct bridge {
     std::string ns;
     std::vector<std::unique_ptr<robot>> robots;
     std::vector<std::unique_ptr<camera>> cameras;
+    std::vector<dds_entity_t> image_inputs;
     neuroloop_ros2_counts counts;
     std::string world_frame = "world";
 };
@@ -191,6 +192,57 @@ void publish_tf(void* p, int i, std::int64_t t_ns, const double* poses) {
     if (dds_write(b.tf, &m) == DDS_RETCODE_OK) ++b.counts.published;
 }
 
+int add_image_input(void* p, const char* topic) {
+    auto& b = *static_cast<bridge*>(p);
+    const std::string name = topic[0] == '/' ? topic : b.ns + "/" + topic;
+    const dds_entity_t t = dds_create_topic(b.participant, &sensor_msgs_msg_dds__Image__desc, ("rt" + name).c_str(), nullptr, nullptr);
+    if (t < 0) return -1;
+    // what image_transport's raw subscribers ask for; a best-effort camera driver is matched too only with a best-effort reader
+    dds_qos_t* q = ros_default_qos(2);
+    const dds_entity_t r = dds_create_reader(b.participant, t, q, nullptr);
+    dds_delete_qos(q);
+    if (r < 0) return -1;
+    b.image_inputs.push_back(r);
+    return static_cast<int>(b.image_inputs.size() - 1);
+}
+
+int take_image(void* p, int i, std::uint32_t width, std::uint32_t height, unsigned char* out, std::int64_t* stamp_ns) {
+    auto& b = *static_cast<bridge*>(p);
+    const dds_entity_t r = b.image_inputs[static_cast<std::size_t>(i)];
+    constexpr int batch = 4;
+    void* samples[batch] = {};
+    dds_sample_info_t infos[batch];
+    int got = 0;
+    for (;;) {
+        const dds_return_t n = dds_take(r, samples, infos, batch, batch);
+        if (n <= 0) break;
+        for (int k = n - 1; k >= 0 && !got; --k) {  // the newest valid one
+            if (!infos[k].valid_data) continue;
+            const auto& m = *static_cast<const sensor_msgs_msg_dds__Image_*>(samples[k]);
+            const std::string enc = m.encoding ? m.encoding : "";
+            const bool ok = m.width == width && m.height == height && (enc == "rgb8" || enc == "bgr8") && m.step >= 3 * width &&
+                            static_cast<std::uint64_t>(m.data._length) >= static_cast<std::uint64_t>(m.step) * height;
+            if (!ok) {
+                ++b.counts.images_dropped;
+                continue;
+            }
+            for (std::uint32_t y = 0; y < height; ++y) {
+                const unsigned char* row = m.data._buffer + static_cast<std::size_t>(y) * m.step;
+                unsigned char* dst = out + static_cast<std::size_t>(y) * 3 * width;
+                if (enc == "rgb8") std::copy(row, row + 3 * width, dst);
+                else
+                    for (std::uint32_t x = 0; x < width; ++x) dst[3 * x] = row[3 * x + 2], dst[3 * x + 1] = row[3 * x + 1], dst[3 * x + 2] = row[3 * x];
+            }
+            *stamp_ns = static_cast<std::int64_t>(m.header.stamp.sec) * 1000000000 + m.header.stamp.nanosec;
+            got = 1;
+        }
+        dds_return_loan(r, samples, n);
+        if (n < batch) break;
+    }
+    b.counts.images_taken += static_cast<std::uint64_t>(got);
+    return got;
+}
+
 int take_commands(void* p, int i, double* out) {
     auto& b = *static_cast<bridge*>(p);
     auto& r = *b.robots[static_cast<std::size_t>(i)];
@@ -231,7 +283,7 @@ void close(void* p) {
     delete b;
 }
 
-const neuroloop_ros2_api api = {neuroloop_ros2_api_version, open, add_robot, publish_clock, publish_joint_state, publish_tf, add_camera, publish_image, take_commands, counts, close};
+const neuroloop_ros2_api api = {neuroloop_ros2_api_version, open, add_robot, publish_clock, publish_joint_state, publish_tf, add_camera, publish_image, add_image_input, take_image, take_commands, counts, close};
 
 }  // namespace
 

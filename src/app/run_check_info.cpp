@@ -43,19 +43,21 @@ void use_live_camera(const std::string& arg, scenario::scenario_spec& spec) {
                             name.empty() || names.empty() ? "a scene whose cameras: list has one with robot: and link:" : core::one_of(names));
 }
 
-/// A page on the network is a deliberate choice, and a browser's camera needs the page.
-void check_serving(const run_args& a, const std::string& host, const scenario::scenario_spec& spec) {
+/// A page on the network is a deliberate choice; a browser's camera needs the page, and a ROS 2 camera the scene on ROS 2.
+void check_live_inputs(const run_args& a, const std::string& host, const scenario::scenario_spec& spec) {
     if (!a.serve.empty() && !loop::loopback_address(host)) {
         if (!a.serve_remote)
             throw core::input_error({"--serve"}, fmt::format("'{}' would open the trial's controls and cameras to other machines", a.serve),
                                     "a loopback address (127.0.0.1, the default), or --serve-remote to mean it");
         fmt::print(stderr, "neuroloop: warning: serving on {}: anyone on the network who has the printed address, token included, can drive this trial\n", host);
     }
-    if (a.serve.empty())
-        for (const auto& c : spec.cameras)
-            if (c.source == render::camera_spec::browser_source)
-                throw core::input_error(c.source_loc, fmt::format("camera '{}' takes its frames from a browser, which needs the live page", c.name),
-                                        "--serve [HOST:]PORT beside it");
+    for (const auto& c : spec.cameras) {
+        if (a.serve.empty() && c.source == render::camera_spec::browser_source)
+            throw core::input_error(c.source_loc, fmt::format("camera '{}' takes its frames from a browser, which needs the live page", c.name),
+                                    "--serve [HOST:]PORT beside it");
+        if (!spec.ros2 && c.source.starts_with(render::camera_spec::ros2_source_prefix))
+            throw core::input_error(c.source_loc, fmt::format("camera '{}' reads a ROS 2 topic, which needs the scene on ROS 2", c.name), "a ros2: section, or --ros2");
+    }
 }
 
 // the scene's figure, a kind the project's own tools/plot_run.py draws (never a program the scene
@@ -124,7 +126,7 @@ int run_command(const run_args& a, const std::atomic<bool>& interrupt, loop::fir
         o.interrupt = &interrupt;
         // a bad address is found before the trial is built
         const auto address = a.serve.empty() ? std::pair<std::string, int>{} : loop::parse_serve_address(a.serve, {"--serve"});
-        check_serving(a, address.first, spec);
+        check_live_inputs(a, address.first, spec);
         loop::trial t(spec, o);
         if (ranks) ranks->ready(t.state());
         warn_unread_outputs(t);

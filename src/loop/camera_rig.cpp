@@ -36,7 +36,7 @@ camera_rig::camera_rig(std::vector<render::camera_spec> cameras, const world::wo
         cam.mount.linear() = (Eigen::AngleAxisd(c.rpy_rad[2], Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(c.rpy_rad[1], Eigen::Vector3d::UnitY()) *
                               Eigen::AngleAxisd(c.rpy_rad[0], Eigen::Vector3d::UnitX()))
                                  .toRotationMatrix();
-        if (c.source == render::camera_spec::browser_source) {
+        if (c.pushed()) {
             auto inbox = std::make_unique<sense::frame_inbox>(cv::Size(c.width, c.height));
             cam.inbox = inbox.get();
             cam.min_gap = static_cast<core::tick>(std::llround(core::ticks_per_s / (2 * c.rate_hz)));

@@ -46,7 +46,7 @@ std::vector<std::pair<std::string, std::string>> input_files(const scenario::sce
         for (const auto& [key, value] : x.settings)
             if (key.ends_with("_file")) out.emplace_back("sensor_" + key, value.text);
     for (const auto& c : spec.cameras)
-        if (!c.source.empty() && !is_device_number(c.source) && c.source != render::camera_spec::browser_source) out.emplace_back("camera_source", c.source);
+        if (!c.source.empty() && !is_device_number(c.source) && !c.pushed()) out.emplace_back("camera_source", c.source);
     // a mesh used by several links, or a file named twice, is listed once
     std::vector<std::pair<std::string, std::string>> unique;
     for (auto& e : out)

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include <fmt/format.h>
 #include <opencv2/imgproc.hpp>
@@ -54,6 +55,12 @@ ros2_bridge::ros2_bridge(const scenario::ros2_spec& spec, trial_state& state) : 
     }
     for (std::size_t i = 0; i < p.rig->size(); ++i) {
         const auto& c = p.rig->spec(i);
+        if (c.source.starts_with(render::camera_spec::ros2_source_prefix)) {
+            const std::string topic = c.source.substr(std::strlen(render::camera_spec::ros2_source_prefix));
+            const int k = api_->add_image_input(bridge_, topic.c_str());
+            if (k < 0) throw core::input_error(c.source_loc, fmt::format("ROS 2: cannot subscribe to '{}'", topic), "a ROS 2 topic name, such as /camera/image_raw");
+            inputs_.push_back({p.rig->inbox(i), k, std::vector<unsigned char>(static_cast<std::size_t>(3 * c.width * c.height))});
+        }
         // the robots' eyes and what sensors read (seed 000's eye stands beside the dog); not what is only filmed
         const bool sensed = std::any_of(p.sensors.begin(), p.sensors.end(), [&](const auto& s) { return s.first == i; });
         if (c.robot.empty() && !sensed) continue;
@@ -75,7 +82,13 @@ ros2_bridge::~ros2_bridge() {
 void ros2_bridge::between_steps(trial_state& state) {
     auto& p = state.engine();
     const core::tick t = p.world_until, step = p.model->step;
-    // commands first: what came during the step drives the next one
+    // images and commands first: what came during the step reaches the next one
+    for (auto& in : inputs_) {
+        std::int64_t stamp_ns = 0;
+        const auto size = in.inbox->size();
+        if (api_->take_image(bridge_, in.index, static_cast<std::uint32_t>(size.width), static_cast<std::uint32_t>(size.height), in.rgb.data(), &stamp_ns))
+            in.inbox->post_rgb(in.rgb.data(), static_cast<double>(stamp_ns) * 1e-9);
+    }
     for (auto& r : robots_)
         if (!r.command.empty() && api_->take_commands(bridge_, r.index, r.received.data()))
             for (std::size_t k = 0; k < r.command.size(); ++k) p.bus.set(r.command[k], r.received[k]);

@@ -5,7 +5,8 @@
 // they are delivered; /<robot>/joint_commands (std_msgs/Float64MultiArray, one value per commanded
 // joint, in joint_states' order of them) comes in and sets the robot's joint commands, which hold
 // until the next message. A joint that a motor program or transfer function drives is not
-// commanded from ROS 2. The DDS side is a plugin (include/neuroloop/ros2/plugin_api.hpp)
+// commanded from ROS 2. A camera whose source is `ros2:TOPIC` sees that sensor_msgs/Image topic's
+// frames, each at the first step after it arrives, as a device's would be. The DDS side is a plugin (include/neuroloop/ros2/plugin_api.hpp)
 // loaded here, so that a trial without the section loads no DDS.
 #include <memory>
 #include <optional>
@@ -17,6 +18,7 @@
 #include "neuroloop/loop/trial_state.hpp"
 #include "neuroloop/ros2/plugin_api.hpp"
 #include "neuroloop/scenario/scenario.hpp"
+#include "neuroloop/sense/frame_inbox.hpp"
 
 namespace neuroloop::loop {
 
@@ -52,6 +54,12 @@ private:
         cv::Mat rgb;
     };
     std::vector<camera> cameras_;
+    struct image_input {
+        sense::frame_inbox* inbox;
+        int index = -1;
+        std::vector<unsigned char> rgb;
+    };
+    std::vector<image_input> inputs_;
 };
 
 }  // namespace neuroloop::loop

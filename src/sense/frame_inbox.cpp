@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include <jpeglib.h>
+#include <opencv2/imgproc.hpp>
 
 namespace neuroloop::sense {
 
@@ -76,6 +77,16 @@ frame_inbox::verdict frame_inbox::post(std::string_view jpeg, double media_time_
     waiting_.store(true, std::memory_order_release);
     ++counts_.accepted;
     return v;
+}
+
+void frame_inbox::post_rgb(const unsigned char* rgb, double media_time_s) {
+    const cv::Mat in(size_, CV_8UC3, const_cast<unsigned char*>(rgb));
+    std::lock_guard lk(m_);
+    if (fresh_) ++counts_.replaced;
+    cv::cvtColor(in, newest_, cv::COLOR_RGB2BGR);
+    fresh_ = true, newest_media_s_ = media_time_s, newest_captured_ms_ = 0;
+    waiting_.store(true, std::memory_order_release);
+    ++counts_.accepted;
 }
 
 bool frame_inbox::read_at(double, cv::Mat& frame) {

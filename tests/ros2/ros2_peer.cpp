@@ -11,6 +11,9 @@
 //                                                 joint_states put them
 //   ros2_peer flood DOMAIN SECONDS ROBOT          commands as fast as it can, every third of the
 //                                                 wrong length and every third with a NaN
+//   ros2_peer images DOMAIN SECONDS TOPIC W H     publishes a fixed W x H rgb8 picture (pixel
+//                                                 (x, y, c) = (7x + 13y + 50c) mod 256) on TOPIC at
+//                                                 30 Hz, every fourth at the wrong size
 //   ros2_peer discover DOMAIN SECONDS OUT         the trial's DDS writers and readers: topic,
 //                                                 type and QoS, as discovery announces them
 #include <dds/dds.h>
@@ -226,6 +229,35 @@ int discover(dds_entity_t pp, double seconds, const char* out_path) {
     return 0;
 }
 
+int images(dds_entity_t pp, double seconds, const std::string& topic, std::uint32_t w, std::uint32_t h) {
+    const auto t = dds_create_topic(pp, &sensor_msgs_msg_dds__Image__desc, ("rt" + topic).c_str(), nullptr, nullptr);
+    dds_qos_t* qos = ros_default_qos(10);
+    const auto wr = dds_create_writer(pp, t, qos, nullptr);
+    dds_delete_qos(qos);
+    for (uint32_t st = 0; !(st & DDS_PUBLICATION_MATCHED_STATUS);) dds_get_status_changes(wr, &st), std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    std::vector<unsigned char> good(3 * w * h), bad(3 * (w + 1) * h, 255);
+    for (uint32_t y = 0; y < h; ++y)
+        for (uint32_t x = 0; x < w; ++x)
+            for (uint32_t c = 0; c < 3; ++c) good[3 * (y * w + x) + c] = static_cast<unsigned char>((7 * x + 13 * y + 50 * c) % 256);
+    const auto end = clock_type::now() + std::chrono::duration<double>(seconds);
+    long sent = 0;
+    while (clock_type::now() < end) {
+        const bool wrong = sent % 4 == 3;
+        sensor_msgs_msg_dds__Image_ m{};
+        m.header.frame_id = const_cast<char*>("peer_camera");
+        m.width = wrong ? w + 1 : w, m.height = h;
+        m.encoding = const_cast<char*>("rgb8");
+        m.step = 3 * m.width;
+        auto& data = wrong ? bad : good;
+        m.data = {static_cast<uint32_t>(data.size()), static_cast<uint32_t>(data.size()), data.data(), false};
+        dds_write(wr, &m);
+        ++sent;
+        std::this_thread::sleep_for(std::chrono::milliseconds(33));
+    }
+    std::printf("sent %ld\n", sent);
+    return 0;
+}
+
 int main(int argc, char** argv) {
     if (argc < 5) return std::fprintf(stderr, "usage: ros2_peer listen|command|flood DOMAIN SECONDS ROBOT ...\n"), 2;
     const std::string mode = argv[1];
@@ -237,6 +269,7 @@ int main(int argc, char** argv) {
     else if (mode == "command") r = command(pp, seconds, argv[4], argc - 5, argv + 5, false);
     else if (mode == "flood") r = command(pp, seconds, argv[4], 0, nullptr, true);
     else if (mode == "discover") r = discover(pp, seconds, argv[4]);
+    else if (mode == "images" && argc == 7) r = images(pp, seconds, argv[4], static_cast<std::uint32_t>(std::atoi(argv[5])), static_cast<std::uint32_t>(std::atoi(argv[6])));
     dds_delete(pp);
     return r;
 }

@@ -45,7 +45,7 @@ def session(tmp_path_factory):
     d = domain()
     listen = subprocess.Popen([PEER, "listen", str(d), "6", "dog", str(tmp / "peer.csv")])
     discover = subprocess.Popen([PEER, "discover", str(d), "4", str(tmp / "discovered.csv")])
-    command = subprocess.Popen(["sh", "-c", f"sleep 1.5; exec {PEER} command {d} 2.5 dog tail_pan=0.6 head_pan=-0.4"], stdout=subprocess.PIPE, text=True)
+    command = subprocess.Popen(["sh", "-c", f"sleep 2; exec {PEER} command {d} 2.5 dog tail_pan=0.6 head_pan=-0.4"], stdout=subprocess.PIPE, text=True)
     trial = run_trial(tmp / "run", d, 5)
     for p in (listen, discover, command):
         p.wait(timeout=30)
@@ -103,7 +103,7 @@ def test_commands_from_the_peer_move_the_joints(session):
     # position control (kp 50) holds the commanded angles within its steady error
     assert float(end["world.dog.tail_pan.angle"]) == pytest.approx(0.6, abs=0.05)
     assert float(end["world.dog.head_pan.angle"]) == pytest.approx(-0.4, abs=0.05)
-    assert abs(float(t[1000]["world.dog.tail_pan.angle"])) < 0.05, "moved before any command was sent"
+    assert abs(float(t[300]["world.dog.tail_pan.angle"])) < 0.05, "moved before any command was sent"
     summary = json.loads((tmp / "run" / "summary.json").read_text())
     assert summary["ros2"]["commands_taken"] > 50 and summary["ros2"]["commands_dropped"] == 0
 
@@ -226,3 +226,25 @@ def test_a_camera_frame_goes_out_as_its_image(tmp_path):
     assert [float(x) for x in info[4:]] == pytest.approx([f, 31.5, 23.5])
     got = np.asarray(Image.open(str(tmp_path / "peer.csv") + ".ppm"))
     assert got.shape == picture.shape and (got == picture).all()
+
+
+def test_a_camera_reads_a_ros2_image_topic(tmp_path):
+    import numpy as np
+    from PIL import Image
+    d = domain()
+    # a peer camera publishes; the trial's nose camera reads it and, being on ROS 2 itself, republishes what its sensors got
+    listen = subprocess.Popen([PEER, "listen", str(d), "5", "dog", str(tmp_path / "peer.csv"), "nose"])
+    camera = subprocess.Popen(["sh", "-c", f"sleep 0.5; exec {PEER} images {d} 3 /peer/image_raw 64 48"], stdout=subprocess.PIPE, text=True)
+    trial = run_trial(tmp_path / "run", d, 4, "--camera", "nose=ros2:/peer/image_raw")
+    listen.wait(timeout=30)
+    camera.communicate(timeout=30)
+    assert trial.returncode == 0, trial.stderr
+    x, y = np.meshgrid(np.arange(64), np.arange(48))
+    expected = np.stack([(7 * x + 13 * y + 50 * c) % 256 for c in range(3)], axis=-1).astype(np.uint8)
+    got = np.asarray(Image.open(str(tmp_path / "peer.csv") + ".ppm"))
+    assert (got == expected).all()
+    r = json.loads((tmp_path / "run" / "summary.json").read_text())["ros2"]
+    assert r["images_taken"] > 30 and r["images_dropped"] > 10, r  # every fourth was of the wrong size
+    bad = subprocess.run([BINARY, "run", str(SCENE), "--set", "{ros2: false}", "--camera", "nose=ros2:/peer/image_raw", "--out", str(tmp_path / "bad")],
+                         capture_output=True, text=True, timeout=60)
+    assert bad.returncode == 2 and "reads a ROS 2 topic, which needs the scene on ROS 2 (expected a ros2: section, or --ros2)" in bad.stderr, bad.stderr

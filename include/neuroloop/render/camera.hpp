@@ -26,6 +26,10 @@ struct camera_spec {
     std::string source;                  ///< a video file, device number or browser_source instead of rendering
     /// The source of a camera whose frames a browser sends to the live page's server.
     static constexpr const char* browser_source = "browser";
+    /// The source prefix of a camera that reads a ROS 2 image topic ("ros2:/camera/image_raw").
+    static constexpr const char* ros2_source_prefix = "ros2:";
+    /// Frames come from outside the process as they arrive (a browser's, a ROS 2 topic's), not from a file or device.
+    bool pushed() const { return source == browser_source || source.starts_with(ros2_source_prefix); }
     core::source_loc loc, robot_loc, rate_loc, source_loc;
 };
 

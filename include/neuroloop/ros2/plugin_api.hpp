@@ -13,6 +13,7 @@ struct neuroloop_ros2_counts {
     std::uint64_t commands_taken = 0;    ///< joint command messages applied
     std::uint64_t commands_dropped = 0;  ///< of the wrong length, or with a value that is not finite
     std::uint64_t commands_replaced = 0; ///< arrived within one loop step of a newer one
+    std::uint64_t images_taken = 0, images_dropped = 0;  ///< from image topics cameras read
 };
 
 struct neuroloop_ros2_api {
@@ -34,6 +35,12 @@ struct neuroloop_ros2_api {
     int (*add_camera)(void* bridge, const char* camera, const char* frame, std::uint32_t width, std::uint32_t height, double f_px);
     /// rgb: height rows of width x 3 bytes.
     void (*publish_image)(void* bridge, int camera, std::int64_t t_ns, const unsigned char* rgb);
+    /// A subscription to a sensor_msgs/Image topic, for a camera that reads it. Returns its index.
+    int (*add_image_input)(void* bridge, const char* topic);
+    /// The newest image since the last call, into the caller's `out` (width x height x 3 bytes,
+    /// RGB); 0 when none came. An image of another size or encoding than rgb8 and bgr8, or whose
+    /// data is shorter than its rows, is dropped and counted.
+    int (*take_image)(void* bridge, int input, std::uint32_t width, std::uint32_t height, unsigned char* out, std::int64_t* stamp_ns);
     /// The newest valid command since the last call, one value per commanded joint, into `out`;
     /// 0 when none came.
     int (*take_commands)(void* bridge, int robot, double* out);
@@ -41,7 +48,7 @@ struct neuroloop_ros2_api {
     void (*close)(void* bridge);
 };
 
-inline constexpr int neuroloop_ros2_api_version = 2;
+inline constexpr int neuroloop_ros2_api_version = 3;
 /// The plugin's one exported symbol.
 const neuroloop_ros2_api* neuroloop_ros2(void);
 }

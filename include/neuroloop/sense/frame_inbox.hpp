@@ -36,6 +36,8 @@ public:
     /// is the sender's own time stamp of the frame, and `captured_unix_ms` when its camera took
     /// it on the wall clock (0: unknown), kept for the run's record of when its frames began.
     verdict post(std::string_view jpeg, double media_time_s, double captured_unix_ms = 0);
+    /// From any thread: a frame already decoded, RGB rows of the inbox's size (a ROS 2 image).
+    void post_rgb(const unsigned char* rgb, double media_time_s);
     bool read_at(double t_s, cv::Mat& frame) override;
     /// A frame has arrived that read_at() has not taken yet.
     bool waiting() const { return waiting_.load(std::memory_order_acquire); }
