@@ -50,6 +50,13 @@ struct bridge {
     std::vector<std::unique_ptr<robot>> robots;
     std::vector<std::unique_ptr<camera>> cameras;
     std::vector<dds_entity_t> image_inputs;
+    struct external {
+        std::vector<std::string> joints;
+        dds_entity_t states = 0, commands = 0;
+        std::vector<double> out;
+    };
+    std::vector<std::unique_ptr<external>> externals;
+    std::vector<dds_entity_t> signals;
     neuroloop_ros2_counts counts;
     std::string world_frame = "world";
 };
@@ -243,6 +250,83 @@ int take_image(void* p, int i, std::uint32_t width, std::uint32_t height, unsign
     return got;
 }
 
+int add_external_robot(void* p, const char* name, const char* const* joints, std::size_t n_joints) {
+    auto& b = *static_cast<bridge*>(p);
+    auto e = std::make_unique<bridge::external>();
+    e->joints.assign(joints, joints + n_joints);
+    e->out.resize(n_joints);
+    const std::string base = b.ns + "/" + name;
+    const dds_entity_t t = dds_create_topic(b.participant, &sensor_msgs_msg_dds__JointState__desc, ("rt" + base + "/joint_states").c_str(), nullptr, nullptr);
+    dds_qos_t* q = ros_default_qos(10);
+    e->states = t < 0 ? t : dds_create_reader(b.participant, t, q, nullptr);
+    dds_delete_qos(q);
+    e->commands = writer(b.participant, &std_msgs_msg_dds__Float64MultiArray__desc, base + "/joint_commands", 10);
+    if (e->states < 0 || e->commands < 0) return -1;
+    b.externals.push_back(std::move(e));
+    return static_cast<int>(b.externals.size() - 1);
+}
+
+int take_external_state(void* p, int i, double* q, double* v) {
+    auto& b = *static_cast<bridge*>(p);
+    auto& e = *b.externals[static_cast<std::size_t>(i)];
+    constexpr int batch = 16;
+    void* samples[batch] = {};
+    dds_sample_info_t infos[batch];
+    int got = 0;
+    for (;;) {
+        const dds_return_t n = dds_take(e.states, samples, infos, batch, batch);
+        if (n <= 0) break;
+        for (int k = 0; k < n; ++k) {
+            if (!infos[k].valid_data) continue;
+            const auto& m = *static_cast<const sensor_msgs_msg_dds__JointState_*>(samples[k]);
+            // by name, as joint_states come in any order; velocities are optional in ROS 2
+            bool ok = true;
+            for (std::size_t j = 0; ok && j < e.joints.size(); ++j) {
+                ok = false;
+                for (uint32_t x = 0; x < m.name._length && x < m.position._length; ++x)
+                    if (e.joints[j] == m.name._buffer[x] && std::isfinite(m.position._buffer[x])) {
+                        q[j] = m.position._buffer[x];
+                        v[j] = x < m.velocity._length && std::isfinite(m.velocity._buffer[x]) ? m.velocity._buffer[x] : 0;
+                        ok = true;
+                    }
+            }
+            if (!ok) {
+                ++b.counts.states_dropped;
+                continue;
+            }
+            got = 1;
+        }
+        dds_return_loan(e.states, samples, n);
+        if (n < batch) break;
+    }
+    b.counts.states_taken += static_cast<std::uint64_t>(got);
+    return got;
+}
+
+void publish_external_commands(void* p, int i, std::int64_t, const double* commands) {
+    auto& b = *static_cast<bridge*>(p);
+    auto& e = *b.externals[static_cast<std::size_t>(i)];
+    std::copy(commands, commands + e.out.size(), e.out.begin());
+    const auto n = static_cast<uint32_t>(e.out.size());
+    std_msgs_msg_dds__Float64MultiArray_ m{};
+    m.data = {n, n, e.out.data(), false};
+    if (dds_write(e.commands, &m) == DDS_RETCODE_OK) ++b.counts.published;
+}
+
+int add_signal(void* p, const char* topic) {
+    auto& b = *static_cast<bridge*>(p);
+    const dds_entity_t w = writer(b.participant, &std_msgs_msg_dds__Float64__desc, b.ns + topic, 10);
+    if (w < 0) return -1;
+    b.signals.push_back(w);
+    return static_cast<int>(b.signals.size() - 1);
+}
+
+void publish_signal(void* p, int i, double value) {
+    auto& b = *static_cast<bridge*>(p);
+    std_msgs_msg_dds__Float64_ m{value};
+    if (dds_write(b.signals[static_cast<std::size_t>(i)], &m) == DDS_RETCODE_OK) ++b.counts.published;
+}
+
 int take_commands(void* p, int i, double* out) {
     auto& b = *static_cast<bridge*>(p);
     auto& r = *b.robots[static_cast<std::size_t>(i)];
@@ -283,7 +367,8 @@ void close(void* p) {
     delete b;
 }
 
-const neuroloop_ros2_api api = {neuroloop_ros2_api_version, open, add_robot, publish_clock, publish_joint_state, publish_tf, add_camera, publish_image, add_image_input, take_image, take_commands, counts, close};
+const neuroloop_ros2_api api = {neuroloop_ros2_api_version, open, add_robot, publish_clock, publish_joint_state, publish_tf, add_camera, publish_image, add_image_input, take_image,
+                                  add_external_robot, take_external_state, publish_external_commands, add_signal, publish_signal, take_commands, counts, close};
 
 }  // namespace
 

@@ -112,7 +112,7 @@ int run_command(const run_args& a, const std::atomic<bool>& interrupt, loop::fir
     try {
         auto spec = read_run_scene(a);
         if (!a.camera.empty()) use_live_camera(a.camera, spec);
-        if (a.ros2 && !spec.ros2) spec.ros2 = scenario::ros2_spec{0, "", 50, {"--ros2"}};
+        if (a.ros2 && !spec.ros2) spec.ros2 = scenario::ros2_spec{0, "", 50, {}, {"--ros2"}};
         loop::run_options o;
         o.out_dir = a.out;
         o.duration_s = a.duration_s;

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 #include <opencv2/imgproc.hpp>
 
+#include "neuroloop/core/suggest.hpp"
 #include "trial_parts.hpp"
 
 namespace neuroloop::loop {
@@ -53,6 +54,30 @@ ros2_bridge::ros2_bridge(const scenario::ros2_spec& spec, trial_state& state) : 
         r.q.resize(joints.size()), r.v.resize(joints.size()), r.poses.resize(7 * r.links.size()), r.received.resize(commanded.size());
         robots_.push_back(std::move(r));
     }
+    for (const auto& [name, loc] : spec.signals) {
+        const auto i = p.bus.find(name);
+        if (!i) throw core::input_error(loc, fmt::format("no signal '{}' to publish{}", name, core::did_you_mean(name, p.bus.names())), "a signal of the scene (check --wiring lists them)");
+        std::string topic = "/" + name;
+        std::replace(topic.begin(), topic.end(), '.', '/');
+        const int k = api_->add_signal(bridge_, topic.c_str());
+        if (k < 0) throw core::input_error(loc, fmt::format("ROS 2: cannot publish '{}' as {}", name, topic), "a signal name of letters, digits, _ and .");
+        p.bus.declare_input(name, who, 0, loc);
+        signals_.emplace_back(*i, k);
+    }
+    for (const auto& e : p.world.external_robots()) {
+        external_robot x;
+        std::vector<const char*> names;
+        for (const auto& j : e.joints) {
+            names.push_back(j.c_str());
+            x.angle.push_back(*p.bus.find(fmt::format("world.{}.{}.angle", e.name, j)));
+            x.velocity.push_back(*p.bus.find(fmt::format("world.{}.{}.velocity", e.name, j)));
+            x.command.push_back(*p.bus.find(fmt::format("cmd.{}.{}", e.name, j)));
+        }
+        x.index = api_->add_external_robot(bridge_, e.name.c_str(), names.data(), names.size());
+        if (x.index < 0) throw core::input_error(e.loc, fmt::format("ROS 2: cannot create the topics of robot '{}'", e.name), "robot names that are ROS 2 names");
+        x.q.resize(e.joints.size()), x.v.resize(e.joints.size()), x.cmd.resize(e.joints.size());
+        externals_.push_back(std::move(x));
+    }
     for (std::size_t i = 0; i < p.rig->size(); ++i) {
         const auto& c = p.rig->spec(i);
         if (c.source.starts_with(render::camera_spec::ros2_source_prefix)) {
@@ -89,6 +114,9 @@ void ros2_bridge::between_steps(trial_state& state) {
         if (api_->take_image(bridge_, in.index, static_cast<std::uint32_t>(size.width), static_cast<std::uint32_t>(size.height), in.rgb.data(), &stamp_ns))
             in.inbox->post_rgb(in.rgb.data(), static_cast<double>(stamp_ns) * 1e-9);
     }
+    for (auto& x : externals_)
+        if (api_->take_external_state(bridge_, x.index, x.q.data(), x.v.data()))
+            for (std::size_t k = 0; k < x.angle.size(); ++k) p.bus.set(x.angle[k], x.q[k]), p.bus.set(x.velocity[k], x.v[k]);
     for (auto& r : robots_)
         if (!r.command.empty() && api_->take_commands(bridge_, r.index, r.received.data()))
             for (std::size_t k = 0; k < r.command.size(); ++k) p.bus.set(r.command[k], r.received[k]);
@@ -102,6 +130,11 @@ void ros2_bridge::between_steps(trial_state& state) {
     if (t != step && frame_at(t) == frame_at(t - step)) return;
     const std::int64_t t_ns = static_cast<std::int64_t>(t) * 1000;  // ticks are µs
     api_->publish_clock(bridge_, t_ns);
+    for (const auto& [channel, k] : signals_) api_->publish_signal(bridge_, k, p.bus.read(channel));
+    for (auto& x : externals_) {
+        for (std::size_t k = 0; k < x.command.size(); ++k) x.cmd[k] = p.bus.read(x.command[k]);
+        api_->publish_external_commands(bridge_, x.index, t_ns, x.cmd.data());
+    }
     for (auto& r : robots_) {
         // what the world published at the end of this step: traces.csv's values for it
         for (std::size_t k = 0; k < r.angle.size(); ++k) r.q[k] = p.bus.read(r.angle[k]), r.v[k] = p.bus.read(r.velocity[k]);

@@ -6,7 +6,8 @@
 // joint, in joint_states' order of them) comes in and sets the robot's joint commands, which hold
 // until the next message. A joint that a motor program or transfer function drives is not
 // commanded from ROS 2. A camera whose source is `ros2:TOPIC` sees that sensor_msgs/Image topic's
-// frames, each at the first step after it arrives, as a device's would be. The DDS side is a plugin (include/neuroloop/ros2/plugin_api.hpp)
+// frames, each at the first step after it arrives, as a device's would be. An external robot
+// (world_spec.hpp) is the reverse: its joint states come in and its commands go out. The DDS side is a plugin (include/neuroloop/ros2/plugin_api.hpp)
 // loaded here, so that a trial without the section loads no DDS.
 #include <memory>
 #include <optional>
@@ -60,6 +61,13 @@ private:
         std::vector<unsigned char> rgb;
     };
     std::vector<image_input> inputs_;
+    struct external_robot {
+        int index = -1;
+        std::vector<std::size_t> angle, velocity, command;
+        std::vector<double> q, v, cmd;
+    };
+    std::vector<external_robot> externals_;
+    std::vector<std::pair<std::size_t, int>> signals_;  ///< bus channel, the plugin's index
 };
 
 }  // namespace neuroloop::loop

@@ -121,7 +121,8 @@ void write_summary(const std::string& path, const trial_state& state, const reco
         {"live", p.live ? live_json(*p.live) : nlohmann::json(nullptr)},
         {"ros2", p.ros2 ? nlohmann::json{{"published", p.ros2->published}, {"commands_taken", p.ros2->commands_taken},
                                          {"commands_dropped", p.ros2->commands_dropped}, {"commands_replaced", p.ros2->commands_replaced},
-                                         {"images_taken", p.ros2->images_taken}, {"images_dropped", p.ros2->images_dropped}}
+                                         {"images_taken", p.ros2->images_taken}, {"images_dropped", p.ros2->images_dropped},
+                                         {"states_taken", p.ros2->states_taken}, {"states_dropped", p.ros2->states_dropped}}
                         : nlohmann::json(nullptr)},
         {"failure", p.failure},
         {"metrics", metrics},

@@ -151,6 +151,8 @@ scenario_spec read_root(const yaml_value& root, const std::string& file) {
             if (!r.ns.empty() && (r.ns.front() != '/' || r.ns.back() == '/' || r.ns.find_first_not_of("/abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_") != std::string::npos))
                 ros2->at("namespace").fail(fmt::format("'{}' is not a ROS 2 namespace", r.ns), "/name, of letters, digits, _ and /");
             r.rate_hz = ros2->number("rate_hz", r.rate_hz, 0.1, 1000);
+            if (const auto signals = ros2->get("signals"))
+                for (const auto& x : signals->items()) r.signals.emplace_back(x.as_string(), x.loc());
             ros2->finish();
         } else if (!ros2->as_bool()) {
             r.loc = {};

@@ -141,7 +141,18 @@ world::world_spec read_world(const yaml_value& v, const std::string& file, core:
     if (auto packages = v.get("package_path"))
         for (const auto& dir : packages->items()) w.package_path.push_back(resolve_path(dir.as_string(), file));
     if (auto robots = v.get("robots"))
-        for (const auto& r : robots->named_items("robot")) w.robots.push_back(read_robot(r, file));
+        for (const auto& r : robots->named_items("robot")) {
+            if (const auto external = r.get("external")) {
+                world::external_robot_spec e{r.at("name").as_string(), {}, r.loc()};
+                for (const auto& j : external->at("joints").items()) e.joints.push_back(j.as_string());
+                if (e.joints.empty()) external->at("joints").fail("an external robot with no joints", "the joints it reports and takes commands for");
+                external->finish();
+                r.finish();
+                w.external_robots.push_back(e);
+                continue;
+            }
+            w.robots.push_back(read_robot(r, file));
+        }
     if (auto objects = v.get("objects"))
         for (const auto& o : objects->named_items("object")) {
             world::object_spec os;

@@ -44,6 +44,18 @@ world::world(const world_spec& spec, core::tick loop_step, std::uint64_t seed, c
         ctx.who = bus.declare_component(fmt::format("object '{}'", o.name), o.loc, static_cast<double>(core::ticks_per_s) / static_cast<double>(loop_step));
         impl_->objects.push_back((*make)(o, ctx));
     }
+    for (const auto& e : spec.external_robots) {
+        if (std::any_of(spec.robots.begin(), spec.robots.end(), [&](const robot_spec& r) { return r.name == e.name; }))
+            throw core::input_error(e.loc, fmt::format("a second robot named '{}'", e.name), "unique robot names");
+        // its channels, as a simulated robot's; the ROS 2 bridge carries them to and from the robot
+        const auto who = bus.declare_component(fmt::format("robot '{}' (external)", e.name), e.loc);
+        for (const auto& j : e.joints) {
+            bus.declare_output(fmt::format("world.{}.{}.angle", e.name, j), who);
+            bus.declare_output(fmt::format("world.{}.{}.velocity", e.name, j), who);
+            bus.declare_input(fmt::format("cmd.{}.{}", e.name, j), who);
+        }
+    }
+    external_ = spec.external_robots;
     for (const auto& r : spec.robots) {
         if (impl_->find(r.name)) throw core::input_error(r.loc, fmt::format("a second robot named '{}'", r.name), "unique robot names");
         impl_->robots.push_back(std::make_unique<robot>(r, load_robot_model(r.urdf, r.urdf_loc, spec.package_path), static_cast<int>(impl_->robots.size()), impl_->ph, bus, loop_step));

@@ -14,6 +14,13 @@
 //   ros2_peer images DOMAIN SECONDS TOPIC W H     publishes a fixed W x H rgb8 picture (pixel
 //                                                 (x, y, c) = (7x + 13y + 50c) mod 256) on TOPIC at
 //                                                 30 Hz, every fourth at the wrong size
+//   ros2_peer snake DOMAIN SECONDS                the NeuroSnake's eyes outside the simulation,
+//                                                 for snake_pursuit_external.yaml: it turns its
+//                                                 eyes (eye_version) toward /snake/joint_commands
+//                                                 with a 30 ms lag, publishes their joint state
+//                                                 at 100 Hz, and draws its left eye's view, the
+//                                                 green ball (at /world/ball/pos/y) before the
+//                                                 blue screen, at 60 Hz
 //   ros2_peer discover DOMAIN SECONDS OUT         the trial's DDS writers and readers: topic,
 //                                                 type and QoS, as discovery announces them
 #include <dds/dds.h>
@@ -258,8 +265,72 @@ int images(dds_entity_t pp, double seconds, const std::string& topic, std::uint3
     return 0;
 }
 
+int snake(dds_entity_t pp, double seconds) {
+    const auto commands = reader(pp, &std_msgs_msg_dds__Float64MultiArray__desc, "/snake/joint_commands", 10);
+    const auto ball = reader(pp, &std_msgs_msg_dds__Float64__desc, "/world/ball/pos/y", 10);
+    const auto st = dds_create_topic(pp, &sensor_msgs_msg_dds__JointState__desc, "rt/snake/joint_states", nullptr, nullptr);
+    const auto it = dds_create_topic(pp, &sensor_msgs_msg_dds__Image__desc, "rt/snake/eye_left/image_raw", nullptr, nullptr);
+    dds_qos_t* qos = ros_default_qos(10);
+    const auto states = dds_create_writer(pp, st, qos, nullptr), images = dds_create_writer(pp, it, qos, nullptr);
+    dds_delete_qos(qos);
+    constexpr std::uint32_t w = 320, h = 240;
+    const double f = 160 / std::tan(M_PI / 6), radius = f * 0.06 / 1.963;
+    std::vector<unsigned char> img(3 * w * h);
+    double q = 0, v = 0, target = 0, ball_y = 0.015;
+    const auto t0 = clock_type::now();
+    auto next_state = t0, next_image = t0;
+    auto last = t0;
+    char name[] = "eye_version";
+    char* names[] = {name};
+    while (clock_type::now() - t0 < std::chrono::duration<double>(seconds)) {
+        void* samples[8] = {};
+        dds_sample_info_t infos[8];
+        for (int n; (n = dds_take(commands, samples, infos, 8, 8)) > 0; dds_return_loan(commands, samples, n))
+            for (int k = 0; k < n; ++k)
+                if (infos[k].valid_data && static_cast<std_msgs_msg_dds__Float64MultiArray_*>(samples[k])->data._length == 1)
+                    target = static_cast<std_msgs_msg_dds__Float64MultiArray_*>(samples[k])->data._buffer[0];
+        for (int n; (n = dds_take(ball, samples, infos, 8, 8)) > 0; dds_return_loan(ball, samples, n))
+            for (int k = 0; k < n; ++k)
+                if (infos[k].valid_data) ball_y = static_cast<std_msgs_msg_dds__Float64_*>(samples[k])->data;
+        const auto now = clock_type::now();
+        const double dt = std::chrono::duration<double>(now - last).count();
+        last = now;
+        const double q0 = q;
+        q += (target - q) * (1 - std::exp(-dt / 0.03));
+        v = dt > 0 ? (q - q0) / dt : 0;
+        if (now >= next_state) {
+            next_state += std::chrono::milliseconds(10);
+            sensor_msgs_msg_dds__JointState_ m{};
+            m.header.frame_id = const_cast<char*>("");
+            m.name = {1, 1, names, false};
+            m.position = {1, 1, &q, false};
+            m.velocity = {1, 1, &v, false};
+            dds_write(states, &m);
+        }
+        if (now >= next_image) {
+            next_image += std::chrono::microseconds(16667);
+            // the ball left of the eye's axis (y > 0) is left in the picture
+            const double rel = std::atan((ball_y - 0.015) / 1.963) - q, cx = (w - 1) / 2.0 - f * std::tan(rel), cy = (h - 1) / 2.0;
+            for (std::uint32_t y = 0; y < h; ++y)
+                for (std::uint32_t x = 0; x < w; ++x) {
+                    const bool in = (x - cx) * (x - cx) + (y - cy) * (y - cy) <= radius * radius;
+                    unsigned char* px = &img[3 * (y * w + x)];
+                    px[0] = in ? 26 : 25, px[1] = in ? 204 : 51, px[2] = in ? 26 : 230;
+                }
+            sensor_msgs_msg_dds__Image_ m{};
+            m.header.frame_id = const_cast<char*>("snake/camera_left");
+            m.width = w, m.height = h, m.step = 3 * w;
+            m.encoding = const_cast<char*>("rgb8");
+            m.data = {static_cast<uint32_t>(img.size()), static_cast<uint32_t>(img.size()), img.data(), false};
+            dds_write(images, &m);
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    return 0;
+}
+
 int main(int argc, char** argv) {
-    if (argc < 5) return std::fprintf(stderr, "usage: ros2_peer listen|command|flood DOMAIN SECONDS ROBOT ...\n"), 2;
+    if (argc < 4) return std::fprintf(stderr, "usage: ros2_peer listen|command|flood|images|snake|discover DOMAIN SECONDS ...\n"), 2;
     const std::string mode = argv[1];
     const dds_entity_t pp = dds_create_participant(static_cast<dds_domainid_t>(std::atoi(argv[2])), nullptr, nullptr);
     if (pp < 0) return std::fprintf(stderr, "no participant: %s\n", dds_strretcode(pp)), 1;
@@ -269,6 +340,7 @@ int main(int argc, char** argv) {
     else if (mode == "command") r = command(pp, seconds, argv[4], argc - 5, argv + 5, false);
     else if (mode == "flood") r = command(pp, seconds, argv[4], 0, nullptr, true);
     else if (mode == "discover") r = discover(pp, seconds, argv[4]);
+    else if (mode == "snake") r = snake(pp, seconds);
     else if (mode == "images" && argc == 7) r = images(pp, seconds, argv[4], static_cast<std::uint32_t>(std::atoi(argv[5])), static_cast<std::uint32_t>(std::atoi(argv[6])));
     dds_delete(pp);
     return r;

@@ -248,3 +248,28 @@ def test_a_camera_reads_a_ros2_image_topic(tmp_path):
     bad = subprocess.run([BINARY, "run", str(SCENE), "--set", "{ros2: false}", "--camera", "nose=ros2:/peer/image_raw", "--out", str(tmp_path / "bad")],
                          capture_output=True, text=True, timeout=60)
     assert bad.returncode == 2 and "reads a ROS 2 topic, which needs the scene on ROS 2 (expected a ros2: section, or --ros2)" in bad.stderr, bad.stderr
+
+
+def test_the_pursuit_brain_drives_a_robot_outside_the_simulation(tmp_path):
+    # snake_pursuit_external.yaml: the brain and transfer functions of snake_pursuit.yaml, the
+    # robot a peer process that turns its eyes as commanded and draws what its left eye sees
+    d = domain()
+    robot = subprocess.Popen([PEER, "snake", str(d), "45"])
+    external = subprocess.run([BINARY, "run", str(REPO / "scenes" / "snake_pursuit_external.yaml"), "--realtime",
+                               "--set", f"{{ros2: {{domain_id: {d}, rate_hz: 100, signals: [world.ball.pos.y]}}}}", "--out", str(tmp_path / "external")],
+                              capture_output=True, text=True, timeout=120)
+    robot.kill()
+    robot.wait()
+    assert external.returncode == 0, external.stderr
+    simulated = subprocess.run([BINARY, "run", str(REPO / "scenes" / "snake_pursuit.yaml"), "--no-video", "--out", str(tmp_path / "simulated")],
+                               capture_output=True, text=True, timeout=300)
+    assert simulated.returncode == 0, simulated.stderr
+    ext = json.loads((tmp_path / "external" / "summary.json").read_text())
+    sim = json.loads((tmp_path / "simulated" / "summary.json").read_text())
+    for f in ("0.1", "0.2", "0.3"):
+        key = f"pursuit_{f}hz.gain"
+        assert ext["metrics"][key] == pytest.approx(sim["metrics"][key], rel=0.10), (key, ext["metrics"], sim["metrics"])
+        assert ext["metrics"][key] > 0.8
+    r = ext["ros2"]
+    # its eye's frames at about 60 a second and its joint states at 100, all taken
+    assert r["images_taken"] > 0.8 * 60 * 36.6 and r["states_taken"] > 0.8 * 100 * 36.6 and r["images_dropped"] == r["states_dropped"] == 0, r

@@ -14,6 +14,7 @@ struct neuroloop_ros2_counts {
     std::uint64_t commands_dropped = 0;  ///< of the wrong length, or with a value that is not finite
     std::uint64_t commands_replaced = 0; ///< arrived within one loop step of a newer one
     std::uint64_t images_taken = 0, images_dropped = 0;  ///< from image topics cameras read
+    std::uint64_t states_taken = 0, states_dropped = 0;  ///< an external robot's joint states (dropped: a joint missing or not finite)
 };
 
 struct neuroloop_ros2_api {
@@ -41,6 +42,15 @@ struct neuroloop_ros2_api {
     /// RGB); 0 when none came. An image of another size or encoding than rgb8 and bgr8, or whose
     /// data is shorter than its rows, is dropped and counted.
     int (*take_image)(void* bridge, int input, std::uint32_t width, std::uint32_t height, unsigned char* out, std::int64_t* stamp_ns);
+    /// A robot outside the simulation: /<robot>/joint_states is read and /<robot>/joint_commands
+    /// written, for `joints` in that order. Returns its index.
+    int (*add_external_robot)(void* bridge, const char* robot, const char* const* joints, std::size_t n_joints);
+    /// The newest joint states since the last call that name every joint, into q and v; 0 when none came.
+    int (*take_external_state)(void* bridge, int robot, double* q, double* v);
+    void (*publish_external_commands)(void* bridge, int robot, std::int64_t t_ns, const double* commands);
+    /// A signal published as std_msgs/Float64 on `topic`. Returns its index.
+    int (*add_signal)(void* bridge, const char* topic);
+    void (*publish_signal)(void* bridge, int signal, double value);
     /// The newest valid command since the last call, one value per commanded joint, into `out`;
     /// 0 when none came.
     int (*take_commands)(void* bridge, int robot, double* out);
@@ -48,7 +58,7 @@ struct neuroloop_ros2_api {
     void (*close)(void* bridge);
 };
 
-inline constexpr int neuroloop_ros2_api_version = 3;
+inline constexpr int neuroloop_ros2_api_version = 5;
 /// The plugin's one exported symbol.
 const neuroloop_ros2_api* neuroloop_ros2(void);
 }

@@ -21,6 +21,8 @@ struct ros2_spec {
     std::uint32_t domain_id = 0;  ///< ROS_DOMAIN_ID
     std::string ns;               ///< "" or "/name": what the robots' topics are put under
     double rate_hz = 50;          ///< how often each topic is published, in simulated time
+    /// signals published as std_msgs/Float64, each on /<its name with . as />, with where each is named
+    std::vector<std::pair<std::string, core::source_loc>> signals;
     core::source_loc loc;
 };
 

@@ -47,6 +47,8 @@ public:
     bool empty() const;
 
     std::vector<std::string> robot_names() const;
+    /// The robots outside the simulation, whose channels the world declared (external_robot_spec).
+    const std::vector<external_robot_spec>& external_robots() const { return external_; }
     /// The movable joints of a robot, in the order of its commands; empty for an unknown robot.
     std::vector<std::string> joint_names(const std::string& robot) const;
     /// World pose of a robot's link frame.
@@ -64,6 +66,7 @@ public:
 private:
     struct impl;
     std::unique_ptr<impl> impl_;
+    std::vector<external_robot_spec> external_;
 };
 
 /// Names of the registered object kinds.

@@ -60,6 +60,16 @@ struct robot_spec {
     double axial_friction = -1;  ///< μ along each link's x axis (the body axis of a snake); < 0: isotropic
 };
 
+/// A robot outside the simulation (`external: {joints: [...]}`): a real robot, or any ROS 2 node
+/// that plays one. The world declares its joints' channels, as it would a simulated robot's, but
+/// moves nothing: the ROS 2 bridge sets `world.<name>.<joint>.angle` and `.velocity` from the
+/// robot's joint states and sends its `cmd.<name>.<joint>` as joint commands.
+struct external_robot_spec {
+    std::string name;
+    std::vector<std::string> joints;
+    core::source_loc loc;
+};
+
 /// One entry of an object's timeline (the actor's script): from at_s, do `action`; or, with
 /// `when`, wait from at_s until a condition over the published signals holds and do it then.
 struct timed_action {
@@ -84,6 +94,7 @@ struct object_spec {
 struct world_spec {
     physics_spec physics;
     std::vector<robot_spec> robots;
+    std::vector<external_robot_spec> external_robots;
     std::vector<object_spec> objects;
     std::vector<std::string> package_path;  ///< folders of packages that package:// mesh paths name
 };
