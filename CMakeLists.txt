@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(neuroloop VERSION 0.1.0 LANGUAGES CXX)
+project(neuroloop VERSION 0.1.0 LANGUAGES C CXX)  # C: the ROS 2 message types idlc generates
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

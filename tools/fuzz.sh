@@ -22,7 +22,7 @@ while (($#)); do
 done
 
 if ((build)); then
-  cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+  cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang \
     -DNEUROLOOP_FUZZ=ON -DNEUROLOOP_TESTS=OFF -DNEUROLOOP_BENCH=OFF -DNEUROLOOP_NATIVE=OFF >/dev/null
   cmake --build build-fuzz -j"$(nproc)" --target fuzz_scenario fuzz_brain fuzz_motion fuzz_urdf fuzz_sdf
 fi

@@ -33,7 +33,7 @@ struct robot {
     std::string name;
     std::vector<std::string> joints, commanded, frames;
     std::vector<char*> joint_names;  ///< into `joints`, for the message's sequence
-    dds_entity_t states = 0, tf = 0, commands = 0;
+    dds_entity_t states = 0, tf = 0, commands = 0, imu = 0;
     std::vector<geometry_msgs_msg_dds__TransformStamped_> transforms;
 };
 
@@ -105,6 +105,7 @@ int add_robot(void* p, const char* name, const char* const* joints, std::size_t 
     for (auto& j : r->joints) r->joint_names.push_back(j.data());
     const std::string base = b.ns + "/" + r->name;
     r->states = writer(b.participant, &sensor_msgs_msg_dds__JointState__desc, base + "/joint_states", 10);
+    r->imu = writer(b.participant, &sensor_msgs_msg_dds__Imu__desc, base + "/imu", 10);
     if (!r->commanded.empty()) {
         // as ros2_control's forward command controllers take them: one value per joint, in order
         const dds_entity_t t = dds_create_topic(b.participant, &std_msgs_msg_dds__Float64MultiArray__desc, ("rt" + base + "/joint_commands").c_str(), nullptr, nullptr);
@@ -112,7 +113,7 @@ int add_robot(void* p, const char* name, const char* const* joints, std::size_t 
         r->commands = t < 0 ? t : dds_create_reader(b.participant, t, q, nullptr);
         dds_delete_qos(q);
     }
-    if (r->states < 0 || r->commands < 0) return -1;
+    if (r->states < 0 || r->commands < 0 || r->imu < 0) return -1;
     r->transforms.resize(r->frames.size());
     for (std::size_t i = 0; i < r->frames.size(); ++i) {
         auto& tf = r->transforms[i];
@@ -182,6 +183,19 @@ void publish_joint_state(void* p, int i, std::int64_t t_ns, const double* q, con
     const uint32_t ne = effort ? n : 0;
     s.effort = {ne, ne, const_cast<double*>(effort), false};
     if (dds_write(r.states, &s) == DDS_RETCODE_OK) ++b.counts.published;
+}
+
+void publish_imu(void* p, int i, std::int64_t t_ns, const double* x) {
+    auto& b = *static_cast<bridge*>(p);
+    auto& r = *b.robots[static_cast<std::size_t>(i)];
+    sensor_msgs_msg_dds__Imu_ m{};
+    m.header.stamp = ros_time(t_ns);
+    m.header.frame_id = r.frames.empty() ? const_cast<char*>("") : r.frames.front().data();
+    m.orientation = {x[0], x[1], x[2], x[3]};
+    m.angular_velocity = {x[4], x[5], x[6]};
+    m.linear_acceleration = {x[7], x[8], x[9]};
+    // all zeros: covariances not known, as sensor_msgs/Imu defines it
+    if (dds_write(r.imu, &m) == DDS_RETCODE_OK) ++b.counts.published;
 }
 
 void publish_tf(void* p, int i, std::int64_t t_ns, const double* poses) {
@@ -367,7 +381,7 @@ void close(void* p) {
     delete b;
 }
 
-const neuroloop_ros2_api api = {neuroloop_ros2_api_version, open, add_robot, publish_clock, publish_joint_state, publish_tf, add_camera, publish_image, add_image_input, take_image,
+const neuroloop_ros2_api api = {neuroloop_ros2_api_version, open, add_robot, publish_clock, publish_joint_state, publish_tf, publish_imu, add_camera, publish_image, add_image_input, take_image,
                                   add_external_robot, take_external_state, publish_external_commands, add_signal, publish_signal, take_commands, counts, close};
 
 }  // namespace

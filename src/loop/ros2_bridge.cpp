@@ -43,6 +43,15 @@ ros2_bridge::ros2_bridge(const scenario::ros2_spec& spec, trial_state& state) : 
             }
         }
         for (const auto& l : m->links) r.links.push_back(l.name);
+        for (const char* q : {"roll", "pitch", "yaw", "wx", "wy", "wz", "ax", "ay", "az"})
+            if (const auto i = p.bus.find(fmt::format("world.{}.imu.{}", name, q))) r.imu.push_back(*i);
+        if (r.imu.size() != 9) r.imu.clear();
+        // touch sensors go out as signals: world.dog.head.touch on /world/dog/head/touch
+        for (const auto& l : m->links)
+            if (const auto touch = p.bus.find(fmt::format("world.{}.{}.touch", name, l.name))) {
+                const int k = api_->add_signal(bridge_, fmt::format("/world/{}/{}/touch", name, l.name).c_str());
+                if (k >= 0) signals_.emplace_back(*touch, k);
+            }
         const auto cstrs = [](const std::vector<std::string>& v) {
             std::vector<const char*> out;
             for (const auto& s : v) out.push_back(s.c_str());
@@ -146,6 +155,15 @@ void ros2_bridge::between_steps(trial_state& state) {
             std::copy(x, x + 7, r.poses.begin() + static_cast<std::ptrdiff_t>(7 * k));
         }
         api_->publish_tf(bridge_, r.index, t_ns, r.poses.data());
+        if (!r.imu.empty()) {
+            // roll, pitch, yaw (ZYX), body rates and accelerations, in the root link's frame
+            double x[9];
+            for (std::size_t k = 0; k < 9; ++k) x[k] = p.bus.read(r.imu[k]);
+            const Eigen::Quaterniond q = Eigen::AngleAxisd(x[2], Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(x[1], Eigen::Vector3d::UnitY()) *
+                                         Eigen::AngleAxisd(x[0], Eigen::Vector3d::UnitX());
+            const double imu[10] = {q.x(), q.y(), q.z(), q.w(), x[3], x[4], x[5], x[6], x[7], x[8]};
+            api_->publish_imu(bridge_, r.index, t_ns, imu);
+        }
     }
 }
 

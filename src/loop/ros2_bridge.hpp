@@ -41,6 +41,7 @@ private:
         std::string name;
         int index = -1;  ///< the plugin's
         std::vector<std::size_t> angle, velocity, command;  ///< bus channels
+        std::vector<std::size_t> imu;  ///< world.<robot>.imu.{roll, pitch, yaw, wx, wy, wz, ax, ay, az}, when it has them
         std::vector<std::string> links;
         std::vector<double> q, v, poses, received;
     };

@@ -11,6 +11,7 @@ world:
       xyz_m: [0, 0, 0.175]
       sensor_rate_hz: 100
       control: {type: position, kp: 50}
+      touch: [body]
   objects:
     - {name: floor, kind: ground}
 ros2: {domain_id: 0, rate_hz: 100}

@@ -83,6 +83,7 @@ int listen(dds_entity_t pp, double seconds, const std::string& robot, const char
     const auto states = reader(pp, &sensor_msgs_msg_dds__JointState__desc, "/" + robot + "/joint_states", 1000);
     const auto states_raw = reader(pp, &sensor_msgs_msg_dds__JointState__desc, "/" + robot + "/joint_states", 1);
     const auto tf = reader(pp, &tf2_msgs_msg_dds__TFMessage__desc, "/tf", 1000);
+    const auto imu = reader(pp, &sensor_msgs_msg_dds__Imu__desc, "/" + robot + "/imu", 1000);
     const auto images = camera ? reader(pp, &sensor_msgs_msg_dds__Image__desc, std::string("/") + camera + "/image_raw", 100) : 0;
     const auto infos_r = camera ? reader(pp, &sensor_msgs_msg_dds__CameraInfo__desc, std::string("/") + camera + "/camera_info", 100) : 0;
     FILE* out = std::fopen(out_path, "w");
@@ -113,6 +114,13 @@ int listen(dds_entity_t pp, double seconds, const std::string& robot, const char
                 const auto& t0 = m.transforms._buffer[0];
                 std::fprintf(out, "tf,%lld,%u,%s,%s,%.17g,%.17g,%.17g\n", static_cast<long long>(ns(t0.header.stamp)), m.transforms._length, t0.header.frame_id,
                              t0.child_frame_id, t0.transform.translation.x, t0.transform.translation.y, t0.transform.translation.z);
+            }
+        for (int n; (n = dds_take(imu, samples, infos, 64, 64)) > 0; dds_return_loan(imu, samples, n))
+            for (int k = 0; k < n; ++k) {
+                if (!infos[k].valid_data) continue;
+                const auto& m = *static_cast<sensor_msgs_msg_dds__Imu_*>(samples[k]);
+                std::fprintf(out, "imu,%lld,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", static_cast<long long>(ns(m.header.stamp)), m.header.frame_id, m.orientation.x,
+                             m.orientation.y, m.orientation.z, m.orientation.w, m.angular_velocity.z, m.linear_acceleration.z);
             }
         if (camera) {
             for (int n; (n = dds_take(images, samples, infos, 64, 64)) > 0; dds_return_loan(images, samples, n))

@@ -96,6 +96,23 @@ def test_tf_has_every_link_in_the_world_frame(session):
             assert float(r[7]) == pytest.approx(float(t[ms]["world.dog.pos.z"]), abs=0.02)
 
 
+def test_the_imu_is_the_traced_imu(session):
+    import math
+    tmp, rows = session
+    t = traces(tmp / "run")
+    imu = [r for r in rows if r[0] == "imu" and int(r[1]) / 1e6 in t]
+    assert len(imu) > 300
+    for r in imu[::40]:
+        ms = int(r[1]) / 1e6
+        assert r[2] == "dog/body"
+        qx, qy, qz, qw, wz, az = map(float, r[3:])
+        assert math.isclose(qx * qx + qy * qy + qz * qz + qw * qw, 1, abs_tol=1e-9)
+        roll = math.atan2(2 * (qw * qx + qy * qz), 1 - 2 * (qx * qx + qy * qy))
+        assert roll == pytest.approx(float(t[ms]["world.dog.imu.roll"]), abs=1e-6)
+        assert wz == pytest.approx(float(t[ms]["world.dog.imu.wz"]), rel=1e-6, abs=1e-8)
+        assert az == pytest.approx(float(t[ms]["world.dog.imu.az"]), rel=1e-6, abs=1e-8)
+
+
 def test_commands_from_the_peer_move_the_joints(session):
     tmp, rows = session
     t = traces(tmp / "run")
@@ -117,6 +134,8 @@ def test_names_and_qos_are_those_of_ros2(session):
     for row in [("writer", "rt/clock", "rosgraph_msgs::msg::dds_::Clock_", "reliable", "volatile", "keep_last", "1"),
                 ("writer", "rt/tf", "tf2_msgs::msg::dds_::TFMessage_", "reliable", "volatile", "keep_last", "100"),
                 ("writer", "rt/dog/joint_states", "sensor_msgs::msg::dds_::JointState_", "reliable", "volatile", "keep_last", "10"),
+                ("writer", "rt/dog/imu", "sensor_msgs::msg::dds_::Imu_", "reliable", "volatile", "keep_last", "10"),
+                ("writer", "rt/world/dog/body/touch", "std_msgs::msg::dds_::Float64_", "reliable", "volatile", "keep_last", "10"),
                 ("reader", "rt/dog/joint_commands", "std_msgs::msg::dds_::Float64MultiArray_", "reliable", "volatile", "keep_last", "10")]:
         assert row in found, (row, found)
 

@@ -31,6 +31,9 @@ struct neuroloop_ros2_api {
     void (*publish_joint_state)(void* bridge, int robot, std::int64_t t_ns, const double* q, const double* v, const double* effort);
     /// poses: x y z qx qy qz qw of each link, in the world frame.
     void (*publish_tf)(void* bridge, int robot, std::int64_t t_ns, const double* poses);
+    /// imu: the robot's root link orientation (qx qy qz qw), angular velocity (x y z) and linear
+    /// acceleration (x y z) in its own frame, as sensor_msgs/Imu on /<robot>/imu.
+    void (*publish_imu)(void* bridge, int robot, std::int64_t t_ns, const double* imu);
     /// A camera: /<camera>/image_raw (sensor_msgs/Image, rgb8) and /<camera>/camera_info, whose
     /// pinhole model has focal length `f_px` and its centre in the middle; frame `frame`.
     int (*add_camera)(void* bridge, const char* camera, const char* frame, std::uint32_t width, std::uint32_t height, double f_px);
@@ -58,7 +61,7 @@ struct neuroloop_ros2_api {
     void (*close)(void* bridge);
 };
 
-inline constexpr int neuroloop_ros2_api_version = 5;
+inline constexpr int neuroloop_ros2_api_version = 6;
 /// The plugin's one exported symbol.
 const neuroloop_ros2_api* neuroloop_ros2(void);
 }
