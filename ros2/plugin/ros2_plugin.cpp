@@ -45,7 +45,7 @@ struct camera {
 };
 
 struct bridge {
-    dds_entity_t participant = 0, clock = 0, tf_topic = 0, tf = 0;
+    dds_entity_t participant = 0, clock = 0, tf = 0;
     std::string ns;
     std::vector<std::unique_ptr<robot>> robots;
     std::vector<std::unique_ptr<camera>> cameras;

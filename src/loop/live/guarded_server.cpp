@@ -157,7 +157,6 @@ bool guarded_server::admit(std::list<connection>::iterator& self, socket_t sock)
         for (auto it = open_.begin(); it != open_.end(); ++it)
             if (!it->busy && (oldest == open_.end() || it->waiting_since < oldest->waiting_since)) oldest = it;
         if (oldest == open_.end()) {
-            ++refused_;
             if (on_shed_) on_shed_(false);
             return false;
         }
@@ -165,7 +164,6 @@ bool guarded_server::admit(std::list<connection>::iterator& self, socket_t sock)
         ::shutdown(oldest->sock, SHUT_RDWR);
         oldest->evicted = true;
         evicting_.splice(evicting_.end(), open_, oldest);
-        ++evicted_;
         if (on_shed_) on_shed_(true);
     }
     self = open_.insert(open_.end(), connection{sock, false, false, clock::now()});

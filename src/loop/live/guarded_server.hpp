@@ -29,9 +29,6 @@ public:
     explicit guarded_server(const limits& l);
     ~guarded_server() override;
 
-    /// Connections closed to make room for others, and refused because all were busy.
-    std::uint64_t evicted() const { return evicted_; }
-    std::uint64_t refused() const { return refused_; }
     /// Called (on the server's threads) for each connection closed to make room (true) or refused (false).
     void on_shed(std::function<void(bool evicted)> f) { on_shed_ = std::move(f); }
     /// Marks the connection of the request being handled on this thread to close after its
@@ -56,7 +53,6 @@ private:
     limits limits_;
     std::mutex m_;
     std::list<connection> open_, evicting_;
-    std::uint64_t evicted_ = 0, refused_ = 0;
     std::function<void(bool)> on_shed_;
 };
 

@@ -18,10 +18,8 @@ public:
     page_access(const std::string& host, int port);
 
     const std::string& token() const { return token_; }
-    /// The cookie the page keeps its token in; named for the port, since browsers share a
-    /// host's cookies among all its ports.
-    const std::string& cookie_name() const { return cookie_; }
     /// A Set-Cookie value for the token: sent back to this address only, never to JavaScript.
+    /// The cookie is named for the port, since browsers share a host's cookies among its ports.
     std::string set_cookie() const;
     /// The address to print: the page, with the token that opens it.
     std::string url() const;
