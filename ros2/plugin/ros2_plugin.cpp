@@ -53,7 +53,7 @@ struct bridge {
     struct external {
         std::vector<std::string> joints;
         dds_entity_t states = 0, commands = 0;
-        std::vector<double> out;
+        std::vector<double> out, q, v;
     };
     std::vector<std::unique_ptr<external>> externals;
     std::vector<dds_entity_t> signals;
@@ -268,7 +268,7 @@ int add_external_robot(void* p, const char* name, const char* const* joints, std
     auto& b = *static_cast<bridge*>(p);
     auto e = std::make_unique<bridge::external>();
     e->joints.assign(joints, joints + n_joints);
-    e->out.resize(n_joints);
+    e->out.resize(n_joints), e->q.resize(n_joints), e->v.resize(n_joints);
     const std::string base = b.ns + "/" + name;
     const dds_entity_t t = dds_create_topic(b.participant, &sensor_msgs_msg_dds__JointState__desc, ("rt" + base + "/joint_states").c_str(), nullptr, nullptr);
     dds_qos_t* q = ros_default_qos(10);
@@ -293,14 +293,15 @@ int take_external_state(void* p, int i, double* q, double* v) {
         for (int k = 0; k < n; ++k) {
             if (!infos[k].valid_data) continue;
             const auto& m = *static_cast<const sensor_msgs_msg_dds__JointState_*>(samples[k]);
-            // by name, as joint_states come in any order; velocities are optional in ROS 2
+            // by name, as joint_states come in any order; velocities are optional in ROS 2. Into
+            // scratch first: a message missing a joint must not overwrite a good one's values
             bool ok = true;
             for (std::size_t j = 0; ok && j < e.joints.size(); ++j) {
                 ok = false;
                 for (uint32_t x = 0; x < m.name._length && x < m.position._length; ++x)
                     if (e.joints[j] == m.name._buffer[x] && std::isfinite(m.position._buffer[x])) {
-                        q[j] = m.position._buffer[x];
-                        v[j] = x < m.velocity._length && std::isfinite(m.velocity._buffer[x]) ? m.velocity._buffer[x] : 0;
+                        e.q[j] = m.position._buffer[x];
+                        e.v[j] = x < m.velocity._length && std::isfinite(m.velocity._buffer[x]) ? m.velocity._buffer[x] : 0;
                         ok = true;
                     }
             }
@@ -308,6 +309,7 @@ int take_external_state(void* p, int i, double* q, double* v) {
                 ++b.counts.states_dropped;
                 continue;
             }
+            std::copy(e.q.begin(), e.q.end(), q), std::copy(e.v.begin(), e.v.end(), v);
             got = 1;
         }
         dds_return_loan(e.states, samples, n);

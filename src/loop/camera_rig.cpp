@@ -127,7 +127,7 @@ bool camera_rig::take(core::tick t, const world::world& w) {
         const bool arrived = c.inbox ? c.inbox->waiting() && (!c.taken_any || t - c.taken_t >= c.min_gap) : t == 0 || frame_at(t) != frame_at(t - c.step);
         c.fresh = c.lane < lane_count && arrived;
         // a paced run never waits for a filmed frame: one whose last frame is still drawing skips this one
-        if (c.fresh && c.lane == 1 && (filming_held_ || (film_unwaited_ && lanes_[1].state == batch::posted && lanes_[1].renderer->busy())))
+        if (c.fresh && c.lane == 1 && !c.live && (filming_held_ || (film_unwaited_ && lanes_[1].state == batch::posted && lanes_[1].renderer->busy())))
             c.fresh = false, ++filmed_skipped_;
         any |= c.fresh;
         if (!c.fresh) continue;

@@ -19,10 +19,27 @@ ros2_bridge::ros2_bridge(const scenario::ros2_spec& spec, trial_state& state) : 
     if (!lib_) throw core::input_error(spec.loc, fmt::format("ROS 2 needs the bridge plugin, which did not load: {}", ::dlerror()), "a build with Cyclone DDS (tools/setup.sh installs cyclonedds-dev)");
     const auto entry = reinterpret_cast<const neuroloop_ros2_api* (*)()>(::dlsym(lib_, "neuroloop_ros2"));
     api_ = entry ? entry() : nullptr;
-    if (!api_ || api_->version != neuroloop_ros2_api_version) throw core::input_error(spec.loc, "the ROS 2 bridge plugin is of another version", "the plugin built with this neuroloop");
+    if (!api_ || api_->version != neuroloop_ros2_api_version) {
+        ::dlclose(lib_);
+        throw core::input_error(spec.loc, "the ROS 2 bridge plugin is of another version", "the plugin built with this neuroloop");
+    }
     char error[256] = {};
     bridge_ = api_->open(spec.domain_id, spec.ns.c_str(), error, sizeof error);
-    if (!bridge_) throw core::input_error(spec.loc, fmt::format("ROS 2: {}", error), "a machine where DDS can open its sockets");
+    if (!bridge_) {
+        ::dlclose(lib_);
+        throw core::input_error(spec.loc, fmt::format("ROS 2: {}", error), "a machine where DDS can open its sockets");
+    }
+    // a scene refused below must not leave a participant announcing its topics
+    try {
+        connect(spec, state);
+    } catch (...) {
+        api_->close(bridge_);
+        ::dlclose(lib_);
+        throw;
+    }
+}
+
+void ros2_bridge::connect(const scenario::ros2_spec& spec, trial_state& state) {
     auto& p = state.engine();
     const auto who = p.bus.declare_component("ros2 bridge", spec.loc, spec.rate_hz);
     for (const auto& name : p.world.robot_names()) {

@@ -37,6 +37,8 @@ public:
     neuroloop_ros2_counts counts() const;
 
 private:
+    /// Topics and channels of the scene's robots, cameras and signals.
+    void connect(const scenario::ros2_spec& spec, trial_state& state);
     struct robot {
         std::string name;
         int index = -1;  ///< the plugin's

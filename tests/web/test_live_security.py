@@ -92,6 +92,25 @@ def test_a_foreign_host_header_is_refused(served):
     goes_on(served)
 
 
+def test_bodies_other_than_the_apis_plain_ones_are_refused_unread(served):
+    # httplib would read (and inflate) these before finding no route: a chunked or compressed
+    # body of any size, or a body on a path or method that takes none
+    token = {"X-NeuroLoop-Token": served.token}
+    assert status_of(served, "POST", "/x", body=b"a" * 1000) == 403
+    assert status_of(served, "PUT", "/api/stop?client=x", token, b"") == 403
+    assert status_of(served, "DELETE", "/api/stop?client=x", token) == 403
+    assert status_of(served, "POST", "/api/camera/nose?client=x", {**token, "Content-Encoding": "gzip"}, b"\x1f\x8b" + b"\0" * 100) == 403
+    conn = http.client.HTTPConnection("127.0.0.1", served.port, timeout=10)
+    conn.putrequest("POST", "/api/camera/nose?client=x")
+    conn.putheader("X-NeuroLoop-Token", served.token)
+    conn.putheader("Transfer-Encoding", "chunked")
+    conn.endheaders()
+    conn.send(b"5\r\nhello\r\n")
+    assert conn.getresponse().status == 403
+    conn.close()
+    goes_on(served)
+
+
 def test_a_second_run_on_a_served_port_fails_to_start(served, tmp_path):
     r = subprocess.run([BINARY, "run", str(REPO / "scenes" / "closed_loop_demo.yaml"), "--out", str(tmp_path / "second"),
                         "--serve", f"127.0.0.1:{served.port}"], capture_output=True, text=True, timeout=60)

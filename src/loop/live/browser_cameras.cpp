@@ -11,7 +11,7 @@ namespace neuroloop::loop {
 
 browser_cameras::browser_cameras(const camera_rig& rig) {
     for (std::size_t i = 0; i < rig.size(); ++i)
-        if (auto* inbox = rig.inbox(i)) cams_.push_back({rig.spec(i).name, inbox, rig.spec(i).rate_hz});
+        if (auto* inbox = rig.inbox(i); inbox && rig.spec(i).source == render::camera_spec::browser_source) cams_.push_back({rig.spec(i).name, inbox, rig.spec(i).rate_hz});
 }
 
 browser_cameras::result browser_cameras::post(std::string_view name, const std::string& client, std::string_view jpeg, double media_time_s,
@@ -21,11 +21,11 @@ browser_cameras::result browser_cameras::post(std::string_view name, const std::
     {
         const auto now = std::chrono::steady_clock::now();
         std::lock_guard lk(m_);
-        if (client != driver_ && !driver_.empty() && std::chrono::duration<double>(now - driver_seen_).count() < driver_timeout_s) {
+        if (client != it->driver && !it->driver.empty() && std::chrono::duration<double>(now - it->driver_seen).count() < driver_timeout_s) {
             ++it->refused_busy;
             return result::busy;
         }
-        driver_ = client, driver_seen_ = now;
+        it->driver = client, it->driver_seen = now;
     }
     return it->inbox->post(jpeg, media_time_s, captured_unix_ms) == sense::frame_inbox::verdict::accepted ? result::accepted : result::dropped;
 }

@@ -53,13 +53,13 @@ private:
         sense::frame_inbox* inbox;
         double rate_hz;
         bool first_read_logged = false;
-        std::uint64_t refused_busy = 0;  ///< under m_
+        std::uint64_t refused_busy = 0;  ///< under m_, as are the two below
+        std::string driver;              ///< the page that drives it
+        std::chrono::steady_clock::time_point driver_seen{};
     };
     static std::string first_read_detail(const camera& c);
     std::vector<camera> cams_;
     mutable std::mutex m_;
-    std::string driver_;
-    std::chrono::steady_clock::time_point driver_seen_{};
 };
 
 }  // namespace neuroloop::loop

@@ -10,6 +10,8 @@
 #include <cerrno>
 #include <condition_variable>
 #include <cstring>
+#include <functional>
+#include <system_error>
 #include <thread>
 
 namespace neuroloop::loop {
@@ -19,6 +21,8 @@ namespace {
 using clock = std::chrono::steady_clock;
 constexpr std::size_t requests_per_connection = 10000;
 thread_local bool closing_after_response = false;
+// the connection whose request this thread is serving, for handling()
+thread_local std::function<void(bool)>* mark_busy = nullptr;
 
 /// httplib's accept loop hands each connection to a thread of its own, so that a connection
 /// that waits holds no other's thread; shutdown waits for them all.
@@ -29,14 +33,21 @@ public:
             std::lock_guard lk(m_);
             ++running_;
         }
-        std::thread([this, fn = std::move(fn)] {
-            // the page's answers can wait a millisecond; the loop's steps cannot
-            core::name_this_thread("nl-serve");
-            core::run_this_thread_in_background();
-            fn();
+        const auto done = [this] {
             std::lock_guard lk(m_);
             if (--running_ == 0) cv_.notify_all();
-        }).detach();
+        };
+        try {
+            std::thread([fn = std::move(fn), done] {
+                // the page's answers can wait a millisecond; the loop's steps cannot
+                core::name_this_thread("nl-serve");
+                core::run_this_thread_in_background();
+                fn();
+                done();
+            }).detach();
+        } catch (const std::system_error&) {
+            done();  // no thread to be had: the connection is dropped unserved, its socket closed with the task
+        }
     }
     void shutdown() override {
         std::unique_lock lk(m_);
@@ -94,7 +105,10 @@ public:
         }
         return false;
     }
-    void start_request() { deadline_ = clock::now() + seconds(limits_.request_s), timed_out_ = false; }
+    void start_request() {
+        deadline_ = clock::now() + seconds(limits_.request_s), timed_out_ = false;
+        write_deadline_ = deadline_ + seconds(limits_.response_s);
+    }
     /// The request ran past its deadline.
     bool timed_out() const { return timed_out_; }
 
@@ -114,7 +128,8 @@ public:
         return static_cast<ssize_t>(n);
     }
     ssize_t write(const char* ptr, size_t size) override {
-        if (!is_writable()) return -1;
+        // a reader that takes a little now and then would otherwise keep the thread for ever
+        if (clock::now() > write_deadline_ || !is_writable()) return timed_out_ = true, -1;
         return ::send(sock_, ptr, size, MSG_NOSIGNAL);
     }
     void get_remote_ip_and_port(std::string& ip, int& port) const override { address_of(sock_, true, ip, port); }
@@ -125,7 +140,7 @@ private:
     static clock::duration seconds(double s) { return std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(s)); }
     socket_t sock_;
     guarded_server::limits limits_;
-    clock::time_point deadline_ = clock::now();
+    clock::time_point deadline_ = clock::now(), write_deadline_ = clock::now();
     char buf_[4096];
     std::size_t off_ = 0, len_ = 0;
     bool timed_out_ = false;
@@ -144,11 +159,19 @@ guarded_server::guarded_server(const limits& l) : limits_(l) {
     set_logger([](const httplib::Request&, const httplib::Response& res) {
         if (res.status == 400 || res.status == 413 || res.status == 414) close_after_response();
     });
+    // its response is being written: from here a slow reader's connection may be closed for room
+    set_post_routing_handler([](const httplib::Request&, httplib::Response&) {
+        if (mark_busy) (*mark_busy)(false);
+    });
 }
 
 guarded_server::~guarded_server() = default;
 
 void guarded_server::close_after_response() { closing_after_response = true; }
+
+void guarded_server::handling() {
+    if (mark_busy) (*mark_busy)(true);
+}
 
 bool guarded_server::admit(std::list<connection>::iterator& self, socket_t sock) {
     std::lock_guard lk(m_);
@@ -185,6 +208,8 @@ bool guarded_server::process_and_close_socket(socket_t sock) {
         return false;
     }
     deadline_stream strm(sock, limits_);
+    std::function<void(bool)> busy = [&](bool b) { set_busy(self, b); };
+    mark_busy = &busy;
     bool ok = true;
     for (std::size_t n = 0; n < requests_per_connection; ++n) {
         if (!strm.wait_for_request([this] { return svr_sock_ != INVALID_SOCKET; })) break;
@@ -192,13 +217,13 @@ bool guarded_server::process_and_close_socket(socket_t sock) {
         bool closed = false;
         closing_after_response = false;
         ok = process_request(strm, n + 1 == requests_per_connection, closed, [&](httplib::Request& req) {
-            set_busy(self, true);
             // HTTP/1.1: a request that declares no length has no body; httplib would read a POST's until the connection closes
             if (!req.has_header("Content-Length") && !req.has_header("Transfer-Encoding")) req.set_header("Content-Length", "0");
         });
         set_busy(self, false);
         if (!ok || closed || closing_after_response || strm.timed_out()) break;
     }
+    mark_busy = nullptr;
     {
         std::lock_guard lk(m_);
         (self->evicted ? evicting_ : open_).erase(self);

@@ -5,6 +5,7 @@
 // holding connections.
 #include "neuroloop/loop/live_server.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <chrono>
@@ -81,6 +82,11 @@ httplib::Server::HandlerResponse live_server::impl::screen(const httplib::Reques
     const bool api = req.path.starts_with("/api/");
     if (api && !access->token_matches(req.get_header_value("Cookie"), req.get_header_value(token_header), req.get_param_value("token")))
         return refuse("this run's page needs its token: open the address the run printed");
+    // before any body is read: only the API takes one, plain (httplib would read a chunked or
+    // compressed body, of any size once decompressed, before finding no route for it)
+    if (req.method != "GET" && !(req.method == "POST" && api)) return refuse("only GET, and POST to the page's API");
+    if (req.has_header("Transfer-Encoding") || req.has_header("Content-Encoding")) return refuse("bodies are sent plain, with a Content-Length");
+    guarded_server::handling();
     return httplib::Server::HandlerResponse::Unhandled;
 }
 
@@ -128,7 +134,8 @@ void live_server::impl::routes() {
         std::string id;
         if (!admit(req, &id)) return refuse(res);
         std::uint64_t seq = 0;
-        res.set_content(view.state_json(number(req, "spikes_after", -1), static_cast<std::int64_t>(number(req, "events_after", -1)), seq), "application/json");
+        const double events_after = std::clamp(number(req, "events_after", -1), -1.0, 9.0e18);  // a cast beyond int64 is undefined
+        res.set_content(view.state_json(number(req, "spikes_after", -1), static_cast<std::int64_t>(events_after), seq), "application/json");
         std::lock_guard lk(clients_m);
         if (auto it = clients.find(id); it != clients.end()) {
             if (it->second.seq && seq > it->second.seq + 1) view.note_dropped(seq - it->second.seq - 1);

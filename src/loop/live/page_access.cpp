@@ -70,8 +70,8 @@ page_access::page_access(const std::string& host, int port) : token_(random_toke
     const bool wildcard = host.empty() || host == "0.0.0.0" || host == "::";
     if (wildcard) {
         for (auto& n : own_names()) names.push_back(std::move(n));
-    } else if (!loopback(host)) {
-        names.push_back(bracketed(host));
+    } else {
+        names.push_back(bracketed(host));  // 127.0.0.2 too: the address printed must be one it answers to
     }
     for (const auto& n : names) hosts_.push_back(fmt::format("{}:{}", lower(n), port));
     url_host_ = wildcard ? "127.0.0.1" : bracketed(host);
