@@ -43,6 +43,7 @@ endif()
 # the ROS 2 bridge against a peer process written on Cyclone DDS alone, as a ROS 2 node would be
 if(NEUROLOOP_ROS2 AND NOT NEUROLOOP_SANITIZE AND NOT NEUROLOOP_TSAN)
   add_executable(ros2_peer ros2/ros2_peer.cpp)
+  target_include_directories(ros2_peer PRIVATE ${PROJECT_SOURCE_DIR}/ros2/plugin)
   target_link_libraries(ros2_peer PRIVATE neuroloop_ros2_types CycloneDDS::ddsc)
   add_test(NAME ros2_bridge COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/ros2)
   set_tests_properties(ros2_bridge PROPERTIES

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "neuroloop/ros2/plugin_api.hpp"
+#include "ros_qos.hpp"
 #include "rosgraph_msgs.h"
 #include "sensor_msgs.h"
 #include "std_msgs.h"
@@ -20,14 +21,7 @@
 
 namespace {
 
-/// rmw_qos_profile_default: reliable, volatile, keep last `depth`.
-dds_qos_t* ros_default_qos(int32_t depth) {
-    dds_qos_t* q = dds_create_qos();
-    dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_MSECS(100));
-    dds_qset_durability(q, DDS_DURABILITY_VOLATILE);
-    dds_qset_history(q, DDS_HISTORY_KEEP_LAST, depth);
-    return q;
-}
+using neuroloop::ros2::ros_default_qos;
 
 struct robot {
     std::string name;

@@ -36,6 +36,7 @@
 #include <thread>
 #include <vector>
 
+#include "ros_qos.hpp"
 #include "rosgraph_msgs.h"
 #include "sensor_msgs.h"
 #include "std_msgs.h"
@@ -44,13 +45,7 @@
 namespace {
 using clock_type = std::chrono::steady_clock;
 
-dds_qos_t* ros_default_qos(int32_t depth) {
-    dds_qos_t* q = dds_create_qos();
-    dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_MSECS(100));
-    dds_qset_durability(q, DDS_DURABILITY_VOLATILE);
-    dds_qset_history(q, DDS_HISTORY_KEEP_LAST, depth);
-    return q;
-}
+using neuroloop::ros2::ros_default_qos;
 
 dds_entity_t reader(dds_entity_t pp, const dds_topic_descriptor_t* d, const std::string& topic, int32_t depth) {
     const dds_entity_t t = dds_create_topic(pp, d, ("rt" + topic).c_str(), nullptr, nullptr);
